@@ -2,4 +2,7 @@
 ro_sources += files(
   'sim.c',
   'sim_cb.c',
+  'sim_sens.c',
+  'sim_sens_cb.c',
+  'sim_sens_run.c',
 )
