@@ -37,9 +37,12 @@ typedef struct ro_colloc_traj {
   char **y_names;  /**< [ny] output names, owned copies */
 } ro_colloc_traj;
 
-/** Everything a solve produced. */
+/** Everything a solve produced (by collocation, ro_design_solve, or by shooting,
+ *  ro_shoot_solve in shoot.h: then the collocation-only fields are empty or NaN). */
 typedef struct ro_design_result {
-  int converged;               /**< 1 only when Ipopt reported success */
+  char method[32];             /**< "collocation", "shooting-gradient" or
+                                    "shooting-nelder-mead" */
+  int converged;               /**< 1 only when the optimizer reported success */
   ro_solve_info info;          /**< Ipopt's outcome and recomputed KKT figures */
   ro_colloc_sizes sizes;       /**< NLP size */
   ro_int ncoef;                /**< coefficients A_3..A_n */
@@ -65,6 +68,10 @@ typedef struct ro_design_result {
   double t_solve;              /**< Ipopt, s */
   double t_verify;             /**< verification, s */
   double t_total;              /**< everything, s */
+  long n_sim;                  /**< CVODES simulations run, all of them (starting curve,
+                                    optimizer evaluations, verification) */
+  long n_sim_sens;             /**< of which with forward sensitivities (shooting) */
+  double t_sim;                /**< wall time of those simulations, s */
   long peak_rss_kb;            /**< peak resident memory of the process, kB */
   int deriv_checked;           /**< 1 if the derivative check ran */
   ro_deriv_check deriv;        /**< its result (at the initial point) */

@@ -201,6 +201,7 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
                           ro_error *err)
 {
   memset(res, 0, sizeof *res);
+  snprintf(res->method, sizeof res->method, "collocation");
   res->objective_sim = res->objective_rel_diff = NAN;
   solve_ctx c;
   memset(&c, 0, sizeof c);
@@ -227,6 +228,8 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
   }
   res->t_verify = now() - t;
   res->t_total = now() - t0;
+  res->n_sim = (res->sim_init.steps > 0) + (res->sim_opt.steps > 0);
+  res->t_sim = res->sim_init.wall_s + res->sim_opt.wall_s;
   struct rusage ru;
   if (getrusage(RUSAGE_SELF, &ru) == 0) res->peak_rss_kb = ru.ru_maxrss;
   ctx_free(&c);

@@ -93,6 +93,7 @@ char *ro_design_json(const ro_problem *p, const ro_design_result *r)
   cJSON_AddStringToObject(root, "problem", p->name);
   cJSON_AddStringToObject(root, "file", p->path);
   if (p->case_number) cJSON_AddNumberToObject(root, "case", p->case_number);
+  cJSON_AddStringToObject(root, "method", r->method[0] ? r->method : "collocation");
   cJSON_AddStringToObject(root, "status", r->converged ? "converged" : ro_solve_status_name(r->info.status));
   cJSON_AddBoolToObject(root, "converged", r->converged);
   cJSON_AddStringToObject(root, "ipopt_status", r->info.ipopt_status_name);
@@ -113,6 +114,12 @@ char *ro_design_json(const ro_problem *p, const ro_design_result *r)
   add_num(root, "ipopt_inf_du", r->info.inf_du);
   add_num(root, "wall_s", r->t_total);
   cJSON_AddNumberToObject(root, "peak_rss_kb", (double)r->peak_rss_kb);
+  cJSON *sim = cJSON_AddObjectToObject(root, "simulations");
+  if (sim) {
+    cJSON_AddNumberToObject(sim, "total", (double)r->n_sim);
+    cJSON_AddNumberToObject(sim, "with_sensitivities", (double)r->n_sim_sens);
+    add_num(sim, "wall_s", r->t_sim);
+  }
   json_nlp(root, p, r);
   json_verification(root, r);
   json_times(root, r);
