@@ -5,4 +5,5 @@ ro_sources += files(
   'shoot_eval.c',
   'shoot_metric.c',
   'shoot_nm.c',
+  'compare.c',
 )
