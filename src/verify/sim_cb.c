@@ -2,7 +2,6 @@
  * quadratures and root functions (docs/simulation.md sections 2-4). */
 #include "sim_impl.h"
 
-#include <float.h>
 #include <math.h>
 #include <string.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -159,8 +158,8 @@ int ro_sim_root(double s, N_Vector x, double *gout, void *data)
   if (R->dab >= 0) gout[R->dab] = ro_sim_dyds(c, m->out_ab);
   for (int k = 0; k < R->ndout; k++) gout[R->dout0 + k] = ro_sim_dyds(c, R->outs[k]);
   /* CVODES stops with "root found at and very near t" when a function is exactly zero
-   * at two close points; an exact zero is replaced by the smallest positive double */
+   * at two close points; an exact zero is replaced by a tiny positive number */
   for (int k = 0; k < R->n; k++)
-    if (gout[k] == 0.0) gout[k] = DBL_MIN;
+    if (gout[k] == 0.0) gout[k] = RO_SIM_ROOT_ZERO;
   return 0;
 }

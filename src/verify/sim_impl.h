@@ -9,6 +9,13 @@
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
 
+/* Stand-in for an exact zero of a root function.  Not DBL_MIN: CVODES tests a sign
+ * change by glo * ghi < 0, and DBL_MIN times a value below ~1e-16 underflows to -0.0,
+ * so a root located exactly at a zero was returned again and again with no function
+ * flagged (an endless loop; docs/shooting.md section 7).  1e-150 times any value above
+ * 1e-170 stays a normal number. */
+#define RO_SIM_ROOT_ZERO 1e-150
+
 /* Quadratures: int a_b ds, int a_t ds, int a_b^2 ds. */
 enum { SQ_AB = 0, SQ_AT, SQ_MS, SQ_N };
 

@@ -4,7 +4,6 @@
  * Jacobian are the plain simulation's (sim_cb.c). */
 #include "sim_sens_impl.h"
 
-#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -160,6 +159,6 @@ int ro_sens_root(double s, N_Vector x, double *gout, void *data)
   for (ro_int w = 0; w < m->nwheel; w++) gout[S->root_lift0 + w] = S->c.y[m->out_wheel_load[w]];
   /* an exact zero would stop CVODES ("root found at and very near t"; sim_cb.c) */
   for (int k = 0; k < S->nroots; k++)
-    if (gout[k] == 0.0) gout[k] = DBL_MIN;
+    if (gout[k] == 0.0) gout[k] = RO_SIM_ROOT_ZERO;
   return 0;
 }
