@@ -84,8 +84,9 @@ ro_status ro_sim_sens_create(const ro_model *m, const ro_route *r, const ro_sim_
 /** Free (NULL allowed). */
 void ro_sim_sens_free(ro_sim_sens *S);
 
-/** Run with coefficients A[ncoef]; want_grad 0 skips the sensitivities (J only, the
- *  same run as ro_sim_run's at the same settings).  A failed integration returns RO_OK
+/** Run with coefficients A[ncoef]; want_grad 0 skips the sensitivities (J only; the
+ *  integration is ro_sim_run's except for its extremum root functions, so J agrees
+ *  with ro_sim_run's to the tolerance, not to the bit).  A failed integration returns RO_OK
  *  with res->ok = 0 and a message; RO_ERR_SOLVER only if CVODES cannot be
  *  re-initialised.  No allocation. */
 ro_status ro_sim_sens_run(ro_sim_sens *S, const double *A, int want_grad,
