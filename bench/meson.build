@@ -10,3 +10,5 @@ executable('bench_sim', 'bench_sim.c',
   include_directories: inc, dependencies: [railopt_dep])
 executable('bench_solve', 'bench_solve.c',
   include_directories: inc, dependencies: [railopt_dep])
+executable('bench_shoot', 'bench_shoot.c',
+  include_directories: inc, dependencies: [railopt_dep])

@@ -68,7 +68,8 @@ typedef struct ro_shoot_options {
   double rtol;            /**< rtol of the optimizer's simulations (0: the problem's
                                [simulation] rtol); the optimum is verified at verify_rtol */
   int sens_errcon;        /**< 1: the sensitivities take part in CVODES's error test
-                               (default; docs/shooting.md section 3) */
+                               (gradient to ~1e-7 instead of ~1e-5 relative, 2-3 times
+                               the cost; default 0: docs/shooting.md section 3) */
   double nm_step;         /**< Nelder-Mead first simplex step in w (default 0.05) */
   double nm_size_tol;     /**< Nelder-Mead stop on the simplex size in w (default 1e-6) */
   long max_evals;         /**< limit on the optimizer's simulations (0: Nelder-Mead

@@ -16,7 +16,7 @@
 
 static const char usage[] =
     "usage: railopt shoot FILE [--method gradient|nelder-mead] [--rtol X] [--max-evals N]\n"
-    "                     [--nm-step X] [--nm-size-tol X] [--no-sens-errcon] [--json]\n"
+    "                     [--nm-step X] [--nm-size-tol X] [--sens-errcon] [--json]\n"
     "                     [-o DIR] [--quiet]\n"
     "\n"
     "Optimises the free coefficients z of A = A_p + N z (boundary conditions exact) by\n"
@@ -30,8 +30,8 @@ static const char usage[] =
     "  --max-evals N        simulation limit (Nelder-Mead; default 4000)\n"
     "  --nm-step X          Nelder-Mead first simplex step in z (default 0.05)\n"
     "  --nm-size-tol X      Nelder-Mead stop on the simplex size (default 1e-6)\n"
-    "  --no-sens-errcon     sensitivities outside CVODES's error test (faster, gradient\n"
-    "                       accurate to ~1e-5 instead of ~1e-7 relative)\n"
+    "  --sens-errcon        sensitivities in CVODES's error test (gradient to ~1e-7\n"
+    "                       instead of ~1e-5 relative, 2-3 times slower)\n"
     "  --json               print the JSON summary on stdout instead of the text report\n"
     "  -o, --output DIR     output folder (default: [output] dir of the problem)\n"
     "  --quiet              no progress log\n"
@@ -126,18 +126,18 @@ int cli_cmd_shoot(int argc, char **argv)
 {
   const char *pos[8], *out = NULL, *method = NULL, *rtol = NULL, *evals = NULL, *step = NULL,
              *size = NULL;
-  int npos = 0, json = 0, quiet = 0, no_errcon = 0;
+  int npos = 0, json = 0, quiet = 0, sens_errcon = 0;
   const cli_opt opts[] = {{"method", 0, &method, NULL},  {"rtol", 0, &rtol, NULL},
                           {"max-evals", 0, &evals, NULL}, {"nm-step", 0, &step, NULL},
                           {"nm-size-tol", 0, &size, NULL}, {"json", 0, NULL, &json},
                           {"output", 'o', &out, NULL},     {"quiet", 0, NULL, &quiet},
-                          {"no-sens-errcon", 0, NULL, &no_errcon}};
+                          {"sens-errcon", 0, NULL, &sens_errcon}};
   const cli_spec spec = {"shoot", usage, opts, 9, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   ro_shoot_options o = ro_shoot_options_default();
   if ((rc = read_options(method, rtol, evals, step, size, &o)) != CLI_GO) return rc;
-  o.sens_errcon = !no_errcon;
+  o.sens_errcon = sens_errcon;
   static ro_problem p;
   ro_error err;
   if (ro_problem_load(pos[0], &p, &err) != RO_OK) return cli_fail(&err);

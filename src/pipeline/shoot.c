@@ -18,7 +18,7 @@ ro_shoot_options ro_shoot_options_default(void)
   memset(&o, 0, sizeof o);
   o.method = RO_SHOOT_GRADIENT;
   o.rtol = 0.0;
-  o.sens_errcon = 1;
+  o.sens_errcon = 0;
   o.nm_step = RO_SHOOT_NM_STEP_DEFAULT;
   o.nm_size_tol = RO_SHOOT_NM_SIZE_TOL_DEFAULT;
   o.max_evals = 0;
@@ -147,8 +147,12 @@ static ro_status optimize(shoot_ctx *c, ro_design_result *res, ro_progress_fn pr
                           c->p->path, c->last.message);
     st = ro_shoot_ipopt(c, w, progress, pctx, &res->info, err);
   }
+  /* the result is the best simulated point: Ipopt's watchdog may end on a trial iterate
+   * above it (docs/shooting.md section 4) */
+  if (st == RO_OK && (ro_shoot_eval(c, w, 0) || c->best_f < c->last.value))
+    memcpy(w, c->best_w, sizeof w);
   ro_shoot_z_of_w(c, w, res->z);
-  memcpy(c->zfinal, w, sizeof w);
+  memcpy(c->wfinal, w, sizeof w);
   return st;
 }
 
@@ -183,7 +187,7 @@ static ro_status verify(shoot_ctx *c, ro_design_result *res, ro_error *err)
   const ro_problem *p = c->p;
   ro_bc_coeffs(c->bc, res->z, res->A);
   bc_report(c, res);
-  res->objective = ro_shoot_eval(c, c->zfinal, 0) ? NAN : c->last.value;
+  res->objective = ro_shoot_eval(c, c->wfinal, 0) ? NAN : c->last.value;
   ro_route r = c->route;
   memcpy(r.curve.A, res->A, sizeof(double) * (size_t)c->nA);
   ro_sim_settings s = p->sim;

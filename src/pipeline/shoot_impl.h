@@ -30,7 +30,7 @@ typedef struct shoot_ctx {
   double t0;                 /* start of the optimizer */
   double best_f;             /* best objective seen, and its w */
   double best_w[RO_MAX_COEF];
-  double zfinal[RO_MAX_COEF]; /* w of the final iterate */
+  double wfinal[RO_MAX_COEF]; /* w of the final iterate */
   double rtol;               /* of the optimizer's simulations */
   double start_f;            /* objective of the starting curve (Nelder-Mead) */
   ro_progress_fn progress;   /* the caller's progress callback, and its context */

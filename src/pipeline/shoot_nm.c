@@ -115,12 +115,12 @@ ro_status ro_shoot_nelder_mead(shoot_ctx *c, double *w, ro_progress_fn progress,
   }
   gsl_multimin_function F = {nm_f, (size_t)c->nz, &d};
   gsl_error_handler_t *old = gsl_set_error_handler_off();  /* GSL's default aborts */
-  double size = HUGE_VAL, t = ro_shoot_now();
+  double size = HUGE_VAL;
   int timed_out = 0, rc = gsl_multimin_fminimizer_set(W.s, &F, W.x, W.step);
   nm_stop = 0;
   if (rc == GSL_SUCCESS) rc = nm_loop(c, &W, progress, pctx, info, &size, &timed_out);
   gsl_set_error_handler(old);
-  info->t_total = ro_shoot_now() - t;
+  info->t_total = ro_shoot_now() - c->t0;  /* from the start, as the history */
   info->status = nm_status(c, rc, size, timed_out);
   info->n_f = c->n_eval;
   info->obj = W.s->fval;
