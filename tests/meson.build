@@ -37,6 +37,7 @@ ro_tests += [['solve_cli', ['test_solve_cli.c', 'pkit.c'], 'fast']]
 
 
 # --- shooting, comparison, sweep (issue 5) ---------------------------------
+ro_tests += [['shoot', ['test_shoot.c', 'pkit.c'], 'fast']]
 
 
 foreach t : ro_tests
