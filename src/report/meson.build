@@ -1,5 +1,10 @@
-# Report: JSON and CSV outputs, written atomically.
+# Report: JSON and CSV outputs, written atomically; sweep reports.
 ro_sources += files(
   'design_report.c',
   'sim_csv.c',
+  'json_file.c',
+  'sweep_md.c',
+  'sweep_record.c',
+  'sweep_report.c',
+  'sweep_rows.c',
 )
