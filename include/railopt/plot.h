@@ -1,0 +1,72 @@
+/**
+ * @file plot.h
+ * @brief Figures of a solve folder (the seed's Figs. 6-8 and the Ipopt convergence) and
+ *        of a sweep folder (the curvatures of all optima, the QF1 ratios), by gnuplot
+ *        (docs/cli.md, "railopt plot").
+ *
+ * The library simulates what the figures need (CVODES), writes the data as CSV and a
+ * gnuplot script into the figure folder, all atomically, then runs gnuplot there (PNG
+ * by the pngcairo terminal, or png when cairo is missing, and SVG).  Each image is
+ * written under a temporary name and renamed when gnuplot has succeeded.  Without
+ * gnuplot the data and the script are still written and the call reports
+ * gnuplot_missing, so that `cd FIGDIR && gnuplot plot.gp` can make the figures
+ * elsewhere.
+ */
+#ifndef RAILOPT_PLOT_H
+#define RAILOPT_PLOT_H
+
+#include "railopt/common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Largest number of figures of one call. */
+#define RO_PLOT_MAX_FIG 8
+
+/** Options of a plot. */
+typedef struct ro_plot_options {
+  const char *gnuplot;   /**< gnuplot program: a path, or a name looked up in PATH
+                              (NULL: "gnuplot"); not owned */
+  const char *out_dir;   /**< figure folder (NULL: DIR/plots) */
+  const char *problem;   /**< solve folders: the problem file (NULL: summary.json's "file") */
+  int png;               /**< 1: PNG figures */
+  int svg;               /**< 1: SVG figures */
+  double ds;             /**< output spacing of the simulations, m (0: 0.1) */
+} ro_plot_options;
+
+/** Defaults: gnuplot from PATH, DIR/plots, PNG and SVG, ds 0.1 m. */
+ro_plot_options ro_plot_options_default(void);
+
+/** What a plot produced. */
+typedef struct ro_plot_result {
+  int gnuplot_missing;                  /**< 1: gnuplot not found; data and script only */
+  int nfig;                             /**< figures (base names below) */
+  char fig[RO_PLOT_MAX_FIG][32];        /**< base names, e.g. "fig6_curves" (+ .png, .svg) */
+  char dir[512];                        /**< the figure folder */
+  char terminal[16];                    /**< PNG terminal gnuplot used ("pngcairo" or "png";
+                                             "" when not run) */
+} ro_plot_result;
+
+/** Figures of a solve folder dir (summary.json, history.csv of `railopt solve`):
+ *  fig6_curves (offsets, curvatures and offsets relative to the parabola of the
+ *  starting curve, the optimum and the parabola, over the transition), fig7_body (car
+ *  body lateral displacement y_b and acceleration a_b along the route), fig8_roll
+ *  (body roll acceleration), convergence (Ipopt history).  The three curves are
+ *  re-simulated with the problem's settings.  RO_ERR_UNSUPPORTED with
+ *  res->gnuplot_missing = 1 when gnuplot cannot be found; RO_ERR_IO when it fails (its
+ *  messages are in FIGDIR/gnuplot.log). */
+ro_status ro_plot_solve_dir(const char *dir, const ro_plot_options *opt, ro_plot_result *res,
+                            ro_error *err);
+
+/** Figures of a sweep folder dir (report of `railopt sweep` or `railopt merge`):
+ *  curvatures (g(x) - x of every optimum beside the standard curves, one panel per
+ *  degree) and qf1_ratios (optimum / parabola and optimum / standard per case).
+ *  Same conventions as ro_plot_solve_dir(). */
+ro_status ro_plot_sweep_dir(const char *dir, const ro_plot_options *opt, ro_plot_result *res,
+                            ro_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

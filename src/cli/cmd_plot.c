@@ -1,0 +1,79 @@
+/* railopt plot DIR [-o FIGDIR] [--format F] [--problem FILE] [--gnuplot PROGRAM] [--ds STEP]
+ * (docs/cli.md): figures of a solve folder (the seed's Figs. 6-8, Ipopt convergence) or
+ * of a sweep folder (curvatures of all optima, QF1 ratios) by gnuplot. */
+#include "cli.h"
+
+#include <stdio.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "railopt/plot.h"
+
+/* Exit status when gnuplot is missing: distinct from a failed solve (docs/cli.md). */
+#define PLOT_EXIT_NO_GNUPLOT 4
+
+static const char usage[] =
+    "usage: railopt plot DIR [-o FIGDIR] [--format png|svg|png,svg] [--problem FILE]\n"
+    "                        [--gnuplot PROGRAM] [--ds STEP]\n"
+    "\n"
+    "Figures by gnuplot (PNG with the pngcairo terminal, or png without cairo, and SVG).\n"
+    "DIR a solve folder (summary.json of `railopt solve`): re-simulates the starting curve,\n"
+    "the optimum and the parabola of the same length and draws fig6_curves (offsets,\n"
+    "curvatures, offsets relative to the parabola; the seed's Fig. 6), fig7_body (car-body\n"
+    "lateral displacement y_b and acceleration a_b; Fig. 7), fig8_roll (body roll\n"
+    "acceleration; Fig. 8) and convergence (history.csv).  DIR a sweep folder (shard.json of\n"
+    "`railopt sweep` or `railopt merge`): curvatures (g(x) - x of every optimum) and\n"
+    "qf1_ratios.  The data (CSV) and the script plot.gp are written first, atomically.\n"
+    "  -o, --output FIGDIR  figure folder (default DIR/plots)\n"
+    "  --format F           png, svg or png,svg (default png,svg)\n"
+    "  --problem FILE       the problem file (default: the \"file\" of summary.json)\n"
+    "  --gnuplot PROGRAM    gnuplot to run, a path or a name in PATH (default gnuplot)\n"
+    "  --ds STEP            output spacing of the simulations, m (default 0.1)\n"
+    "Exit status: 0 figures written, 1 a simulation failed, 2 bad input or usage, 3\n"
+    "input/output error or gnuplot failed (FIGDIR/gnuplot.log), 4 gnuplot not found (the\n"
+    "data and plot.gp are written: run `cd FIGDIR && gnuplot plot.gp` where it is).\n";
+
+static int has_file(const char *dir, const char *name)
+{
+  char path[1200];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  return access(path, R_OK) == 0;
+}
+
+static int parse_format(const char *f, ro_plot_options *o)
+{
+  o->png = !strcmp(f, "png") || !strcmp(f, "png,svg") || !strcmp(f, "svg,png");
+  o->svg = !strcmp(f, "svg") || !strcmp(f, "png,svg") || !strcmp(f, "svg,png");
+  return o->png || o->svg;
+}
+
+int cli_cmd_plot(int argc, char **argv)
+{
+  const char *pos[8], *fmt = NULL, *ds = NULL;
+  int npos = 0;
+  ro_plot_options o = ro_plot_options_default();
+  const cli_opt opts[] = {{"output", 'o', &o.out_dir, NULL}, {"format", 0, &fmt, NULL},
+                          {"problem", 0, &o.problem, NULL}, {"gnuplot", 0, &o.gnuplot, NULL},
+                          {"ds", 0, &ds, NULL}};
+  const cli_spec spec = {"plot", usage, opts, 5, 1, 1};
+  int rc = cli_parse(&spec, argc, argv, pos, &npos);
+  if (rc != CLI_GO) return rc;
+  if (fmt && !parse_format(fmt, &o))
+    return cli_usage_error("plot", "--format: '%s' is not allowed (allowed: png, svg, png,svg)", fmt);
+  if (ds && cli_number("plot", "ds", ds, (ro_range){0, 10, 1, 0}, &o.ds) != CLI_GO) return CLI_EXIT_USAGE;
+  int solve = has_file(pos[0], "summary.json"), sweep = has_file(pos[0], "shard.json");
+  if (!solve && !sweep)
+    return cli_usage_error("plot", "%s: neither a solve folder (summary.json) nor a sweep folder (shard.json)", pos[0]);
+  ro_plot_result res;
+  ro_error err;
+  ro_status st = solve ? ro_plot_solve_dir(pos[0], &o, &res, &err) : ro_plot_sweep_dir(pos[0], &o, &res, &err);
+  if (st != RO_OK) {
+    int code = cli_fail(&err);
+    return res.gnuplot_missing ? PLOT_EXIT_NO_GNUPLOT : code;
+  }
+  for (int k = 0; k < res.nfig; k++)
+    printf("%s/%s.{%s%s%s}\n", res.dir, res.fig[k], o.png ? "png" : "", o.png && o.svg ? "," : "",
+           o.svg ? "svg" : "");
+  printf("(PNG terminal: %s; data and script: %s/plot.gp)\n", res.terminal[0] ? res.terminal : "-", res.dir);
+  return CLI_EXIT_OK;
+}

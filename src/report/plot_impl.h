@@ -1,0 +1,32 @@
+/* Private pieces of the figures (plot.h): the gnuplot script's frame and running
+ * gnuplot. */
+#ifndef RAILOPT_PLOT_IMPL_H
+#define RAILOPT_PLOT_IMPL_H
+
+#include <stdio.h>
+
+#include "railopt/plot.h"
+
+/* Draws one figure's plots into the current terminal (called once per format). */
+typedef void (*ro_plot_body_fn)(FILE *fp, const void *ctx);
+
+/* The script's start: comment, CSV separator, the PNG terminal choice (pngcairo, else
+ * png; printed on stdout as "terminal NAME"). */
+void ro_plot_script_begin_(FILE *fp, const char *what);
+
+/* One figure `name` of w x h pixels in every format of opt, drawn by body(ctx); images
+ * go to temporary names (.name.png.part) that ro_plot_run_() renames; the name is added
+ * to res->fig. */
+void ro_plot_figure_(FILE *fp, const ro_plot_options *opt, const char *name, int w, int h,
+                     ro_plot_body_fn body, const void *ctx, ro_plot_result *res);
+
+/* Create the figure folder res->dir (from opt->out_dir or dir/plots); RO_ERR_INPUT if
+ * its path holds a single quote (gnuplot strings are single-quoted). */
+ro_status ro_plot_dir_(const char *dir, const ro_plot_options *opt, ro_plot_result *res,
+                       ro_error *err);
+
+/* Run gnuplot on res->dir/plot.gp in that folder and rename the finished images;
+ * RO_ERR_UNSUPPORTED with res->gnuplot_missing when gnuplot is not found. */
+ro_status ro_plot_run_(const ro_plot_options *opt, ro_plot_result *res, ro_error *err);
+
+#endif

@@ -1,0 +1,249 @@
+/* Figures of a solve folder (plot.h, ro_plot_solve_dir): the starting curve, the
+ * optimum and the parabola of the same length, re-simulated by CVODES; the seed's
+ * Fig. 6 (offsets, curvatures), Fig. 7 (body lateral displacement and acceleration),
+ * Fig. 8 (body roll acceleration) and the Ipopt convergence (history.csv). */
+#include "railopt/plot.h"
+#include "railopt/alloc.h"
+#include "railopt/fileio.h"
+#include "railopt/model.h"
+#include "railopt/problem.h"
+#include "railopt/sim.h"
+#include "pipeline/sweep_impl.h"
+#include "report/plot_impl.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+enum { CV_INITIAL = 0, CV_OPTIMUM, CV_PARABOLA, NCURVE };
+static const char *const curve_name[NCURVE] = {"initial", "optimum", "parabola"};
+/* Points of the geometry table over the transition. */
+enum { NGEOM = 500 };
+
+typedef struct plot_ctx {
+  ro_problem p;
+  ro_curve curve[NCURVE];
+  char title[128];
+  char history[600];   /* history.csv, relative to the figure folder ("" if none) */
+} plot_ctx;
+
+/* Coefficients object {"A3": ...} into a POLY curve of degree n. */
+static ro_status json_curve(const cJSON *o, const char *key, int n, ro_curve *c, ro_error *err)
+{
+  ro_status st = ro_curve_init(c, RO_FAM_POLY, n, 0.0, err);
+  const cJSON *a = cJSON_GetObjectItemCaseSensitive(o, key);
+  for (ro_int i = 0; st == RO_OK && i < c->ncoef; i++) {
+    char name[16];
+    snprintf(name, sizeof name, "A%d", (int)i + 3);
+    const cJSON *v = cJSON_GetObjectItemCaseSensitive(a, name);
+    if (!cJSON_IsNumber(v)) return ro_error_set(err, RO_ERR_INPUT, "summary.json: %s.%s: missing", key, name);
+    c->A[i] = v->valuedouble;
+  }
+  return st;
+}
+
+/* Problem and the three curves from dir/summary.json. */
+static ro_status read_solve(const char *dir, const ro_plot_options *opt, plot_ctx *c, ro_error *err)
+{
+  char path[600];
+  snprintf(path, sizeof path, "%s/summary.json", dir);
+  cJSON *o = NULL;
+  ro_status st = ro_json_read_(path, &o, err);
+  if (st != RO_OK) {
+    cJSON_Delete(o);
+    return st;
+  }
+  const cJSON *file = cJSON_GetObjectItemCaseSensitive(o, "file");
+  const char *pf = opt->problem ? opt->problem : cJSON_IsString(file) ? file->valuestring : NULL;
+  if (!pf) st = ro_error_set(err, RO_ERR_INPUT, "%s: no \"file\" (give the problem file with --problem)", path);
+  if (st == RO_OK) st = ro_problem_load(pf, &c->p, err);
+  if (st == RO_OK && c->p.route.curve.family != RO_FAM_POLY)
+    st = ro_error_set(err, RO_ERR_UNSUPPORTED, "%s: plot: only the polynomial family has an optimum to plot", pf);
+  int n = c->p.route.curve.degree;
+  if (st == RO_OK) st = json_curve(o, "initial_coefficients", n, &c->curve[CV_INITIAL], err);
+  if (st == RO_OK) st = json_curve(o, "coefficients", n, &c->curve[CV_OPTIMUM], err);
+  if (st == RO_OK) st = ro_curve_parabola(n, &c->curve[CV_PARABOLA], err);
+  const cJSON *status = cJSON_GetObjectItemCaseSensitive(o, "status");
+  snprintf(c->title, sizeof c->title, "%s (%s)", c->p.name,
+           cJSON_IsString(status) ? status->valuestring : "?");
+  cJSON_Delete(o);
+  return st;
+}
+
+/* curves.csv: l, then y, k and y - y_parabola of each curve over the transition. */
+static ro_status write_geometry(const plot_ctx *c, const char *figdir, ro_error *err)
+{
+  char path[700];
+  snprintf(path, sizeof path, "%s/curves.csv", figdir);
+  ro_afile *f;
+  ro_status st = ro_afile_open(path, &f, err);
+  if (st != RO_OK) return st;
+  fprintf(f->fp, "# l_m,y_initial_m,y_optimum_m,y_parabola_m,k_initial_1_km,k_optimum_1_km,"
+                 "k_parabola_1_km,dy_initial_mm,dy_optimum_mm\n");
+  const ro_route *r0 = &c->p.route;
+  for (int i = 0; i <= NGEOM; i++) {
+    double l = r0->l0 * i / NGEOM, y[NCURVE], k[NCURVE];
+    for (int j = 0; j < NCURVE; j++) {
+      ro_route r = *r0;
+      r.curve = c->curve[j];
+      ro_geom g;
+      ro_route_eval(&r, r.Ls + l, i == NGEOM ? -1 : +1, &g);
+      y[j] = g.y, k[j] = 1000.0 * g.k;
+    }
+    fprintf(f->fp, "%.10g,%.12g,%.12g,%.12g,%.10g,%.10g,%.10g,%.8g,%.8g\n", l, y[0], y[1], y[2], k[0],
+            k[1], k[2], 1000.0 * (y[0] - y[2]), 1000.0 * (y[1] - y[2]));
+  }
+  return ro_afile_commit(f, err);
+}
+
+/* sim_<curve>.csv: s, y_b (mm), a_b, roll_acc_b of one simulation. */
+static ro_status write_sim(const ro_model *m, const ro_sim_result *r, const char *path, ro_error *err)
+{
+  ro_int iy = ro_model_state_index(m, "y_b"), ia = m->out_ab;
+  ro_int ir = ro_model_output_index(m, "roll_acc_b");
+  ro_afile *f;
+  ro_status st = ro_afile_open(path, &f, err);
+  if (st != RO_OK) return st;
+  fprintf(f->fp, "# s_m,y_b_mm,a_b_m_s2,roll_acc_b_rad_s2 (%s)\n", r->ok ? "completed" : r->message);
+  const ro_traj *t = &r->traj;
+  for (ro_int i = 0; i < t->n; i++)
+    fprintf(f->fp, "%.10g,%.10g,%.10g,%.10g\n", t->s[i], iy >= 0 ? 1000.0 * t->x[i * t->nx + iy] : NAN,
+            t->y[i * t->ny + ia], ir >= 0 ? t->y[i * t->ny + ir] : NAN);
+  return ro_afile_commit(f, err);
+}
+
+/* Simulate the three curves and write their CSVs. */
+static ro_status simulate(const plot_ctx *c, const ro_plot_options *opt, const char *figdir, ro_error *err)
+{
+  const ro_problem *p = &c->p;
+  ro_model *m = NULL;
+  ro_status st = ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v, &m, err);
+  for (int j = 0; st == RO_OK && j < NCURVE; j++) {
+    ro_route r = p->route;
+    r.curve = c->curve[j];
+    ro_sim_settings s = p->sim;
+    s.ds_out = opt->ds > 0 ? opt->ds : 0.1;
+    ro_sim_result res;
+    st = ro_sim_run(m, &r, &s, &res, err);
+    char path[700];
+    snprintf(path, sizeof path, "%s/sim_%s.csv", figdir, curve_name[j]);
+    if (st == RO_OK) st = write_sim(m, &res, path, err);
+    ro_sim_result_clear(&res);
+  }
+  ro_model_free(m);
+  return st;
+}
+
+/* Dotted vertical lines at the transition's ends. */
+static void ends(FILE *fp)
+{
+  fprintf(fp, "set arrow 1 from Ls, graph 0 to Ls, graph 1 nohead dt 3 lc rgb '#888888'\n"
+              "set arrow 2 from Ls + l0, graph 0 to Ls + l0, graph 1 nohead dt 3 lc rgb '#888888'\n");
+}
+
+static void fig6(FILE *fp, const void *ctx)
+{
+  const plot_ctx *c = ctx;
+  fprintf(fp, "set multiplot layout 3,1 title '%s: transition curves (seed Fig. 6)' noenhanced\n", c->title);
+  fprintf(fp, "unset arrow\nset xrange [0:l0]\nset key left top\nset xlabel 'l (m)'\n");
+  fprintf(fp, "set ylabel 'offset y (m)'\nplot 'curves.csv' u 1:2 w l ls 1 t 'initial (standard)', "
+              "'' u 1:3 w l ls 2 t 'optimum', '' u 1:4 w l ls 3 t 'parabola'\n");
+  fprintf(fp, "set ylabel 'curvature k (1/km)'\nplot 'curves.csv' u 1:5 w l ls 1 t 'initial (standard)', "
+              "'' u 1:6 w l ls 2 t 'optimum', '' u 1:7 w l ls 3 t 'parabola'\n");
+  fprintf(fp, "set key left bottom\nset ylabel 'y - y_{parabola} (mm)'\nplot 'curves.csv' u 1:8 w l ls 1 t 'initial (standard)', "
+              "'' u 1:9 w l ls 2 t 'optimum', 0 w l ls 3 t 'parabola'\n");
+  fprintf(fp, "unset multiplot\nset xrange [*:*]\n");
+}
+
+static void fig7(FILE *fp, const void *ctx)
+{
+  const plot_ctx *c = ctx;
+  fprintf(fp, "set multiplot layout 2,1 title '%s: car body (seed Fig. 7)' noenhanced\n", c->title);
+  ends(fp);
+  fprintf(fp, "set key left top\nset xlabel 's (m)'\nset ylabel 'lateral displacement y_b (mm)'\n"
+              "plot 'sim_initial.csv' u 1:2 w l ls 1 t 'initial (standard)', 'sim_optimum.csv' u 1:2 w l ls 2 t "
+              "'optimum', 'sim_parabola.csv' u 1:2 w l ls 3 t 'parabola'\n");
+  fprintf(fp, "set ylabel 'lateral acceleration a_b (m/s^2)'\n"
+              "plot 'sim_initial.csv' u 1:3 w l ls 1 t 'initial (standard)', 'sim_optimum.csv' u 1:3 w l ls 2 t "
+              "'optimum', 'sim_parabola.csv' u 1:3 w l ls 3 t 'parabola'\n");
+  fprintf(fp, "unset multiplot\nunset arrow\n");
+}
+
+static void fig8(FILE *fp, const void *ctx)
+{
+  const plot_ctx *c = ctx;
+  fprintf(fp, "set title '%s: car body roll acceleration (seed Fig. 8)' noenhanced\n", c->title);
+  ends(fp);
+  fprintf(fp, "set key left top\nset xlabel 's (m)'\nset ylabel 'roll acceleration (rad/s^2)'\n"
+              "plot 'sim_initial.csv' u 1:4 w l ls 1 t 'initial (standard)', 'sim_optimum.csv' u 1:4 w l ls 2 t "
+              "'optimum', 'sim_parabola.csv' u 1:4 w l ls 3 t 'parabola'\n");
+  fprintf(fp, "unset title\nunset arrow\n");
+}
+
+static void convergence(FILE *fp, const void *ctx)
+{
+  const plot_ctx *c = ctx;
+  fprintf(fp, "set multiplot layout 2,1 title '%s: Ipopt iterations' noenhanced\n", c->title);
+  fprintf(fp, "set key right top\nset xlabel 'iteration'\nset ylabel 'objective'\n"
+              "plot '%s' skip 1 u 1:3 w lp ls 2 pt 7 ps 0.5 t 'objective (Ipopt)'\n", c->history);
+  fprintf(fp, "set logscale y\nset format y '10^{%%L}'\nset ylabel 'infeasibility, barrier'\n"
+              "plot '%s' skip 1 u 1:($4 > 0 ? $4 : 1/0) w lp ls 1 pt 7 ps 0.5 t 'inf_{pr}', "
+              "'' skip 1 u 1:($5 > 0 ? $5 : 1/0) w lp ls 4 pt 5 ps 0.5 t 'inf_{du}', "
+              "'' skip 1 u 1:($6 > 0 ? $6 : 1/0) w l ls 3 t 'barrier {/Symbol m}'\n", c->history);
+  fprintf(fp, "unset logscale y\nset format y '%%g'\nunset multiplot\n");
+}
+
+/* Copy dir/history.csv into the figure folder (atomically), so that the folder holds
+ * everything its script reads; c->history is "" when there is none. */
+static ro_status copy_history(const char *dir, const ro_plot_result *res, plot_ctx *c, ro_error *err)
+{
+  char from[600], to[700], buf[8192];
+  snprintf(from, sizeof from, "%s/history.csv", dir);
+  snprintf(to, sizeof to, "%s/history.csv", res->dir);
+  c->history[0] = '\0';
+  FILE *in = fopen(from, "rb");
+  if (!in) return RO_OK;
+  ro_afile *f;
+  ro_status st = ro_afile_open(to, &f, err);
+  for (size_t n; st == RO_OK && (n = fread(buf, 1, sizeof buf, in)) > 0;) fwrite(buf, 1, n, f->fp);
+  fclose(in);
+  if (st == RO_OK) st = ro_afile_commit(f, err);
+  if (st == RO_OK) snprintf(c->history, sizeof c->history, "history.csv");
+  return st;
+}
+
+static ro_status write_script(const plot_ctx *c, const ro_plot_options *opt, ro_plot_result *res,
+                              ro_error *err)
+{
+  char path[700];
+  snprintf(path, sizeof path, "%s/plot.gp", res->dir);
+  ro_afile *f;
+  ro_status st = ro_afile_open(path, &f, err);
+  if (st != RO_OK) return st;
+  ro_plot_script_begin_(f->fp, c->title);
+  fprintf(f->fp, "Ls = %.17g\nl0 = %.17g\n", c->p.route.Ls, c->p.route.l0);
+  ro_plot_figure_(f->fp, opt, "fig6_curves", 1000, 1100, fig6, c, res);
+  ro_plot_figure_(f->fp, opt, "fig7_body", 1000, 800, fig7, c, res);
+  ro_plot_figure_(f->fp, opt, "fig8_roll", 1000, 500, fig8, c, res);
+  if (c->history[0]) ro_plot_figure_(f->fp, opt, "convergence", 1000, 800, convergence, c, res);
+  return ro_afile_commit(f, err);
+}
+
+ro_status ro_plot_solve_dir(const char *dir, const ro_plot_options *opt, ro_plot_result *res,
+                            ro_error *err)
+{
+  memset(res, 0, sizeof *res);
+  ro_plot_options o = opt ? *opt : ro_plot_options_default();
+  plot_ctx *c = ro_calloc(1, sizeof *c);
+  if (!c) return ro_error_set(err, RO_ERR_NOMEM, "plot: out of memory");
+  ro_status st = read_solve(dir, &o, c, err);
+  if (st == RO_OK) st = ro_plot_dir_(dir, &o, res, err);
+  if (st == RO_OK && strchr(c->title, '\'')) c->title[strcspn(c->title, "'")] = '\0';
+  if (st == RO_OK) st = copy_history(dir, res, c, err);
+  if (st == RO_OK) st = write_geometry(c, res->dir, err);
+  if (st == RO_OK) st = simulate(c, &o, res->dir, err);
+  if (st == RO_OK) st = write_script(c, &o, res, err);
+  if (st == RO_OK) st = ro_plot_run_(&o, res, err);
+  ro_free(c);
+  return st;
+}
