@@ -35,6 +35,7 @@ ro_tests += [['colloc', ['test_colloc.c'], 'fast']]
 
 
 # --- shooting, comparison, sweep (issue 5) ---------------------------------
+ro_tests += [['sweep', ['test_sweep.c', 'pkit.c'], 'fast']]
 
 
 foreach t : ro_tests
