@@ -8,7 +8,7 @@
  * - `railopt sweep` on two coarse cases with two workers and as two shards + `merge`
  *   give byte-identical reports; a case stopped by max_iter = 1 and a bad problem file
  *   are reported while the other case finishes (exit 1); merge refuses a case twice and
- *   reports missing shards;
+ *   reports missing shards; time limits stop a solve and a simulation;
  * - `railopt plot` writes PNG and SVG when gnuplot is present (skipped otherwise) and
  *   exits 4 with the data and script written when gnuplot is missing. */
 #include "testkit.h"
@@ -369,6 +369,20 @@ static void test_bad_reference(void)
   free(err);
 }
 
+/* Time limits: a solve stopped after 0.05 s is "timeout", a simulation stopped after
+ * 1 ms leaves its QF1 absent with a note; the sweep still ends (exit 1). */
+static void test_timeouts(void)
+{
+  const char *a[] = {"sweep", probs, "--solve-timeout", "0.05", "--sim-timeout", "0.001", "-o", sub("T"),
+                     "--quiet", NULL};
+  CU_ASSERT_EQUAL(pk_run(a, NULL, NULL), 1);
+  ro_sweep_case c = record_of(sub("T"), "case10");
+  CU_ASSERT_STRING_EQUAL(c.status, "timeout");
+  CU_ASSERT(!c.ok && isnan(c.qf1_par));
+  CU_ASSERT(strstr(c.message, "--solve-timeout") && strstr(c.message, "parabola") &&
+            strstr(c.message, "--sim-timeout"));
+}
+
 static int have_gnuplot(void)
 {
   const char *path = getenv("PATH");
@@ -441,6 +455,7 @@ int main(void)
   CU_TestInfo cli_tests[] = {
     {"sweep -j 2 equals 2 shards + merge", test_sweep_and_merge},
     {"a failing case is reported, the others finish", test_failing_case},
+    {"time limits", test_timeouts},
     {"plot", test_plot},
     {"a bad reference file stops the sweep", test_bad_reference},
     CU_TEST_INFO_NULL};

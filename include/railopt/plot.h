@@ -33,9 +33,14 @@ typedef struct ro_plot_options {
   int png;               /**< 1: PNG figures */
   int svg;               /**< 1: SVG figures */
   double ds;             /**< output spacing of the simulations, m (0: 0.1) */
+  double rtol;           /**< CVODES rtol of the simulations (0: RO_PLOT_RTOL); figures need
+                              no more, and the QF1 values are the solve's */
 } ro_plot_options;
 
-/** Defaults: gnuplot from PATH, DIR/plots, PNG and SVG, ds 0.1 m. */
+/** Default rtol of the figures' simulations. */
+#define RO_PLOT_RTOL 1e-6
+
+/** Defaults: gnuplot from PATH, DIR/plots, PNG and SVG, ds 0.1 m, rtol RO_PLOT_RTOL. */
 ro_plot_options ro_plot_options_default(void);
 
 /** What a plot produced. */
@@ -46,6 +51,8 @@ typedef struct ro_plot_result {
   char dir[512];                        /**< the figure folder */
   char terminal[16];                    /**< PNG terminal gnuplot used ("pngcairo" or "png";
                                              "" when not run) */
+  int sim_failed;                       /**< simulations that stopped early (drawn up to there) */
+  char sim_message[300];                /**< the first one's message */
 } ro_plot_result;
 
 /** Figures of a solve folder dir (summary.json, history.csv of `railopt solve`):

@@ -117,8 +117,10 @@ ro_status ro_shard_parse(const char *text, int *k, int *n, ro_error *err);
 
 /** Everything the report needs about one case; NaN marks an absent number.  Status
  *  strings: "converged", a solve status name of common.h ("max_iter", ...),
- *  "bad_input" (the problem file or solve rejected the input), "error" (input/output
- *  or internal error of a worker), "crashed" (a worker killed by a signal),
+ *  "bad_input" (the problem file or solve rejected the input), "failed" (solve stopped
+ *  with a numerical failure before an iterate), "timeout" (the solve exceeded the
+ *  sweep's time limit), "error" (input/output or internal error of a worker),
+ *  "crashed" (a worker killed by a signal),
  *  "not_run" (the sweep was stopped first), "missing" (merge: no record). */
 typedef struct ro_sweep_case {
   char id[64];                 /**< file name without `.ini`: the case's folder name */
@@ -183,9 +185,22 @@ typedef struct ro_sweep_settings {
   int jobs;          /**< worker processes at a time, >= 1 */
   int shard_k;       /**< this shard, 1 <= shard_k <= shard_n */
   int shard_n;       /**< number of shards (1: the whole folder) */
+  double solve_timeout; /**< wall-time limit of a solve worker, s (0: none); then it gets
+                             SIGINT (Ipopt stops and the last iterate is written), and
+                             SIGKILL RO_SWEEP_GRACE s later; the case is "timeout" */
+  double sim_timeout;   /**< the same for a simulation worker, s (0: none); its QF1 is
+                             then absent and the record says why */
 } ro_sweep_settings;
 
-/** Defaults: exe "/proc/self/exe", jobs = online processors, shard 1 of 1. */
+/** Default wall-time limit of a solve worker, s. */
+#define RO_SWEEP_SOLVE_TIMEOUT 3600.0
+/** Default wall-time limit of a simulation worker, s (a simulation takes about 0.1-1 s). */
+#define RO_SWEEP_SIM_TIMEOUT 120.0
+/** Seconds between the SIGINT of a timed-out worker and its SIGKILL. */
+#define RO_SWEEP_GRACE 30.0
+
+/** Defaults: exe "/proc/self/exe", jobs = online processors, shard 1 of 1, timeouts
+ *  RO_SWEEP_SOLVE_TIMEOUT and RO_SWEEP_SIM_TIMEOUT. */
 ro_sweep_settings ro_sweep_settings_default(void);
 
 /** Progress of a running sweep, given to the progress callback after every case. */

@@ -14,7 +14,7 @@
 
 static const char usage[] =
     "usage: railopt plot DIR [-o FIGDIR] [--format png|svg|png,svg] [--problem FILE]\n"
-    "                        [--gnuplot PROGRAM] [--ds STEP]\n"
+    "                        [--gnuplot PROGRAM] [--ds STEP] [--rtol TOL]\n"
     "\n"
     "Figures by gnuplot (PNG with the pngcairo terminal, or png without cairo, and SVG).\n"
     "DIR a solve folder (summary.json of `railopt solve`): re-simulates the starting curve,\n"
@@ -29,6 +29,8 @@ static const char usage[] =
     "  --problem FILE       the problem file (default: the \"file\" of summary.json)\n"
     "  --gnuplot PROGRAM    gnuplot to run, a path or a name in PATH (default gnuplot)\n"
     "  --ds STEP            output spacing of the simulations, m (default 0.1)\n"
+    "  --rtol TOL           CVODES rtol of the simulations (default 1e-6: figures need no\n"
+    "                       more; the QF1 values are those of the solve)\n"
     "Exit status: 0 figures written, 1 a simulation failed, 2 bad input or usage, 3\n"
     "input/output error or gnuplot failed (FIGDIR/gnuplot.log), 4 gnuplot not found (the\n"
     "data and plot.gp are written: run `cd FIGDIR && gnuplot plot.gp` where it is).\n";
@@ -49,18 +51,20 @@ static int parse_format(const char *f, ro_plot_options *o)
 
 int cli_cmd_plot(int argc, char **argv)
 {
-  const char *pos[8], *fmt = NULL, *ds = NULL;
+  const char *pos[8], *fmt = NULL, *ds = NULL, *rtol = NULL;
   int npos = 0;
   ro_plot_options o = ro_plot_options_default();
   const cli_opt opts[] = {{"output", 'o', &o.out_dir, NULL}, {"format", 0, &fmt, NULL},
                           {"problem", 0, &o.problem, NULL}, {"gnuplot", 0, &o.gnuplot, NULL},
-                          {"ds", 0, &ds, NULL}};
-  const cli_spec spec = {"plot", usage, opts, 5, 1, 1};
+                          {"ds", 0, &ds, NULL}, {"rtol", 0, &rtol, NULL}};
+  const cli_spec spec = {"plot", usage, opts, 6, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   if (fmt && !parse_format(fmt, &o))
     return cli_usage_error("plot", "--format: '%s' is not allowed (allowed: png, svg, png,svg)", fmt);
   if (ds && cli_number("plot", "ds", ds, (ro_range){0, 10, 1, 0}, &o.ds) != CLI_GO) return CLI_EXIT_USAGE;
+  if (rtol && cli_number("plot", "rtol", rtol, (ro_range){1e-12, 1e-3, 0, 0}, &o.rtol) != CLI_GO)
+    return CLI_EXIT_USAGE;
   int solve = has_file(pos[0], "summary.json"), sweep = has_file(pos[0], "shard.json");
   if (!solve && !sweep)
     return cli_usage_error("plot", "%s: neither a solve folder (summary.json) nor a sweep folder (shard.json)", pos[0]);
@@ -75,5 +79,8 @@ int cli_cmd_plot(int argc, char **argv)
     printf("%s/%s.{%s%s%s}\n", res.dir, res.fig[k], o.png ? "png" : "", o.png && o.svg ? "," : "",
            o.svg ? "svg" : "");
   printf("(PNG terminal: %s; data and script: %s/plot.gp)\n", res.terminal[0] ? res.terminal : "-", res.dir);
-  return CLI_EXIT_OK;
+  if (res.sim_failed)
+    fprintf(stderr, "railopt plot: %d simulation(s) stopped early, drawn up to there: %s\n",
+            res.sim_failed, res.sim_message);
+  return res.sim_failed ? CLI_EXIT_FAILED : CLI_EXIT_OK;
 }

@@ -11,7 +11,8 @@
 #include "railopt/sweep.h"
 
 static const char usage[] =
-    "usage: railopt sweep DIR [-j N] [--shard K/N] [-o OUT] [--quiet]\n"
+    "usage: railopt sweep DIR [-j N] [--shard K/N] [-o OUT] [--solve-timeout S]\n"
+    "                         [--sim-timeout S] [--quiet]\n"
     "\n"
     "Solves every problem file DIR/*.ini (sorted by name) in worker processes of railopt\n"
     "itself: `solve`, then `simulate --curve parabola` (also the standard curve when it is\n"
@@ -26,6 +27,11 @@ static const char usage[] =
     "                    share of a cluster job array; join the shards with `railopt merge`\n"
     "  -o, --output OUT  output folder (default out/sweep-<name of DIR>, with --shard\n"
     "                    out/sweep-<name of DIR>-K-of-N)\n"
+    "  --solve-timeout S wall-time limit of one solve, s (default 3600; 0: none): then\n"
+    "                    SIGINT (Ipopt stops, the last iterate is written), SIGKILL 30 s\n"
+    "                    later; the case is reported \"timeout\"\n"
+    "  --sim-timeout S   the same for one comparison simulation (default 120; 0: none);\n"
+    "                    its QF1 is then absent and the report says why\n"
     "  --quiet           no progress lines\n"
     "Exit status: 0 every case converged and was verified, 1 some case failed or was not\n"
     "run (see OUT/report.md), 2 bad usage or no problem files, 3 input/output error.\n"
@@ -74,11 +80,12 @@ static void default_out(const char *dir, int k, int n, char *out, size_t len)
 
 int cli_cmd_sweep(int argc, char **argv)
 {
-  const char *pos[8], *jobs = NULL, *shard = NULL, *out = NULL;
+  const char *pos[8], *jobs = NULL, *shard = NULL, *out = NULL, *tsolve = NULL, *tsim = NULL;
   int npos = 0, quiet = 0;
   const cli_opt opts[] = {{"jobs", 'j', &jobs, NULL}, {"shard", 0, &shard, NULL},
-                          {"output", 'o', &out, NULL}, {"quiet", 0, NULL, &quiet}};
-  const cli_spec spec = {"sweep", usage, opts, 4, 1, 1};
+                          {"output", 'o', &out, NULL}, {"quiet", 0, NULL, &quiet},
+                          {"solve-timeout", 0, &tsolve, NULL}, {"sim-timeout", 0, &tsim, NULL}};
+  const cli_spec spec = {"sweep", usage, opts, 6, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   ro_sweep_settings s = ro_sweep_settings_default();
@@ -87,6 +94,9 @@ int cli_cmd_sweep(int argc, char **argv)
   if (jobs && cli_number("sweep", "jobs", jobs, (ro_range){1, 1024, 0, 0}, &j) != CLI_GO) return CLI_EXIT_USAGE;
   if (j != floor(j)) return cli_usage_error("sweep", "--jobs: %s is not an integer (allowed [1, 1024])", jobs);
   s.jobs = (int)j;
+  const ro_range nonneg = {0, HUGE_VAL, 0, 1};
+  if (tsolve && cli_number("sweep", "solve-timeout", tsolve, nonneg, &s.solve_timeout) != CLI_GO) return CLI_EXIT_USAGE;
+  if (tsim && cli_number("sweep", "sim-timeout", tsim, nonneg, &s.sim_timeout) != CLI_GO) return CLI_EXIT_USAGE;
   if (shard && ro_shard_parse(shard, &s.shard_k, &s.shard_n, &err) != RO_OK)
     return cli_usage_error("sweep", "--%s", err.msg);
   char def[600];

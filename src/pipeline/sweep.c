@@ -27,6 +27,8 @@ ro_sweep_settings ro_sweep_settings_default(void)
   s.exe = "/proc/self/exe";
   s.jobs = np > 0 ? (int)np : 1;
   s.shard_k = s.shard_n = 1;
+  s.solve_timeout = RO_SWEEP_SOLVE_TIMEOUT;
+  s.sim_timeout = RO_SWEEP_SIM_TIMEOUT;
   return s;
 }
 
@@ -47,6 +49,8 @@ typedef struct slot {
   ro_worker_ w;
   ro_int job;
   int step;
+  double t0;         /* start of the step, s */
+  double t_int;      /* when it was sent SIGINT at its time limit (0: not) */
 } slot;
 
 typedef struct sweep {
@@ -168,6 +172,7 @@ static ro_status start_step(sweep *w, slot *sl, ro_int ji, int step, ro_error *e
   char *seed[] = {exe, "simulate", path, "--coefficients", coef, "--json", "-o", dir, NULL};
   char **argv = step == RO_STEP_SOLVE ? solve : step == RO_STEP_SEED ? seed : sim;
   sl->job = ji, sl->step = step;
+  sl->t0 = now(), sl->t_int = 0.0;
   return ro_worker_start_(&sl->w, exe, argv, out, step != RO_STEP_SOLVE, log, err);
 }
 
@@ -223,10 +228,21 @@ static void step_done(sweep *w, slot *sl, int code)
 {
   job *j = &w->jobs[sl->job];
   ro_error err;
-  j->code[sl->step] = code;
+  j->code[sl->step] = sl->t_int > 0.0 ? RO_STEP_TIMEOUT : code;
   int nx = next_step(j, sl->step + 1);
   if (nx < RO_NSTEP && start_step(w, sl, sl->job, nx, &err) == RO_OK) return;
   finish_job(w, sl->job);
+}
+
+/* A worker past its time limit gets SIGINT, and SIGKILL RO_SWEEP_GRACE s later. */
+static void enforce_limit(sweep *w, slot *sl)
+{
+  double lim = sl->step == RO_STEP_SOLVE ? w->s->solve_timeout : w->s->sim_timeout, t = now();
+  if (sl->w.pid <= 0 || !(lim > 0.0) || t - sl->t0 < lim) return;
+  if (sl->t_int == 0.0) {
+    sl->t_int = t;
+    kill(sl->w.pid, SIGINT);
+  } else if (t - sl->t_int > RO_SWEEP_GRACE) kill(sl->w.pid, SIGKILL);
 }
 
 /* Fill free slots, reap finished workers; returns 1 while anything runs or waits. */
@@ -236,6 +252,7 @@ static int pump(sweep *w)
   for (int k = 0; k < w->s->jobs; k++) {
     slot *sl = &w->slots[k];
     int code;
+    enforce_limit(w, sl);
     if (sl->w.pid > 0 && ro_worker_poll_(&sl->w, &code)) step_done(w, sl, code), reaped = 1;
     while (sl->w.pid <= 0 && w->next < w->njob && !stop_requested) start_job(w, sl);
     busy |= sl->w.pid > 0;
@@ -279,8 +296,9 @@ ro_status ro_sweep_run(const char *problems_dir, const char *out_dir,
                        const ro_sweep_settings *s, ro_sweep_progress_fn progress,
                        void *progress_ctx, ro_sweep_info *info, ro_error *err)
 {
-  if (!s || s->jobs < 1 || s->shard_n < 1 || s->shard_k < 1 || s->shard_k > s->shard_n || !s->exe)
-    return ro_error_set(err, RO_ERR_INPUT, "sweep: bad settings (allowed jobs >= 1, 1 <= K <= N)");
+  if (!s || s->jobs < 1 || s->shard_n < 1 || s->shard_k < 1 || s->shard_k > s->shard_n || !s->exe ||
+      !(s->solve_timeout >= 0.0) || !(s->sim_timeout >= 0.0))
+    return ro_error_set(err, RO_ERR_INPUT, "sweep: bad settings (allowed jobs >= 1, 1 <= K <= N, timeouts >= 0)");
   if (strlen(out_dir) + 2 * 64 + 16 >= RO_PATH_LEN || strlen(problems_dir) + 130 >= RO_PATH_LEN)
     return ro_error_set(err, RO_ERR_INPUT, "sweep: folder name too long (allowed < %d characters)",
                         RO_PATH_LEN - 150);

@@ -84,9 +84,11 @@ static void solve_failed(const char *dir, int code, ro_sweep_case *c)
   char path[RO_PATH_LEN + 32], line[400];
   snprintf(path, sizeof path, "%s/solve.log", dir);
   last_line(path, line, sizeof line);
-  const char *st = code == 2 ? "bad_input" : code == 1 ? "failed" : code < 0 ? "crashed" : "error";
+  const char *st = code == RO_STEP_TIMEOUT ? "timeout" : code == 2 ? "bad_input" : code == 1 ? "failed"
+                   : code < 0 ? "crashed" : "error";
   snprintf(c->status, sizeof c->status, "%s", st);
-  if (code < 0) note(c, "solve killed by signal %d", -code);
+  if (code == RO_STEP_TIMEOUT) note(c, "solve stopped at the sweep's time limit (--solve-timeout)");
+  else if (code < 0) note(c, "solve killed by signal %d", -code);
   else note(c, "%s", line[0] ? line : "solve wrote no summary.json");
 }
 
@@ -120,7 +122,13 @@ static void take_summary(const char *dir, int code, ro_sweep_case *c)
   c->ok = strcmp(c->status, "converged") == 0 && sim_ok && code == 0;
   if (strcmp(c->status, "converged") != 0) note(c, "Ipopt: %s", text(o, "ipopt_status"));
   if (!sim_ok) note(c, "re-simulation of the final curve: %s", text(ver, "simulation_message"));
-  if (code != 0 && c->ok == 0 && sim_ok && strcmp(c->status, "converged") == 0)
+  if (code == RO_STEP_TIMEOUT) {
+    snprintf(c->status, sizeof c->status, "timeout");
+    note(c, "solve stopped at the sweep's time limit (--solve-timeout)");
+  } else if (code < 0) {
+    snprintf(c->status, sizeof c->status, "crashed");
+    note(c, "solve killed by signal %d", -code);
+  } else if (code != 0 && c->ok == 0 && sim_ok && strcmp(c->status, "converged") == 0)
     note(c, "solve exited with status %d", code);
   cJSON_Delete(o);
 }
@@ -129,6 +137,10 @@ static void take_summary(const char *dir, int code, ro_sweep_case *c)
 static double take_sim(const char *dir, const char *what, int code, ro_sweep_case *c)
 {
   if (code == RO_STEP_NOT_RUN) return NAN;
+  if (code == RO_STEP_TIMEOUT) {
+    note(c, "%s: the simulation was stopped at the sweep's time limit (--sim-timeout)", what);
+    return NAN;
+  }
   char path[RO_PATH_LEN + 32];
   snprintf(path, sizeof path, "%s/%s.json", dir, what);
   cJSON *o = NULL;

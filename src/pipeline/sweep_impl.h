@@ -64,13 +64,16 @@ enum { RO_STEP_SOLVE = 0, RO_STEP_PARABOLA, RO_STEP_STANDARD, RO_STEP_SEED, RO_N
 
 /* Exit code of a step that did not run. */
 #define RO_STEP_NOT_RUN (-1000)
+/* Exit code of a step stopped at its time limit. */
+#define RO_STEP_TIMEOUT (-2000)
 
 /* The problem's fields of a record (Table 1, the printed type and reference values). */
 void ro_sweep_case_from_problem_(const ro_problem *p, const char *file, ro_sweep_case *c);
 
 /* Complete record c from the outputs of its workers in dir (summary.json,
  * parabola.json, standard.json, seed.json, solve.log) and their exit codes
- * code[RO_NSTEP] (RO_STEP_NOT_RUN for steps that did not run). */
+ * code[RO_NSTEP] (RO_STEP_NOT_RUN for steps that did not run, RO_STEP_TIMEOUT for steps
+ * stopped at their time limit). */
 void ro_sweep_case_compose_(const char *dir, const int *code, int std_from_initial,
                             ro_sweep_case *c);
 

@@ -18,7 +18,7 @@
 
 ro_plot_options ro_plot_options_default(void)
 {
-  ro_plot_options o = {NULL, NULL, NULL, 1, 1, 0.1};
+  ro_plot_options o = {NULL, NULL, NULL, 1, 1, 0.1, RO_PLOT_RTOL};
   return o;
 }
 

@@ -113,8 +113,9 @@ static ro_status write_sim(const ro_model *m, const ro_sim_result *r, const char
 }
 
 /* Simulate the three curves and write their CSVs. */
-static ro_status simulate(const plot_ctx *c, const ro_plot_options *opt, const char *figdir, ro_error *err)
+static ro_status simulate(const plot_ctx *c, const ro_plot_options *opt, ro_plot_result *pr, ro_error *err)
 {
+  const char *figdir = pr->dir;
   const ro_problem *p = &c->p;
   ro_model *m = NULL;
   ro_status st = ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v, &m, err);
@@ -123,8 +124,11 @@ static ro_status simulate(const plot_ctx *c, const ro_plot_options *opt, const c
     r.curve = c->curve[j];
     ro_sim_settings s = p->sim;
     s.ds_out = opt->ds > 0 ? opt->ds : 0.1;
+    s.rtol = opt->rtol > 0 ? opt->rtol : RO_PLOT_RTOL;
     ro_sim_result res;
     st = ro_sim_run(m, &r, &s, &res, err);
+    if (st == RO_OK && !res.ok && !pr->sim_failed++)
+      snprintf(pr->sim_message, sizeof pr->sim_message, "%s: %s", curve_name[j], res.message);
     char path[700];
     snprintf(path, sizeof path, "%s/sim_%s.csv", figdir, curve_name[j]);
     if (st == RO_OK) st = write_sim(m, &res, path, err);
@@ -241,7 +245,7 @@ ro_status ro_plot_solve_dir(const char *dir, const ro_plot_options *opt, ro_plot
   if (st == RO_OK && strchr(c->title, '\'')) c->title[strcspn(c->title, "'")] = '\0';
   if (st == RO_OK) st = copy_history(dir, res, c, err);
   if (st == RO_OK) st = write_geometry(c, res->dir, err);
-  if (st == RO_OK) st = simulate(c, &o, res->dir, err);
+  if (st == RO_OK) st = simulate(c, &o, res, err);
   if (st == RO_OK) st = write_script(c, &o, res, err);
   if (st == RO_OK) st = ro_plot_run_(&o, res, err);
   ro_free(c);
