@@ -193,7 +193,7 @@ typedef struct ro_sweep_settings {
 } ro_sweep_settings;
 
 /** Default wall-time limit of a solve worker, s. */
-#define RO_SWEEP_SOLVE_TIMEOUT 3600.0
+#define RO_SWEEP_SOLVE_TIMEOUT 900.0
 /** Default wall-time limit of a simulation worker, s (a simulation takes about 0.1-1 s). */
 #define RO_SWEEP_SIM_TIMEOUT 120.0
 /** Seconds between the SIGINT of a timed-out worker and its SIGKILL. */

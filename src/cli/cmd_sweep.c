@@ -27,7 +27,7 @@ static const char usage[] =
     "                    share of a cluster job array; join the shards with `railopt merge`\n"
     "  -o, --output OUT  output folder (default out/sweep-<name of DIR>, with --shard\n"
     "                    out/sweep-<name of DIR>-K-of-N)\n"
-    "  --solve-timeout S wall-time limit of one solve, s (default 3600; 0: none): then\n"
+    "  --solve-timeout S wall-time limit of one solve, s (default 900; 0: none): then\n"
     "                    SIGINT (Ipopt stops, the last iterate is written), SIGKILL 30 s\n"
     "                    later; the case is reported \"timeout\"\n"
     "  --sim-timeout S   the same for one comparison simulation (default 120; 0: none);\n"
