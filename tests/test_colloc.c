@@ -21,55 +21,18 @@ typedef struct run {
   ro_int nvar;
 } run;
 
-/* Build, guess from the benchmark's starting guess, optionally check derivatives,
- * solve. */
+/* Solve a benchmark from its starting guess (ro_benchmark_solve), optionally checking
+ * the derivatives at the guess first. */
 static int solve_bench(const char *name, ro_scheme sch, double h, const ro_solver_settings *set,
                        ro_deriv_check *dc, run *out)
 {
-  ro_ocp *o;
-  ro_benchmark b;
+  ro_benchmark_run r;
   ro_error err;
-  if (ro_benchmark_create(name, &o, &b, &err) != RO_OK) return -1;
-  ro_mesh_settings ms = ro_mesh_settings_default();
-  ms.scheme = sch;
-  ms.h_max = ms.h_min = h;
-  ro_colloc *c = NULL;
-  int rc = -1;
-  if (ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, &err) != RO_OK) goto done;
-  enum { N = 101 };
-  double s[N], x[N * 2], u[N], p[1] = {0};
-  for (int k = 0; k < N; k++) {
-    s[k] = o->s0 + (o->s1 - o->s0) * k / (N - 1.0);
-    b.guess(s[k], x + k * o->nx, u + k, p);
-  }
-  const ro_nlp *nlp = ro_colloc_nlp(c);
-  double *v = malloc(sizeof(double) * (size_t)nlp->n);
-  if (!v || ro_colloc_guess(c, p, N, s, x, o->nu ? u : NULL, v, &err) != RO_OK) {
-    free(v);
-    goto done;
-  }
-  if (dc && ro_nlp_check_derivatives(nlp, v, NULL, 1e-9, dc, &err) != RO_OK) dc->jac_worst = 1;
-  ro_solve_info info;
-  ro_colloc_check chk;
-  ro_solver_settings st = set ? *set : ro_solver_settings_default();
-  st.progress = 0;
-  if (ro_solver_solve(nlp, &st, v, NULL, NULL, NULL, NULL, NULL, &info, &err) == RO_OK &&
-      ro_colloc_verify(c, v, &chk, &err) == RO_OK) {
-    out->status = info.status;
-    out->iters = info.iterations;
-    out->J = chk.objective;
-    out->p = o->np ? v[0] : 0.0;
-    out->defect = chk.defect_max;
-    out->kkt = info.kkt_error;
-    out->nvar = nlp->n;
-    rc = 0;
-  }
-  ro_solve_info_clear(&info);
-  free(v);
-done:
-  ro_colloc_free(c);
-  ro_ocp_free(o);
-  return rc;
+  if (ro_benchmark_solve(name, sch, h, set, dc != NULL, &r, &err) != RO_OK) return -1;
+  if (dc) *dc = r.deriv;
+  out->status = r.status, out->iters = r.iterations, out->J = r.objective, out->p = r.p0;
+  out->defect = r.defect, out->kkt = r.kkt, out->nvar = r.nvar;
+  return 0;
 }
 
 static double ref_of(const char *name, int want_p)
@@ -197,6 +160,39 @@ static void test_statuses(void)
   CU_ASSERT(out.iters <= 1);
 }
 
+static void stop_at_3(void *ctx, const ro_iter *it)
+{
+  (void)ctx;
+  if (it->iter == 3) ro_solver_request_stop();
+}
+
+/* A stop request (what the CLI's SIGINT handler sends) ends the solve at the next
+ * iteration as "interrupted". */
+static void test_interrupt(void)
+{
+  ro_ocp *o;
+  ro_benchmark b;
+  ro_error err;
+  CU_ASSERT_EQUAL_FATAL(ro_benchmark_create("bryson-denham", &o, &b, &err), RO_OK);
+  ro_mesh_settings ms = ro_mesh_settings_default();
+  ms.scheme = RO_SCHEME_RADAU3, ms.h_max = ms.h_min = 0.05;
+  ro_colloc *c;
+  CU_ASSERT_EQUAL_FATAL(ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, &err), RO_OK);
+  const ro_nlp *nlp = ro_colloc_nlp(c);
+  double *v = calloc((size_t)nlp->n, sizeof(double)), s[2] = {0, 1}, x[4] = {0}, u[2] = {0}, p = 0;
+  CU_ASSERT_EQUAL(ro_colloc_guess(c, &p, 2, s, x, u, v, &err), RO_OK);
+  ro_solver_settings set = ro_solver_settings_default();
+  ro_solve_info info;
+  CU_ASSERT_EQUAL(ro_solver_solve(nlp, &set, v, NULL, NULL, NULL, stop_at_3, NULL, &info, &err), RO_OK);
+  CU_ASSERT_EQUAL(info.status, RO_SOLVE_INTERRUPTED);
+  CU_ASSERT_EQUAL(info.iterations, 3);
+  CU_ASSERT_EQUAL(info.nhist, 4);
+  ro_solve_info_clear(&info);
+  free(v);
+  ro_colloc_free(c);
+  ro_ocp_free(o);
+}
+
 /* No ./ipopt.opt is read unless named; a named one is; a bad pass-through option is
  * rejected with its name. */
 static void test_options(void)
@@ -236,6 +232,7 @@ int main(void)
       {"min-energy, target-line, Bryson-Denham optima", test_exact_problems},
       {"mesh through breakpoints, graded", test_mesh},
       {"iteration limit and time limit statuses", test_statuses},
+      {"stop request: interrupted", test_interrupt},
       {"Ipopt options file and pass-through options", test_options},
       CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"collocation", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
