@@ -197,20 +197,23 @@ static void qf1_summary(FILE *fp, const ro_sweep_set *set, const ro_sweep_row_ *
 {
   double *a = ro_calloc(2 * (size_t)set->n + 2, sizeof(double)), *b = a ? a + set->n + 1 : NULL;
   if (!a) return;
-  int n = 0, below_both = 0, par_below_std = 0;
+  int n = 0, both = 0, below_both = 0, par_below_std = 0;
   for (ro_int i = 0; i < set->n; i++) {
     const ro_sweep_row_ *r = &rows[i];
     if (!r->c->ok) continue;
     a[n] = r->r_par, b[n] = r->r_std, n++;
+    if (!isfinite(r->r_par) || !isfinite(r->r_std)) continue;
+    both++;
     below_both += r->r_par < 1.0 && r->r_std < 1.0;
     par_below_std += r->r_par_std < 1.0;
   }
   char ta[64], tb[64];
   range(a, n, ta, sizeof ta);
   range(b, n, tb, sizeof tb);
-  fprintf(fp, "\nOver the %d converged cases: optimum/parabola min / median / max %s, optimum/standard\n"
-              "%s; the optimum is below both in %d, the parabola below the standard in %d.\n",
-          n, ta, tb, below_both, par_below_std);
+  fprintf(fp, "\nOver the %d converged cases: optimum/parabola min / median / max %s,\n"
+              "optimum/standard %s. Of the %d with both comparisons, the optimum is below both\n"
+              "in %d; the parabola is below the standard curve in %d.\n",
+          n, ta, tb, both, below_both, par_below_std);
   ro_free(a);
 }
 
