@@ -8,7 +8,8 @@
  * - `railopt sweep` on two coarse cases with two workers and as two shards + `merge`
  *   give byte-identical reports; a case stopped by max_iter = 1 and a bad problem file
  *   are reported while the other case finishes (exit 1); merge refuses a case twice and
- *   reports missing shards; time limits stop a solve and a simulation;
+ *   reports missing shards; time limits stop a solve and a simulation; allocation
+ *   failures while collecting and reporting return RO_ERR_NOMEM without leaks (ASan);
  * - `railopt plot` writes PNG and SVG when gnuplot is present (skipped otherwise) and
  *   exits 4 with the data and script written when gnuplot is missing. */
 #include "testkit.h"
@@ -21,6 +22,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "railopt/alloc.h"
 #include "railopt/geometry.h"
 #include "railopt/sweep.h"
 
@@ -334,6 +336,37 @@ static void test_sweep_and_merge(void)
   free(err);
 }
 
+/* Every allocation failure while collecting and reporting a folder returns RO_ERR_NOMEM
+ * (or an I/O error of the atomic writer) and leaks nothing (run under ASan); the report
+ * written after the last failure equals the original. */
+static void test_alloc_failures(void)
+{
+  const char *dirs[1] = {sub("M")};
+  char *before = pk_read(sub("M/report.md"));
+  int k, done = 0;
+  for (k = 0; k < 2000 && !done; k++) {
+    ro_sweep_set set;
+    ro_error err;
+    ro_alloc_fail_after(k);
+    ro_status st = ro_sweep_collect(dirs, 1, 1, &set, &err);
+    if (st == RO_OK) st = ro_sweep_report_write(sub("M"), &set, &err);
+    ro_alloc_fail_after(-1);
+    CU_ASSERT(st == RO_OK || st == RO_ERR_NOMEM || st == RO_ERR_IO);
+    ro_sweep_set_clear(&set);
+    done = st == RO_OK;
+  }
+  CU_ASSERT(done && k > 3);
+  char *after = pk_read(sub("M/report.md"));
+  CU_ASSERT(before && after && strcmp(before, after) == 0);
+  free(before), free(after);
+  ro_curve c = blend(9, 0.5, 0.5, 0.0, 0.0);
+  ro_curv_class cl;
+  ro_error err;
+  ro_alloc_fail_after(0);
+  CU_ASSERT_EQUAL(ro_curve_classify(&c, &cl, &err), RO_ERR_NOMEM);
+  ro_alloc_fail_after(-1);
+}
+
 /* max_iter = 1 and a bad file are reported; the other case finishes; exit status 1. */
 static void test_failing_case(void)
 {
@@ -454,6 +487,7 @@ int main(void)
     CU_TEST_INFO_NULL};
   CU_TestInfo cli_tests[] = {
     {"sweep -j 2 equals 2 shards + merge", test_sweep_and_merge},
+    {"allocation failures while reporting", test_alloc_failures},
     {"a failing case is reported, the others finish", test_failing_case},
     {"time limits", test_timeouts},
     {"plot", test_plot},
