@@ -60,8 +60,9 @@ static ro_status shard_read(const char *dir, shard *s, ro_error *err)
   char path[RO_PATH_LEN + 32];
   snprintf(path, sizeof path, "%s/shard.json", dir);
   ro_status st = ro_json_read_(path, &s->json, err);
+  if (st == RO_ERR_NOMEM) return st;
   if (st != RO_OK)
-    return ro_error_set(err, st, "%s: not a sweep folder (no readable shard.json: 'railopt sweep -o' writes one)", dir);
+    return ro_error_set(err, RO_ERR_INPUT, "%s: not a sweep folder (no readable shard.json: 'railopt sweep -o' writes one)", dir);
   const cJSON *k = cJSON_GetObjectItemCaseSensitive(s->json, "shard");
   const cJSON *n = cJSON_GetObjectItemCaseSensitive(s->json, "of");
   s->cases = cJSON_GetObjectItemCaseSensitive(s->json, "cases");

@@ -85,10 +85,13 @@ static ro_status write_ratios(const char *figdir, const ro_sweep_set *set, ro_er
   ro_afile *f;
   ro_status st = ro_afile_open(path, &f, err);
   if (st != RO_OK) return st;
-  fprintf(f->fp, "# case,optimum_over_parabola,optimum_over_standard (converged cases)\n");
+  fprintf(f->fp, "# case,optimum_over_parabola,optimum_over_standard,printed_over_parabola,"
+                 "printed_over_standard (converged cases; nan: none)\n");
   for (ro_int i = 0; i < set->n; i++) {
     const ro_sweep_case *c = &set->c[i];
-    if (c->ok) fprintf(f->fp, "%d,%.8g,%.8g\n", c->case_number, c->qf1_opt / c->qf1_par, c->qf1_opt / c->qf1_std);
+    if (c->ok)
+      fprintf(f->fp, "%d,%.8g,%.8g,%.8g,%.8g\n", c->case_number, c->qf1_opt / c->qf1_par,
+              c->qf1_opt / c->qf1_std, c->ratio_printed_par, c->ratio_printed_std);
   }
   return ro_afile_commit(f, err);
 }
@@ -123,12 +126,14 @@ static void ratios(FILE *fp, const void *ctx)
 {
   (void)ctx;
   fprintf(fp, "set title 'QF1 of the optimum relative to the parabola and to the standard curve'\n"
-              "set key outside right top\nset xlabel 'case'\nset ylabel 'ratio'\nset yrange [0:*]\n"
-              "set style fill solid 0.8 border -1\nset boxwidth 0.35\nset xtics 1\n"
+              "set key inside top left maxrows 2 width -4\nset xlabel 'case'\nset ylabel 'ratio'\nset yrange [0:1.3]\n"
+              "set style fill solid 0.8 border -1\nset boxwidth 0.35\nset xtics 1\nset xrange [0:*]\n"
               "plot 'qf1_ratios.csv' u ($1 - 0.2):2 w boxes lc rgb '#1f77b4' t 'optimum / parabola', "
               "'' u ($1 + 0.2):3 w boxes lc rgb '#d62728' t 'optimum / standard', "
+              "'' u ($1 - 0.2):4 w p pt 9 ps 2 lc rgb '#000000' t 'seed, printed: optimum / parabola', "
+              "'' u ($1 + 0.2):5 w p pt 11 ps 2 lc rgb '#000000' t 'seed, printed: optimum / standard', "
               "1 w l lc rgb '#000000' dt 3 notitle\n"
-              "unset title\nset yrange [*:*]\nset xtics autofreq\nset style fill empty\n");
+              "unset title\nset yrange [*:*]\nset xrange [*:*]\nset xtics autofreq\nset style fill empty\n");
 }
 
 /* The degrees present in the set (sorted, at most MAX_DEG). */
