@@ -38,6 +38,7 @@ ro_tests += [['solve_cli', ['test_solve_cli.c', 'pkit.c'], 'fast']]
 
 # --- shooting, comparison, sweep (issue 5) ---------------------------------
 ro_tests += [['shoot', ['test_shoot.c', 'pkit.c'], 'fast']]
+ro_tests += [['sweep', ['test_sweep.c', 'pkit.c'], 'fast']]
 
 
 foreach t : ro_tests

@@ -1,4 +1,5 @@
-# Whole solves from a problem file (pipeline.h, shoot.h, compare.h).
+# Whole solves from a problem file (pipeline.h, shoot.h, compare.h) and sweeps over
+# folders of them (sweep.h).
 ro_sources += files(
   'solve.c',
   'shoot.c',
@@ -6,4 +7,11 @@ ro_sources += files(
   'shoot_metric.c',
   'shoot_nm.c',
   'compare.c',
+  'case_list.c',
+  'classify.c',
+  'merge.c',
+  'sweep.c',
+  'sweep_case.c',
+  'sweep_ref.c',
+  'worker.c',
 )

@@ -1,6 +1,14 @@
-# Report: JSON and CSV outputs, written atomically.
+# Report: JSON and CSV outputs, written atomically; sweep reports.
 ro_sources += files(
   'design_report.c',
   'compare_report.c',
   'sim_csv.c',
+  'json_file.c',
+  'plot_run.c',
+  'plot_solve.c',
+  'plot_sweep.c',
+  'sweep_md.c',
+  'sweep_record.c',
+  'sweep_report.c',
+  'sweep_rows.c',
 )
