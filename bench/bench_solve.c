@@ -32,6 +32,7 @@ static figures run(const ro_problem *p)
   memset(&f, 0, sizeof f);
   int fd[2];
   if (pipe(fd)) return f;
+  fflush(stdout);  /* or the child prints the parent's buffered lines again */
   pid_t pid = fork();
   if (pid == 0) {
     close(fd[0]);

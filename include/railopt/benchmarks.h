@@ -1,7 +1,8 @@
 /**
  * @file benchmarks.h
  * @brief Optimal control problems with known optima, to validate the transcription
- *        (docs/validation.md; problem files in problems/benchmarks/).
+ *        (docs/validation.md; the list and how to run them: problems/benchmarks/README.md,
+ *        `railopt validate`).
  *
  * Each is an ro_ocp with a reference optimum from an analytic solution or the
  * literature, and a simple starting guess (not the solution).

@@ -75,6 +75,15 @@ typedef struct ro_deriv_check {
 ro_status ro_nlp_check_derivatives(const ro_nlp *nlp, const double *x, const double *lambda,
                                    double atol, ro_deriv_check *chk, ro_error *err);
 
+/** Acceptance thresholds of a derivative check (docs/collocation.md section 6): worst
+ *  relative error of a Jacobian entry, and of a Hessian entry (a differenced Hessian). */
+#define RO_DERIV_JAC_TOL 1e-6
+#define RO_DERIV_HESS_TOL 1e-4
+
+/** 1 if chk passed: worst errors within RO_DERIV_JAC_TOL and RO_DERIV_HESS_TOL and no
+ *  difference entry outside the declared patterns. */
+int ro_deriv_check_passed(const ro_deriv_check *chk);
+
 #ifdef __cplusplus
 }
 #endif

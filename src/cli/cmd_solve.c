@@ -108,7 +108,7 @@ static int run_check(const ro_problem *p)
          " %d difference entries outside the pattern\n",
          d->hess_checked, d->hess_worst, d->hess_row, d->hess_col, d->hess_analytic, d->hess_fd,
          d->hess_missing);
-  int ok = d->jac_worst <= 1e-6 && d->jac_missing == 0 && d->hess_worst <= 1e-4 && d->hess_missing == 0;
+  int ok = ro_deriv_check_passed(d);
   ro_design_result_clear(&r);
   return ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
 }

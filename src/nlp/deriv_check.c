@@ -218,3 +218,9 @@ ro_status ro_nlp_check_derivatives(const ro_nlp *nlp, const double *x, const dou
   work_free(&w);
   return st;
 }
+
+int ro_deriv_check_passed(const ro_deriv_check *chk)
+{
+  return chk->jac_worst <= RO_DERIV_JAC_TOL && chk->jac_missing == 0 &&
+         chk->hess_worst <= RO_DERIV_HESS_TOL && chk->hess_missing == 0;
+}
