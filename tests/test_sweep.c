@@ -300,7 +300,18 @@ static void test_sweep_and_merge(void)
 {
   char *out = NULL, *err = NULL;
   const char *a1[] = {"sweep", probs, "-j", "2", "-o", sub("A"), NULL};
+  /* trajectories of an earlier run that this run does not rewrite (case 10 starts from
+   * the standard curve and has no printed optimum) are removed before the case starts */
+  const char *stale[] = {"simulation_standard.csv", "simulation_coefficients.csv", "seed.json"};
+  CU_ASSERT_FATAL(mkdir(sub("A"), 0777) == 0 && mkdir(sub("A/cases"), 0777) == 0 &&
+                  mkdir(sub("A/cases/case10"), 0777) == 0);
+  for (int k = 0; k < 3; k++) CU_ASSERT(pk_write(sub("A/cases/case10"), stale[k], "stale\n") != NULL);
   CU_ASSERT_EQUAL(pk_run(a1, &out, &err), 0);
+  for (int k = 0; k < 3; k++) {
+    char p[100];
+    snprintf(p, sizeof p, "A/cases/case10/%s", stale[k]);
+    CU_ASSERT(access(sub(p), F_OK) != 0);
+  }
   CU_ASSERT(err && strstr(err, "2/2] case") && strstr(err, "left ~"));
   free(out), free(err);
   ro_sweep_case c2 = record_of(sub("A"), "case02"), c10 = record_of(sub("A"), "case10");
@@ -374,6 +385,9 @@ static void test_failing_case(void)
   const char *a[] = {"sweep", fails, "-j", "2", "-o", sub("F"), NULL};
   CU_ASSERT_EQUAL(pk_run(a, &out, &err), 1);
   CU_ASSERT(out && strstr(out, "3 cases: 1 converged and verified, 2 failed"));
+  /* progress: the failed count; a file that did not load has no iteration count */
+  CU_ASSERT(err && strstr(err, "3/3] case") && strstr(err, ", 2 failed"));
+  CU_ASSERT(err && strstr(err, "case99       bad_input       - it") && !strstr(err, "-1 it"));
   free(out), free(err);
   ro_sweep_case ok = record_of(sub("F"), "case10"), it = record_of(sub("F"), "case02");
   ro_sweep_case bad = record_of(sub("F"), "case99");
@@ -384,7 +398,8 @@ static void test_failing_case(void)
   CU_ASSERT(it.iterations == 1 && isfinite(it.qf1_par));
   CU_ASSERT(strstr(bad.message, "case99.ini") && strstr(bad.message, "allowed"));
   char *rep = pk_read(sub("F/report.md"));
-  CU_ASSERT(rep && strstr(rep, "case02 (case 2): max_iter (failed)") && strstr(rep, "case99"));
+  CU_ASSERT(rep && strstr(rep, "case02 (case 2): max_iter (failed)") && strstr(rep, "- case99: bad_input (failed)"));
+  CU_ASSERT(rep && !strstr(rep, "(case 0)"));  /* no case number, none invented */
   free(rep);
 }
 

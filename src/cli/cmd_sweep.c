@@ -58,11 +58,12 @@ static void progress(void *ctx, const ro_sweep_progress *p)
 {
   FILE *fp = ctx;
   const ro_sweep_case *c = p->last;
-  char e[32], l[32], q[48] = "", f[32] = "";
+  char e[32], l[32], q[48] = "", f[32] = "", it[16] = "-";
   if (isfinite(c->qf1_opt)) snprintf(q, sizeof q, "QF1 %.6g", c->qf1_opt);
+  if (c->iterations >= 0) snprintf(it, sizeof it, "%d", c->iterations);  /* -1: no solve */
   if (p->failed) snprintf(f, sizeof f, ", %d failed", (int)p->failed);
-  fprintf(fp, "[%*d/%d] %-12s %-12s %4d it  %-15s %6.1f s | elapsed %s, left ~%s%s\n",
-          p->total >= 100 ? 3 : 2, (int)p->done, (int)p->total, c->id, c->status, c->iterations,
+  fprintf(fp, "[%*d/%d] %-12s %-12s %4s it  %-15s %6.1f s | elapsed %s, left ~%s%s\n",
+          p->total >= 100 ? 3 : 2, (int)p->done, (int)p->total, c->id, c->status, it,
           q, c->wall_s, hms(e, sizeof e, p->elapsed_s), hms(l, sizeof l, p->eta_s), f);
   fflush(fp);
 }
@@ -106,8 +107,8 @@ int cli_cmd_sweep(int argc, char **argv)
   ro_status st = ro_sweep_run(pos[0], out ? out : def, &s, quiet ? NULL : progress, stderr, &info, &err);
   signal(SIGINT, SIG_DFL);
   if (st != RO_OK) return cli_fail(&err);
-  printf("%d cases: %d converged and verified, %d failed, %d not run; %.1f s with %d workers\n"
+  printf("%d cases: %d converged and verified, %d failed, %d not run; %.1f s with %d worker%s\n"
          "report      %s/report.md\n", (int)info.total, (int)info.ok, (int)info.failed,
-         (int)info.not_run, info.wall_s, s.jobs, out ? out : def);
+         (int)info.not_run, info.wall_s, s.jobs, s.jobs == 1 ? "" : "s", out ? out : def);
   return info.ok == info.total ? CLI_EXIT_OK : CLI_EXIT_FAILED;
 }

@@ -134,7 +134,8 @@ static void clean_dir(const char *dir)
   static const char *const files[] = {
     "summary.json", "solution.csv", "simulation.csv", "history.csv", "solve.out", "solve.log",
     "parabola.json", "parabola.log", "standard.json", "standard.log", "seed.json", "seed.log",
-    "printed_coefficients.ini", "record.json"};
+    "printed_coefficients.ini", "simulation_parabola.csv", "simulation_standard.csv",
+    "simulation_coefficients.csv", "record.json"};
   char path[RO_PATH_LEN + 64];
   for (size_t k = 0; k < sizeof files / sizeof files[0]; k++) {
     snprintf(path, sizeof path, "%s/%s", dir, files[k]);

@@ -104,7 +104,8 @@ static void take_summary(const char *dir, int code, ro_sweep_case *c)
     return;
   }
   snprintf(c->status, sizeof c->status, "%s", text(o, "status"));
-  c->iterations = (int)num(o, "iterations");
+  double it = num(o, "iterations");
+  c->iterations = isfinite(it) ? (int)it : -1;  /* (int)NaN is undefined */
   c->qf1_colloc = num(o, "qf1");
   c->qf1_opt = num(o, "qf1_simulated");
   c->qf1_std = num(o, "qf1_initial_simulated");

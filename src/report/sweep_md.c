@@ -277,8 +277,9 @@ static void failures(FILE *fp, const ro_sweep_set *set)
     const ro_sweep_case *c = &set->c[i];
     if (!c->message[0]) continue;
     if (!any++) fprintf(fp, "\n## Failures and notes\n\n");
-    fprintf(fp, "- %s (case %d): %s%s: %s\n", c->id, c->case_number, c->status,
-            c->ok ? "" : " (failed)", c->message);
+    char num[32] = "";  /* a file that did not load has no case number */
+    if (c->case_number > 0) snprintf(num, sizeof num, " (case %d)", c->case_number);
+    fprintf(fp, "- %s%s: %s%s: %s\n", c->id, num, c->status, c->ok ? "" : " (failed)", c->message);
   }
 }
 
