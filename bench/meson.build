@@ -12,3 +12,5 @@ executable('bench_solve', 'bench_solve.c',
   include_directories: inc, dependencies: [railopt_dep])
 executable('bench_shoot', 'bench_shoot.c',
   include_directories: inc, dependencies: [railopt_dep])
+executable('bench_sens', 'bench_sens.c',
+  include_directories: inc, dependencies: [railopt_dep, gsl_dep])

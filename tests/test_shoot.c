@@ -283,6 +283,59 @@ static void test_nelder_mead_decreases(void)
   ro_design_result_clear(&r);
 }
 
+/* --max-evals applies to the gradient method as well (shoot.h): it stops after the
+ * iteration that reaches the limit, not converged, with its best iterate verified. */
+static void test_gradient_eval_limit(void)
+{
+  static ro_problem p;
+  CU_ASSERT_FATAL(load_case2(&p));
+  ro_shoot_options o = ro_shoot_options_default();
+  o.rtol = 1e-6, o.max_evals = 3;
+  ro_design_result r;
+  ro_error err;
+  CU_ASSERT_FATAL(ro_shoot_solve(&p, &o, NULL, NULL, &r, &err) == RO_OK);
+  printf("\n    gradient, limit %ld: %s (%s), %d iterations, %ld simulations (%ld with "
+         "sensitivities)", o.max_evals, ro_solve_status_name(r.info.status),
+         r.info.ipopt_status_name, r.info.iterations, r.n_sim, r.n_sim_sens);
+  CU_ASSERT_EQUAL(r.info.status, RO_SOLVE_MAX_ITER);
+  CU_ASSERT(!r.converged && strstr(r.info.ipopt_status_name, "simulation limit") != NULL);
+  /* one iteration's line search past the limit, then the final point and the KKT check */
+  CU_ASSERT(r.info.iterations <= o.max_evals && r.n_sim_sens >= 1);
+  CU_ASSERT(r.sim_opt.ok && r.objective_sim <= r.objective_init_sim);
+  ro_design_result_clear(&r);
+}
+
+/* A collapsed simplex is not a minimum: Nelder-Mead reports converged only when a fresh
+ * simplex at the collapsed one's best vertex gains less than RO_SHOOT_STALL_FACTOR x
+ * rtol (docs/shooting.md section 5).  Checked independently: a new Nelder-Mead run from
+ * the result, stopped after about one simplex run (80 simulations; without restarts the
+ * first collapse at size 1e-2 is 18 % above the optimum and such a run gains 8 %). */
+static void test_nelder_mead_restart(void)
+{
+  static ro_problem p, q;
+  CU_ASSERT_FATAL(load_case2(&p));
+  ro_shoot_options o = ro_shoot_options_default();
+  o.method = RO_SHOOT_NELDER_MEAD, o.rtol = 1e-6, o.nm_size_tol = 1e-2, o.max_evals = 1000;
+  ro_design_result r, t;
+  ro_error err;
+  CU_ASSERT_FATAL(ro_shoot_solve(&p, &o, NULL, NULL, &r, &err) == RO_OK);
+  int runs = 0;
+  sscanf(r.info.ipopt_status_name, "Nelder-Mead: %d", &runs);
+  CU_ASSERT(r.converged && runs >= 2);
+  q = p;
+  q.initial = RO_INIT_COEFFICIENTS;
+  memcpy(q.route.curve.A, r.A, sizeof r.A);
+  o.max_evals = 80;
+  CU_ASSERT_FATAL(ro_shoot_solve(&q, &o, NULL, NULL, &t, &err) == RO_OK);
+  double gain = (r.objective - t.objective) / r.objective;
+  printf("\n    Nelder-Mead, %s: %d simplex runs, %ld simulations, J %.10f; a new run from "
+         "there gains %.2e relative in %ld simulations", ro_solve_status_name(r.info.status),
+         runs, r.n_sim, r.objective, gain, t.n_sim);
+  CU_ASSERT(gain <= RO_SHOOT_STALL_FACTOR * o.rtol);
+  ro_design_result_clear(&t);
+  ro_design_result_clear(&r);
+}
+
 static ro_compare_result cmp;  /* shared by the comparison tests */
 static int cmp_ran;
 
@@ -418,6 +471,8 @@ int main(void)
                         {"allocation failures; a run allocates nothing", test_sens_nomem},
                         CU_TEST_INFO_NULL};
   CU_TestInfo shoot[] = {{"Nelder-Mead decreases QF1; keys as solve", test_nelder_mead_decreases},
+                         {"Nelder-Mead: converged only after a restart", test_nelder_mead_restart},
+                         {"gradient: simulation limit", test_gradient_eval_limit},
                          {"unsupported problems", test_unsupported},
                          {"command line", test_cli},
                          CU_TEST_INFO_NULL};

@@ -11,7 +11,8 @@
  *   the exact gradient of the simulated objective by CVODES forward sensitivities
  *   (sim_sens.h); one simulation per z serves both the objective and the gradient;
  * - nelder-mead: GSL's gsl_multimin_fminimizer_nmsimplex2, derivative-free (the
- *   seed-era baseline).
+ *   seed-era baseline), restarted with a fresh simplex whenever the simplex collapses,
+ *   converged when a restart gains less than RO_SHOOT_STALL_FACTOR x rtol.
  *
  * The result is an ro_design_result (pipeline.h) with method "shooting-gradient" or
  * "shooting-nelder-mead", so ro_design_json() and ro_design_write() report it with the
@@ -56,8 +57,11 @@ typedef enum ro_shoot_method {
  *  whose unit is the L2(0, 1) norm of a change of the normalised curvature f = R k
  *  (z = M w, docs/shooting.md section 4; f runs from 0 to 1). */
 #define RO_SHOOT_NM_STEP_DEFAULT 0.05
-/** Default Nelder-Mead stop: the simplex's characteristic size (gsl_multimin_fminimizer_size,
- *  the mean distance of the vertices from their centre) below this, in w. */
+/** Default end of one Nelder-Mead simplex run: the simplex's characteristic size
+ *  (gsl_multimin_fminimizer_size, the RMS distance of the vertices from their centre)
+ *  below this, in w.  The run is then restarted from its best vertex; the solve is
+ *  converged when a restart gained less than RO_SHOOT_STALL_FACTOR x rtol (relative;
+ *  docs/shooting.md section 5). */
 #define RO_SHOOT_NM_SIZE_TOL_DEFAULT 1e-6
 /** Default limit on the simulations of a Nelder-Mead solve. */
 #define RO_SHOOT_NM_MAX_EVALS_DEFAULT 4000
@@ -68,12 +72,14 @@ typedef struct ro_shoot_options {
   double rtol;            /**< rtol of the optimizer's simulations (0: the problem's
                                [simulation] rtol); the optimum is verified at verify_rtol */
   int sens_errcon;        /**< 1: the sensitivities take part in CVODES's error test
-                               (gradient to ~1e-7 instead of ~1e-5 relative, 2-3 times
-                               the cost; default 0: docs/shooting.md section 3) */
+                               (gradient error 9-900 times smaller, each simulation
+                               2-4 times the cost; default 0: docs/shooting.md
+                               section 3) */
   double nm_step;         /**< Nelder-Mead first simplex step in w (default 0.05) */
   double nm_size_tol;     /**< Nelder-Mead stop on the simplex size in w (default 1e-6) */
-  long max_evals;         /**< limit on the optimizer's simulations (0: Nelder-Mead
-                               4000, gradient none beyond [solver] max_iter) */
+  long max_evals;         /**< limit on the optimizer's simulations, checked after
+                               every iteration (status max_iter when reached; 0:
+                               Nelder-Mead 4000, gradient none beyond [solver] max_iter) */
 } ro_shoot_options;
 
 /** Defaults (see each field). */

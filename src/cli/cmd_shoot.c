@@ -27,17 +27,20 @@ static const char usage[] =
     "method \"shooting-...\"), simulation.csv and history.csv (accepted iterates).\n"
     "  --method NAME        gradient (default) or nelder-mead\n"
     "  --rtol X             rtol of the optimizer's simulations (default [simulation] rtol)\n"
-    "  --max-evals N        simulation limit (Nelder-Mead; default 4000)\n"
-    "  --nm-step X          Nelder-Mead first simplex step in z (default 0.05)\n"
-    "  --nm-size-tol X      Nelder-Mead stop on the simplex size (default 1e-6)\n"
-    "  --sens-errcon        sensitivities in CVODES's error test (gradient to ~1e-7\n"
-    "                       instead of ~1e-5 relative, 2-3 times slower)\n"
+    "  --max-evals N        simulation limit, checked per iteration (default:\n"
+    "                       Nelder-Mead 4000, gradient none beyond [solver] max_iter)\n"
+    "  --nm-step X          Nelder-Mead first simplex step in w (default 0.05; a unit\n"
+    "                       of w is a unit L2 change of R k, docs/shooting.md 4)\n"
+    "  --nm-size-tol X      Nelder-Mead stop on the simplex size in w (default 1e-6)\n"
+    "  --sens-errcon        sensitivities in CVODES's error test (gradient error 9-900\n"
+    "                       times smaller, each simulation 2-4 times slower)\n"
     "  --json               print the JSON summary on stdout instead of the text report\n"
     "  -o, --output DIR     output folder (default: [output] dir of the problem)\n"
     "  --quiet              no progress log\n"
     "Exit status: 0 converged, 1 not converged or verification failed, 2 bad input or\n"
-    "unsupported problem (path bounds, max_abs objective), 3 input/output or internal\n"
-    "error.  Ctrl-C stops at the next iteration; the best iterate is written.\n";
+    "unsupported problem (path bounds, objectives other than mean_abs and mean_square,\n"
+    "families other than polynomial), 3 input/output or internal error.  Ctrl-C stops\n"
+    "at the next iteration; the best iterate is written.\n";
 
 static void on_sigint(int sig)
 {

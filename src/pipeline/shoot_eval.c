@@ -112,13 +112,18 @@ ro_nlp ro_shoot_nlp(shoot_ctx *c)
   return n;
 }
 
-/* The accepted iterates pass through here: the user's progress, and the stall test
- * (docs/shooting.md section 4): the best objective decreased by less than
- * RO_SHOOT_STALL_FACTOR x rtol (relative) over the last RO_SHOOT_STALL_ITER iterations,
- * i.e. below what the simulation resolves. */
+/* The accepted iterates pass through here: the user's progress, the simulation limit
+ * opt.max_evals (checked per iteration) and the stall test (docs/shooting.md section 4):
+ * the best objective decreased by less than RO_SHOOT_STALL_FACTOR x rtol (relative)
+ * over the last RO_SHOOT_STALL_ITER iterations, i.e. below what the simulation
+ * resolves. */
 static void on_iter(void *d, const ro_iter *it)
 {
   shoot_ctx *c = d;
+  if (c->opt.max_evals > 0 && c->n_eval >= c->opt.max_evals) {
+    c->evals_hit = 1;
+    ro_solver_request_stop();
+  }
   const int K = RO_SHOOT_STALL_ITER;
   double best = c->n_hist ? fmin(it->obj, c->hist_f[c->n_hist - 1]) : it->obj;
   if (c->n_hist == K + 1) {  /* window of the last K + 1 best values */
@@ -143,9 +148,13 @@ ro_status ro_shoot_ipopt(shoot_ctx *c, double *w, ro_progress_fn progress, void 
   ro_solver_settings set = c->p->solver;
   set.hessian = RO_HESSIAN_LIMITED_MEMORY;
   c->progress = progress, c->pctx = pctx;
-  c->n_hist = 0, c->stalled = 0;
+  c->n_hist = 0, c->stalled = 0, c->evals_hit = 0;
   ro_status st = ro_solver_solve(&nlp, &set, w, NULL, NULL, NULL, on_iter, c, info, err);
-  if (st == RO_OK && c->stalled && info->status == RO_SOLVE_INTERRUPTED) {
+  if (st == RO_OK && c->evals_hit && info->status == RO_SOLVE_INTERRUPTED) {
+    info->status = RO_SOLVE_MAX_ITER;  /* a limit, as Nelder-Mead's (shoot_nm.c) */
+    snprintf(info->ipopt_status_name, sizeof info->ipopt_status_name,
+             "simulation limit: %ld >= %ld", c->n_eval, c->opt.max_evals);
+  } else if (st == RO_OK && c->stalled && info->status == RO_SOLVE_INTERRUPTED) {
     info->status = RO_SOLVE_CONVERGED;
     snprintf(info->ipopt_status_name, sizeof info->ipopt_status_name, "stalled: %.1e < %g rtol",
              c->stall_dec, (double)RO_SHOOT_STALL_FACTOR);

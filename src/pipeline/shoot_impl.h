@@ -38,6 +38,7 @@ typedef struct shoot_ctx {
   double hist_f[RO_SHOOT_STALL_ITER + 1]; /* best objective of the last iterations */
   int n_hist;
   int stalled;               /* the stall test stopped Ipopt */
+  int evals_hit;             /* the simulation limit opt.max_evals stopped Ipopt */
   double stall_dec;          /* relative decrease over the window */
 } shoot_ctx;
 

@@ -53,37 +53,84 @@ static void work_free(nm_work *w)
   if (w->step) gsl_vector_free(w->step);
 }
 
-/* Status after the loop: converged on the size, else which limit stopped it. */
-static ro_solve_status nm_status(shoot_ctx *c, int gsl_rc, double size, int timed_out)
+/* Status after the restarts: converged when a restart confirmed the point, else which
+ * limit stopped it. */
+static ro_solve_status nm_status(int gsl_rc, int confirmed, int timed_out)
 {
   if (gsl_rc != GSL_SUCCESS && gsl_rc != GSL_CONTINUE) return RO_SOLVE_ERROR;
-  if (size < c->opt.nm_size_tol) return RO_SOLVE_CONVERGED;
+  if (confirmed) return RO_SOLVE_CONVERGED;
   if (nm_stop) return RO_SOLVE_INTERRUPTED;
   return timed_out ? RO_SOLVE_TIME_LIMIT : RO_SOLVE_MAX_ITER;
 }
 
+/* Progress over all restarts. */
+typedef struct nm_state {
+  int iter;          /* iterations so far */
+  double best;       /* best vertex value so far */
+  int collapsed;     /* the last run ended on the simplex size */
+  int timed_out;
+} nm_state;
+
+/* One simplex run until its size falls below nm_size_tol or a limit stops it. */
 static int nm_loop(shoot_ctx *c, nm_work *w, ro_progress_fn progress, void *pctx,
-                   ro_solve_info *info, double *size, int *timed_out)
+                   ro_solve_info *info, nm_state *ns)
 {
   long max_evals = c->opt.max_evals > 0 ? c->opt.max_evals : RO_SHOOT_NM_MAX_EVALS_DEFAULT;
-  double tl = c->p->solver.time_limit, best = c->start_f;
+  double tl = c->p->solver.time_limit;
   int rc = GSL_CONTINUE;
-  record(info, 0, best, gsl_multimin_fminimizer_size(w->s), c->t0, progress, pctx);
-  for (int it = 1; c->n_eval < max_evals && !nm_stop; it++) {
+  ns->collapsed = 0;
+  while (c->n_eval < max_evals && !nm_stop) {
     rc = gsl_multimin_fminimizer_iterate(w->s);
     if (rc) break;
-    *size = gsl_multimin_fminimizer_size(w->s);
-    info->iterations = it;
-    if (w->s->fval < best) {  /* a better best vertex: the accepted iterate */
-      best = w->s->fval;
-      record(info, it, best, *size, c->t0, progress, pctx);
+    double size = gsl_multimin_fminimizer_size(w->s);
+    info->iterations = ++ns->iter;
+    if (w->s->fval < ns->best) {  /* a better best vertex: the accepted iterate */
+      ns->best = w->s->fval;
+      record(info, ns->iter, ns->best, size, c->t0, progress, pctx);
     }
-    if (*size < c->opt.nm_size_tol) break;
+    if (size < c->opt.nm_size_tol) {
+      ns->collapsed = 1;
+      break;
+    }
     if (tl > 0 && ro_shoot_now() - c->t0 > tl) {
-      *timed_out = 1;
+      ns->timed_out = 1;
       break;
     }
   }
+  return rc;
+}
+
+/* A fresh first simplex (step nm_step) at the best vertex x. */
+static int nm_start(shoot_ctx *c, nm_work *w, gsl_multimin_function *F, const gsl_vector *x)
+{
+  if (x != w->x) gsl_vector_memcpy(w->x, x);
+  for (ro_int k = 0; k < c->nz; k++) gsl_vector_set(w->step, (size_t)k, c->opt.nm_step);
+  return gsl_multimin_fminimizer_set(w->s, F, w->x, w->step);
+}
+
+/* Simplex runs from w->x until a restart at the collapsed simplex's best vertex gains
+ * less than RO_SHOOT_STALL_FACTOR x rtol (relative): a collapsed simplex alone does not
+ * mean a minimum (docs/shooting.md section 5).  *confirmed = 1 then. */
+static int nm_restarts(shoot_ctx *c, nm_work *w, gsl_multimin_function *F, ro_progress_fn progress,
+                       void *pctx, ro_solve_info *info, nm_state *ns, int *confirmed)
+{
+  double f_prev = HUGE_VAL;
+  int rc = nm_start(c, w, F, w->x), runs = 0;
+  if (rc == GSL_SUCCESS)
+    record(info, 0, ns->best, gsl_multimin_fminimizer_size(w->s), c->t0, progress, pctx);
+  while (rc == GSL_SUCCESS) {
+    rc = nm_loop(c, w, progress, pctx, info, ns);
+    if (!ns->collapsed) break;  /* a limit, Ctrl-C or a GSL error */
+    double f = w->s->fval;
+    if (runs++ > 0 && f_prev - f <= RO_SHOOT_STALL_FACTOR * c->rtol * fabs(f_prev)) {
+      *confirmed = 1;
+      break;
+    }
+    f_prev = f;
+    rc = nm_start(c, w, F, gsl_multimin_fminimizer_x(w->s));
+  }
+  snprintf(info->ipopt_status_name, sizeof info->ipopt_status_name,
+           "Nelder-Mead: %d simplex runs", runs + !ns->collapsed);
   return rc;
 }
 
@@ -91,7 +138,7 @@ ro_status ro_shoot_nelder_mead(shoot_ctx *c, double *w, ro_progress_fn progress,
                                ro_solve_info *info, ro_error *err)
 {
   memset(info, 0, sizeof *info);
-  snprintf(info->ipopt_status_name, sizeof info->ipopt_status_name, "none (Nelder-Mead)");
+  snprintf(info->ipopt_status_name, sizeof info->ipopt_status_name, "Nelder-Mead");
   info->hist = ro_malloc(sizeof(ro_iter) * RO_SOLVER_HISTORY);
   nm_data d = {c, 0.0};
   nm_work W = {gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, (size_t)c->nz),
@@ -109,19 +156,16 @@ ro_status ro_shoot_nelder_mead(shoot_ctx *c, double *w, ro_progress_fn progress,
   d.penalty = 1e6 * fabs(c->last.value) + 1.0;
   info->kkt_primal = info->kkt_dual = info->kkt_compl = info->kkt_error = NAN;
   info->inf_pr = info->inf_du = NAN;
-  for (ro_int k = 0; k < c->nz; k++) {
-    gsl_vector_set(W.x, (size_t)k, w[k]);
-    gsl_vector_set(W.step, (size_t)k, c->opt.nm_step);
-  }
+  for (ro_int k = 0; k < c->nz; k++) gsl_vector_set(W.x, (size_t)k, w[k]);
   gsl_multimin_function F = {nm_f, (size_t)c->nz, &d};
   gsl_error_handler_t *old = gsl_set_error_handler_off();  /* GSL's default aborts */
-  double size = HUGE_VAL;
-  int timed_out = 0, rc = gsl_multimin_fminimizer_set(W.s, &F, W.x, W.step);
+  nm_state ns = {0, c->start_f, 0, 0};
+  int confirmed = 0;
   nm_stop = 0;
-  if (rc == GSL_SUCCESS) rc = nm_loop(c, &W, progress, pctx, info, &size, &timed_out);
+  int rc = nm_restarts(c, &W, &F, progress, pctx, info, &ns, &confirmed);
   gsl_set_error_handler(old);
   info->t_total = ro_shoot_now() - c->t0;  /* from the start, as the history */
-  info->status = nm_status(c, rc, size, timed_out);
+  info->status = nm_status(rc, confirmed, ns.timed_out);
   info->n_f = c->n_eval;
   info->obj = W.s->fval;
   info->ipopt_status = rc;
