@@ -26,7 +26,9 @@
 #define V2 24.26   /* case 2 speed, m/s (PAPER.md Table 1) */
 
 /* Case 2's route with w x parabola + (1 - w) x standard 9th: for w = 0.5 QF1 is smooth
- * there (the standard curve itself sits on a kink of QF1, docs/shooting.md section 2). */
+ * and mildly curved there (at the standard curve itself its curvature is ~4000 times
+ * larger, and central differences with steps 1e-5 and 2e-5 disagree by ~10 %;
+ * docs/shooting.md section 2). */
 static ro_route case2_mix(double w)
 {
   ro_curve c, par;

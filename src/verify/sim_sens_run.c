@@ -10,6 +10,8 @@
 #include <string.h>
 #include <time.h>
 
+#define SENS_MAX_SAME_ROOT 10  /* root returns at one s before the run is stopped (sim.c) */
+
 static double now(void)
 {
   struct timespec t;
@@ -107,11 +109,20 @@ static void add_stats(ro_sim_sens *S)
 static int segment(ro_sim_sens *S, double lo, double hi, int first)
 {
   if (seg_init(S, lo, hi, first)) return -1;
-  double s = lo;
+  double s = lo, s_root = -HUGE_VAL;
+  int same = 0;
   while (s < hi) {
     int flag = CVode(S->cv, hi, S->x, &s, CV_NORMAL);
     if (flag < 0) return cv_failed(S, s, flag);
-    if (flag == CV_ROOT_RETURN && on_root(S, s)) return 1;
+    if (flag != CV_ROOT_RETURN) continue;
+    /* never loop on a root that CVODES keeps returning at one s (as sim.c;
+     * docs/shooting.md section 7) */
+    same = s == s_root ? same + 1 : 0;
+    s_root = s;
+    if (same > SENS_MAX_SAME_ROOT)
+      return fail(S, s, "root finding stalled at s = %.6f m%s",
+                  ": the same root was returned repeatedly");
+    if (on_root(S, s)) return 1;
   }
   close_piece(S);
   if (S->want_grad) CVodeGetSens(S->cv, &s, S->yS);
