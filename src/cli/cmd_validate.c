@@ -168,9 +168,12 @@ static int read_names(const char **pos, int npos, vplan *v)
   v->nnames = 0;
   for (int k = 0; npos == 0 && all[k] && v->nnames < 16; k++) v->names[v->nnames++] = all[k];
   for (int k = 0; k < npos; k++) {
-    if (!known_name(pos[k]))
-      return cli_usage_error("validate", "unknown problem '%s' (railopt validate --help "
-                             "lists none; see problems/benchmarks/README.md)", pos[k]);
+    if (!known_name(pos[k])) {
+      char list[256] = "";
+      for (int j = 0; all[j]; j++)
+        snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", j ? ", " : "", all[j]);
+      return cli_usage_error("validate", "unknown problem '%s' (allowed %s)", pos[k], list);
+    }
     v->names[v->nnames++] = pos[k];
   }
   return CLI_GO;
