@@ -216,6 +216,28 @@ static void test_zero_equilibrium(void)
   ro_model_free(m);
 }
 
+/* A non-finite input makes the evaluation fail (return 1), with and without Jacobians;
+ * finite inputs, however large the Jacobian entries, do not. */
+static void test_nonfinite(void)
+{
+  ro_model *m = make(24.26, NULL);
+  CU_ASSERT_PTR_NOT_NULL_FATAL(m);
+  static double fx[NX * NX], fg[NX * NG], yx[64 * NX], yg[64 * NG];
+  double x[NX] = {0}, g[NG] = {0}, f[NX], y[64];
+  CU_ASSERT_EQUAL(m->eval(m->data, 0.0, x, g, f, y, fx, fg, yx, yg), 0);
+  const double bad[2] = {NAN, INFINITY};
+  for (int b = 0; b < 2; b++)
+    for (int i = 0; i < NX; i += 5) {
+      x[i] = bad[b];
+      CU_ASSERT_EQUAL(m->eval(m->data, 0.0, x, g, f, y, NULL, NULL, NULL, NULL), 1);
+      CU_ASSERT_EQUAL(m->eval(m->data, 0.0, x, g, f, y, fx, fg, yx, yg), 1);
+      x[i] = 0.0;
+    }
+  g[0] = NAN;  /* a geometry sample */
+  CU_ASSERT_EQUAL(m->eval(m->data, 0.0, x, g, NULL, NULL, fx, fg, yx, yg), 1);
+  ro_model_free(m);
+}
+
 /* Mirror image u -> -u: every state and every geometry sample changes sign; dX/ds
  * changes sign; wheels +y and -y swap (N, Y/Q, Tx swap; Ty swaps with a sign). */
 static void test_mirror(void)
@@ -483,6 +505,7 @@ int main(void)
                        {"exactly zero creep", test_zero_creep},
                        CU_TEST_INFO_NULL};
   CU_TestInfo phys[] = {{"zero state is an exact equilibrium", test_zero_equilibrium},
+                        {"non-finite inputs fail the evaluation", test_nonfinite},
                         {"mirror symmetry", test_mirror},
                         {"saturation series at small q", test_saturation_series},
                         {"balance speed on the arc", test_balance_speed},

@@ -255,12 +255,23 @@ static void outputs_axle(const w2_model *m, const w2_axle_out *ax, double *y, do
   }
 }
 
+/* 1 if every a[i] is finite.  x * 0.0 is +-0 for finite x and NaN for an infinity or a
+ * NaN, and a sum of zeros stays zero, so the sums are NaN exactly when some a[i] is not
+ * finite; four independent sums and no branch keep this cheap (it runs on the 1 558
+ * Jacobian entries of every evaluation). */
 static int all_finite(const double *a, int n)
 {
   if (!a) return 1;
-  for (int i = 0; i < n; i++)
-    if (!isfinite(a[i])) return 0;
-  return 1;
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    s0 += a[i] * 0.0;
+    s1 += a[i + 1] * 0.0;
+    s2 += a[i + 2] * 0.0;
+    s3 += a[i + 3] * 0.0;
+  }
+  for (; i < n; i++) s0 += a[i] * 0.0;
+  return !isnan(s0 + s1 + s2 + s3);
 }
 
 static int w2_eval(void *data, double s, const double *x, const double *g, double *f,
