@@ -20,7 +20,7 @@
 
 typedef struct figures {
   int ok, converged, iters;
-  double qf1, qf1_sim, wall, t_cb, t_hess, t_lin;
+  double qf1, qf1_sim, wall, t_cb, t_hess, t_lin, t_guess;
   long rss_kb;
   ro_int nvar, ncon, nnzj, nnzh;
 } figures;
@@ -44,7 +44,7 @@ static figures run(const ro_problem *p)
       g.ok = 1, g.converged = r.converged, g.iters = r.info.iterations;
       g.qf1 = r.objective, g.qf1_sim = r.objective_sim, g.wall = r.t_total;
       g.t_cb = r.info.t_callbacks, g.t_hess = r.info.t_hess, g.t_lin = r.info.t_solver;
-      g.rss_kb = r.peak_rss_kb;
+      g.rss_kb = r.peak_rss_kb, g.t_guess = r.t_guess;
       g.nvar = r.sizes.nvar, g.ncon = r.sizes.ncon, g.nnzj = r.sizes.nnz_jac, g.nnzh = r.sizes.nnz_hess;
     } else {
       fprintf(stderr, "%s\n", err.msg);
@@ -132,6 +132,10 @@ int main(int argc, char **argv)
   }
   figures f = run(&p);
   row(&p, &f);
+  if (f.ok && f.t_guess > 0)  /* a peer measured in the same run: machine-independent ratio */
+    printf("\npeer in the same process: the CVODES simulation of the starting curve (rtol %g, "
+           "with trajectory) took %.3f s; the whole solve = %.0f such simulations\n",
+           p.sim.rtol, f.t_guess, f.wall / f.t_guess);
   printf("\ncost against mesh size (default scheme):\n\n");
   header();
   const double hs[] = {1.0, 0.5, 0.25};
