@@ -137,12 +137,54 @@ static void test_check_derivatives(void)
   free(so), free(se);
 }
 
+/* --polish on a coarse mesh: the shooting from the collocation optimum converges, its
+ * QF1 by CVODES is not above the collocation optimum's (it starts there and only accepts
+ * decreases), its outputs are in DIR/polish; with a path bound --polish is refused
+ * before anything is solved (exit 2, nothing written). */
+static void test_polish(void)
+{
+  const char *f = variant("c2polish", "[collocation]\nh_max = 2\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  char out[700];
+  snprintf(out, sizeof out, "%s/out_polish", dir);
+  const char *args[] = {"solve", f, "--polish", "--json", "--quiet", "-o", out, NULL};
+  char *so = NULL, *se = NULL;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 0);
+  cJSON *j = so ? cJSON_Parse(so) : NULL;
+  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
+  const cJSON *pol = cJSON_GetObjectItem(j, "polish");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(pol);
+  CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(pol, "status")->valuestring, "converged");
+  CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(pol, "method")->valuestring, "shooting-gradient");
+  double jc = cJSON_GetObjectItem(j, "qf1_simulated")->valuedouble;
+  double jp = cJSON_GetObjectItem(pol, "qf1_simulated")->valuedouble;
+  CU_ASSERT(jp <= jc * (1 + 1e-9));
+  /* the coarse mesh's error is removed: the polished QF1 is well below (h = 2 m: ~1e-3) */
+  CU_ASSERT(jp < jc * (1 - 1e-4));
+  char sub[800];
+  snprintf(sub, sizeof sub, "%s/polish", out);
+  CU_ASSERT_TRUE(exists(sub, "summary.json"));
+  CU_ASSERT_TRUE(exists(out, "summary.json"));
+  cJSON_Delete(j);
+  free(so), free(se);
+  const char *fb = variant("c2polishbound", "[collocation]\nh_max = 2\n[constraints]\nu_1 = -0.0066, 0.0066\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(fb);
+  snprintf(out, sizeof out, "%s/out_polish_bound", dir);
+  const char *a2[] = {"solve", fb, "--polish", "--quiet", "-o", out, NULL};
+  so = se = NULL;
+  CU_ASSERT_EQUAL(pk_run(a2, &so, &se), 2);
+  CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "path bounds are not supported by shooting"));
+  CU_ASSERT_FALSE(exists(out, "summary.json"));
+  free(so), free(se);
+}
+
 int main(void)
 {
   CU_TestInfo tests[] = {{"converged: JSON and files", test_converged},
                          {"iteration limit: exit 1, last iterate written", test_failed_keeps_iterate},
                          {"unknown bound quantity: exit 2, one line", test_bad_bound},
                          {"--check-derivatives", test_check_derivatives},
+                         {"--polish: shooting from the optimum", test_polish},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"solve cli", setup, cleanup, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

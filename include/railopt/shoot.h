@@ -102,6 +102,19 @@ ro_status ro_shoot_solve(const ro_problem *p, const ro_shoot_options *opt,
                          ro_progress_fn progress, void *progress_ctx, ro_design_result *res,
                          ro_error *err);
 
+/** Whether shooting can solve p: the polynomial family, objective mean_abs or
+ *  mean_square, no path bounds.  RO_OK, or RO_ERR_INPUT / RO_ERR_UNSUPPORTED with a
+ *  message naming the file, line and key. */
+ro_status ro_shoot_check(const ro_problem *p, ro_error *err);
+
+/** Polish a collocation optimum by shooting (docs/shooting.md section 9): ro_shoot_solve
+ *  on p with the starting curve replaced by the coefficients of colloc (colloc->A), so
+ *  that the result is the optimum of the CVODES objective itself, free of the mesh's
+ *  discretisation error.  Same return values and ownership as ro_shoot_solve. */
+ro_status ro_shoot_polish(const ro_problem *p, const ro_design_result *colloc,
+                          const ro_shoot_options *opt, ro_progress_fn progress,
+                          void *progress_ctx, ro_design_result *res, ro_error *err);
+
 /** Ask a running shooting solve to stop at its next iteration (async-signal-safe: for
  *  SIGINT handlers; also stops Ipopt, ro_solver_request_stop).  The solve then ends
  *  with RO_SOLVE_INTERRUPTED and its best iterate. */

@@ -7,14 +7,17 @@
 #include <stdio.h>
 #include <string.h>
 
+#include <cjson/cJSON.h>
+
 #include "railopt/alloc.h"
 #include "railopt/pipeline.h"
 #include "railopt/problem.h"
+#include "railopt/shoot.h"
 #include "railopt/solver.h"
 
 static const char usage[] =
     "usage: railopt solve FILE [--json] [-o DIR] [--check-derivatives] [--mesh-study]\n"
-    "                     [--quiet]\n"
+    "                     [--polish] [--quiet]\n"
     "\n"
     "Solves the problem by direct collocation and Ipopt, then verifies the optimum:\n"
     "residuals recomputed from the raw problem, boundary conditions, KKT residuals, and\n"
@@ -27,8 +30,12 @@ static const char usage[] =
     "                       at the initial point (every entry; slow on big meshes) and stop\n"
     "  --mesh-study         solve at h, h/2, h/4 and print objective, coefficients and the\n"
     "                       observed order of convergence\n"
+    "  --polish             then gradient shooting from the optimum (docs/shooting.md\n"
+    "                       section 9): the optimum of the CVODES objective itself, free of\n"
+    "                       the mesh's error; its outputs in DIR/polish/\n"
     "  --quiet              no progress log\n"
-    "Exit status: 0 converged, 1 not converged or verification failed, 2 bad input,\n"
+    "Exit status: 0 converged (and polished), 1 not converged or verification failed,\n"
+    "2 bad input (also a problem --polish cannot shoot: path bounds, other objectives),\n"
     "3 input/output or internal error.  Ctrl-C stops Ipopt cleanly at its next iteration;\n"
     "the last iterate is written, marked not converged.\n";
 
@@ -134,16 +141,74 @@ static int run_mesh_study(const ro_problem *p)
   return CLI_EXIT_OK;
 }
 
+/* The polish block of the text report: the shooting result against the collocation's. */
+static void print_polish(const ro_design_result *c, const ro_design_result *r, const char *dir)
+{
+  double dA = 0.0;
+  for (ro_int i = 0; i < r->ncoef; i++) dA = fmax(dA, fabs(r->A[i] - c->A[i]));
+  printf("polish      gradient shooting from the collocation optimum (docs/shooting.md "
+         "section 9)\n");
+  printf("status      %s (%s), %d iterations, %ld simulations, %.2f s\n",
+         r->converged ? "converged" : ro_solve_status_name(r->info.status),
+         r->info.ipopt_status_name, r->info.iterations, r->n_sim, r->t_total);
+  printf("objective   %.12f (CVODES, verify_rtol), collocation optimum %.12f: relative "
+         "change %+.2e\n", r->objective_sim, c->objective_sim,
+         r->objective_sim / c->objective_sim - 1.0);
+  print_coeffs("coefficients (polished)", r->A, r->ncoef);
+  printf("            max |A_polished - A_collocation| = %.3e\n", dA);
+  printf("outputs     %s/polish/{summary.json,simulation.csv,history.csv}\n", dir);
+}
+
+/* The JSON summary of the solve with the polish's summary under "polish" (NULL: none). */
+static char *json_with_polish(const ro_problem *p, const ro_design_result *r,
+                              const ro_design_result *pol)
+{
+  char *a = ro_design_json(p, r), *b = pol ? ro_design_json(p, pol) : NULL;
+  if (!pol || !a || !b) {
+    ro_free(b);
+    return a;
+  }
+  cJSON *ja = cJSON_Parse(a), *jb = cJSON_Parse(b);
+  ro_free(a), ro_free(b);
+  char *out = NULL;
+  if (ja && jb && cJSON_AddItemToObject(ja, "polish", jb)) {
+    jb = NULL;
+    char *t = cJSON_Print(ja);
+    out = t ? ro_strdup(t) : NULL;
+    cJSON_free(t);
+  }
+  cJSON_Delete(ja), cJSON_Delete(jb);
+  return out;
+}
+
+/* Shooting from the collocation optimum r; its outputs in dir/polish. */
+static int run_polish(const ro_problem *p, const ro_design_result *r, const char *dir,
+                      int quiet, ro_design_result *pol)
+{
+  ro_error err;
+  char sub[RO_PATH_LEN + 16];
+  snprintf(sub, sizeof sub, "%s/polish", dir);
+  ro_shoot_options o = ro_shoot_options_default();
+  signal(SIGINT, on_sigint);
+  ro_status st = ro_shoot_polish(p, r, &o, quiet || !p->solver.progress ? NULL : progress,
+                                 stderr, pol, &err);
+  signal(SIGINT, SIG_DFL);
+  if (st != RO_OK) return cli_fail(&err);
+  if (ro_design_write(sub, p, pol, &err) != RO_OK) return cli_fail(&err);
+  return CLI_EXIT_OK;
+}
+
 int cli_cmd_solve(int argc, char **argv)
 {
   const char *pos[8], *out = NULL;
-  int npos = 0, json = 0, check = 0, study = 0, quiet = 0;
+  int npos = 0, json = 0, check = 0, study = 0, quiet = 0, polish = 0;
   const cli_opt opts[] = {{"json", 0, NULL, &json},
                           {"output", 'o', &out, NULL},
                           {"check-derivatives", 0, NULL, &check},
                           {"mesh-study", 0, NULL, &study},
+                          {"polish", 0, NULL, &polish},
                           {"quiet", 0, NULL, &quiet}};
-  const cli_spec spec = {"solve", usage, opts, 5, 1, 1};
+  const cli_spec spec = {"solve", usage, opts, 6, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   static ro_problem p;
@@ -151,8 +216,10 @@ int cli_cmd_solve(int argc, char **argv)
   if (ro_problem_load(pos[0], &p, &err) != RO_OK) return cli_fail(&err);
   if (check) return run_check(&p);
   if (study) return run_mesh_study(&p);
+  if (polish && ro_shoot_check(&p, &err) != RO_OK) return cli_fail(&err);  /* before solving */
   signal(SIGINT, on_sigint);
-  ro_design_result r;
+  ro_design_result r, pol;
+  memset(&pol, 0, sizeof pol);
   ro_status st = ro_design_solve(&p, NULL, quiet || !p.solver.progress ? NULL : progress, stderr,
                                  &r, &err);
   signal(SIGINT, SIG_DFL);
@@ -162,16 +229,25 @@ int cli_cmd_solve(int argc, char **argv)
   }
   const char *dir = out ? out : p.output_dir;
   ro_status wst = ro_design_write(dir, &p, &r, &err);
+  int conv = r.converged && r.sim_opt.ok, prc = CLI_EXIT_OK, polished = 0;
+  if (wst == RO_OK && polish && conv) {
+    prc = run_polish(&p, &r, dir, quiet, &pol);
+    polished = prc == CLI_EXIT_OK;
+  }
   if (json) {
-    char *txt = ro_design_json(&p, &r);
+    char *txt = json_with_polish(&p, &r, polished ? &pol : NULL);
     if (txt) printf("%s\n", txt);
     ro_free(txt);
   } else {
     print_report(&p, &r);
     printf("outputs     %s/{summary.json,solution.csv,simulation.csv,history.csv}\n", dir);
+    if (polished) print_polish(&r, &pol, dir);
+    if (polish && !conv) printf("polish      skipped: the collocation did not converge\n");
   }
-  int conv = r.converged && r.sim_opt.ok;
+  int ok = conv && (!polish || (polished && pol.converged && pol.sim_opt.ok));
   ro_design_result_clear(&r);
+  ro_design_result_clear(&pol);
   if (wst != RO_OK) return cli_fail(&err);
-  return conv ? CLI_EXIT_OK : CLI_EXIT_FAILED;
+  if (prc != CLI_EXIT_OK) return prc;
+  return ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
 }

@@ -6,6 +6,7 @@ ro_sources += files(
   'shoot_eval.c',
   'shoot_metric.c',
   'shoot_nm.c',
+  'shoot_polish.c',
   'compare.c',
   'case_list.c',
   'classify.c',

@@ -37,9 +37,7 @@ int ro_shoot_method_from_name(const char *name)
   return -1;
 }
 
-/* What shooting can solve: free polynomial coefficients, an integral objective, no
- * path bounds. */
-static ro_status check_problem(const ro_problem *p, ro_error *err)
+ro_status ro_shoot_check(const ro_problem *p, ro_error *err)
 {
   if (p->route.curve.family != RO_FAM_POLY)
     return ro_error_set(err, RO_ERR_INPUT, "%s: [curve] family = %s: shooting optimises the "
@@ -82,7 +80,7 @@ static ro_status start_curve(shoot_ctx *c, ro_design_result *res, ro_error *err)
 static ro_status setup(shoot_ctx *c, ro_design_result *res, ro_int *out, ro_error *err)
 {
   const ro_problem *p = c->p;
-  ro_status st = check_problem(p, err);
+  ro_status st = ro_shoot_check(p, err);
   if (st == RO_OK)
     st = ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v,
                          &c->model, err);
