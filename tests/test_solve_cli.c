@@ -178,6 +178,40 @@ static void test_polish(void)
   free(so), free(se);
 }
 
+/* A bound the arc's steady state violates (case 2's front wheelset runs at u_1 =
+ * -6.56 mm on the R = 600 m arc, docs/model.md section 13, whatever the transition):
+ * the summary names it as the likely cause ("hint"); a converged solve has none. */
+static void test_bound_hint(void)
+{
+  const char *f = variant("c2hint", "[collocation]\nh_max = 2\n[solver]\nmax_iter = 2\n"
+                                    "[constraints]\nu_1 = -0.0065, 0.0065\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  char out[700];
+  snprintf(out, sizeof out, "%s/out_hint", dir);
+  const char *args[] = {"solve", f, "--json", "--quiet", "-o", out, NULL};
+  char *so = NULL, *se = NULL;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 1);
+  cJSON *j = so ? cJSON_Parse(so) : NULL;
+  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
+  const cJSON *h = cJSON_GetObjectItem(j, "hint");
+  CU_ASSERT_TRUE(cJSON_IsString(h));
+  CU_ASSERT_PTR_NOT_NULL(cJSON_IsString(h) && strstr(h->valuestring, "u_1") ? h : NULL);
+  CU_ASSERT_PTR_NOT_NULL(cJSON_IsString(h) && strstr(h->valuestring, "probably infeasible") ? h : NULL);
+  cJSON_Delete(j);
+  free(so), free(se);
+  const char *g = variant("c2nohint", "[collocation]\nh_max = 2\n[solver]\nmax_iter = 2\n"
+                                      "[constraints]\nu_1 = -0.0070, 0.0070\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(g);
+  const char *a2[] = {"solve", g, "--json", "--quiet", "-o", out, NULL};
+  so = se = NULL;
+  pk_run(a2, &so, &se);
+  j = so ? cJSON_Parse(so) : NULL;
+  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
+  CU_ASSERT_TRUE(cJSON_IsNull(cJSON_GetObjectItem(j, "hint")));
+  cJSON_Delete(j);
+  free(so), free(se);
+}
+
 int main(void)
 {
   CU_TestInfo tests[] = {{"converged: JSON and files", test_converged},
@@ -185,6 +219,7 @@ int main(void)
                          {"unknown bound quantity: exit 2, one line", test_bad_bound},
                          {"--check-derivatives", test_check_derivatives},
                          {"--polish: shooting from the optimum", test_polish},
+                         {"a bound infeasible on the arc: hint", test_bound_hint},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"solve cli", setup, cleanup, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

@@ -75,6 +75,10 @@ typedef struct ro_design_result {
   long peak_rss_kb;            /**< peak resident memory of the process, kB */
   int deriv_checked;           /**< 1 if the derivative check ran */
   ro_deriv_check deriv;        /**< its result (at the initial point) */
+  char hint[512];              /**< "" or a likely cause of failure found before the
+                                    solve: a path bound violated at the end of the route,
+                                    on the arc, where the state does not depend on the
+                                    transition (docs/collocation.md section 12) */
 } ro_design_result;
 
 /** Options of a solve beyond the problem file. */

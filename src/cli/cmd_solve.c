@@ -69,6 +69,7 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
   printf("\nstatus      %s (Ipopt: %s), %d iterations\n",
          r->converged ? "converged" : ro_solve_status_name(r->info.status),
          r->info.ipopt_status_name, r->info.iterations);
+  if (r->hint[0]) printf("hint        %s\n", r->hint);
   printf("objective   %s of %s = %.10g (collocation)\n", ro_objective_name(p->objective.kind),
          p->objective.output, r->objective);
   printf("            %.10g (CVODES, rtol %g), relative difference %.2e\n", r->objective_sim,

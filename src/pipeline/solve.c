@@ -90,6 +90,40 @@ static void output_scales(solve_ctx *c, const ro_traj *t)
     if (!(o->y_scale[k] > 0)) o->y_scale[k] = 1.0;
 }
 
+/* Value of OCP output k at the last point of trajectory t (model outputs, then the
+ * geometry fields in the order of output_scales). */
+static double end_value(const solve_ctx *c, const ro_traj *t, ro_int k)
+{
+  ro_int nym = c->model->ny;
+  const ro_geom *g = &t->geom[t->n - 1];
+  double gv[RO_DG_N] = {g->k, g->dk, g->ddk, g->psi, g->y, g->h, g->dh, g->phi, g->dphi};
+  return k < nym ? t->y[(t->n - 1) * t->ny + k] : gv[k - nym];
+}
+
+/* A bound that the starting curve violates at the end of the route, on the arc: there the
+ * vehicle settles to a state the transition does not change, so the bound is most likely
+ * infeasible (docs/collocation.md section 12).  Only a hint: the end is steady only
+ * approximately. */
+static void bound_hint(const solve_ctx *c, ro_design_result *res)
+{
+  const ro_problem *p = c->p;
+  const ro_traj *t = &res->sim_init.traj;
+  res->hint[0] = '\0';
+  for (ro_int b = 0; t->n > 0 && b < p->nbounds; b++) {
+    const ro_bound_spec *B = &p->bounds[b];
+    ro_int k = ro_ocp_output_index(c->ocp, B->name);
+    if (k < 0 || k >= c->model->ny + RO_DG_N) continue;
+    double y = end_value(c, t, k);
+    if (y >= B->lo && y <= B->hi) continue;
+    snprintf(res->hint, sizeof res->hint,
+             "%.200s:%d: [constraints] %s: the starting curve gives %.6g at the end of the route "
+             "(s = %.2f m, on the arc), outside [%g, %g]; the state on the arc does not depend "
+             "on the transition, so this bound is probably infeasible", p->path, B->line,
+             B->name, y, t->s[t->n - 1], B->lo, B->hi);
+    return;
+  }
+}
+
 static ro_status alloc_point(solve_ctx *c, ro_error *err)
 {
   const ro_nlp *nlp = ro_colloc_nlp(c->col);
@@ -112,6 +146,7 @@ static ro_status transcribe(solve_ctx *c, ro_design_result *res, ro_error *err)
     return ro_error_set(err, RO_ERR_INPUT, "%s: [objective] output: '%s' is not a model output of %s",
                         p->path, p->objective.output, c->model->name);
   output_scales(c, &res->sim_init.traj);
+  bound_hint(c, res);
   st = ro_colloc_create(c->ocp, &p->mesh, p->objective.kind, obj, &c->col, err);
   if (st == RO_OK) ro_colloc_set_hessian_central(c->col, p->solver.hessian != RO_HESSIAN_FORWARD);
   if (st == RO_OK) st = alloc_point(c, err);

@@ -94,6 +94,8 @@ char *ro_design_json(const ro_problem *p, const ro_design_result *r)
   cJSON_AddStringToObject(root, "file", p->path);
   if (p->case_number) cJSON_AddNumberToObject(root, "case", p->case_number);
   cJSON_AddStringToObject(root, "method", r->method[0] ? r->method : "collocation");
+  if (r->hint[0]) cJSON_AddStringToObject(root, "hint", r->hint);
+  else cJSON_AddNullToObject(root, "hint");
   cJSON_AddStringToObject(root, "status", r->converged ? "converged" : ro_solve_status_name(r->info.status));
   cJSON_AddBoolToObject(root, "converged", r->converged);
   cJSON_AddStringToObject(root, "ipopt_status", r->info.ipopt_status_name);
