@@ -1,6 +1,7 @@
 /* Report of a solve: JSON summary and CSV files, written atomically (pipeline.h;
  * docs/solve.md, "Outputs"). */
 #include "railopt/pipeline.h"
+#include "report/json_util.h"
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
 #include "railopt/report.h"
@@ -10,63 +11,46 @@
 #include <stdio.h>
 #include <string.h>
 
-/* A number, or null when not finite (JSON has no NaN). */
-static void add_num(cJSON *o, const char *key, double v)
-{
-  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
-  else cJSON_AddNullToObject(o, key);
-}
-
 static int is_qf1(const ro_problem *p)
 {
   return p->objective.kind == RO_OBJ_MEAN_ABS && strcmp(p->objective.output, "a_b") == 0;
-}
-
-static void json_coeffs(cJSON *root, const char *key, const double *A, ro_int n)
-{
-  cJSON *c = cJSON_AddObjectToObject(root, key);
-  for (ro_int i = 0; c && i < n; i++) {
-    char name[16];
-    snprintf(name, sizeof name, "A%d", (int)i + 3);
-    add_num(c, name, A[i]);
-  }
 }
 
 static void json_verification(cJSON *root, const ro_design_result *r)
 {
   cJSON *v = cJSON_AddObjectToObject(root, "verification");
   if (!v) return;
-  add_num(v, "defect_max", r->check.defect_max);
-  add_num(v, "path_bound_violation", r->check.bound_viol);
-  add_num(v, "variable_bound_violation", r->check.var_bound_viol);
-  add_num(v, "objective_recomputed", r->check.objective);
-  add_num(v, "objective_nlp", r->check.objective_nlp);
-  add_num(v, "objective_simulated", r->objective_sim);
-  add_num(v, "objective_relative_difference", r->objective_rel_diff);
+  ro_json_add_num_(v, "defect_max", r->check.defect_max);
+  ro_json_add_num_(v, "path_bound_violation", r->check.bound_viol);
+  ro_json_add_num_(v, "variable_bound_violation", r->check.var_bound_viol);
+  ro_json_add_num_(v, "objective_recomputed", r->check.objective);
+  ro_json_add_num_(v, "objective_nlp", r->check.objective_nlp);
+  ro_json_add_num_(v, "objective_simulated", r->objective_sim);
+  ro_json_add_num_(v, "objective_relative_difference", r->objective_rel_diff);
   cJSON_AddBoolToObject(v, "simulation_ok", r->sim_opt.ok);
   if (!r->sim_opt.ok) cJSON_AddStringToObject(v, "simulation_message", r->sim_opt.message);
-  add_num(v, "max_abs_ab", r->sim_opt.max_abs_ab);
-  add_num(v, "max_abs_u", r->sim_opt.max_abs_u);
-  add_num(v, "min_wheel_load", r->sim_opt.min_wheel_load);
-  add_num(v, "max_yq", r->sim_opt.max_yq);
-  add_num(v, "kkt_primal", r->info.kkt_primal);
-  add_num(v, "kkt_dual", r->info.kkt_dual);
-  add_num(v, "kkt_complementarity", r->info.kkt_compl);
+  ro_json_add_num_(v, "max_abs_ab", r->sim_opt.max_abs_ab);
+  ro_json_add_num_(v, "max_abs_u", r->sim_opt.max_abs_u);
+  ro_json_add_num_(v, "min_wheel_load", r->sim_opt.min_wheel_load);
+  ro_json_add_num_(v, "max_yq", r->sim_opt.max_yq);
+  ro_json_add_num_(v, "kkt_primal", r->info.kkt_primal);
+  ro_json_add_num_(v, "kkt_dual", r->info.kkt_dual);
+  ro_json_add_num_(v, "kkt_complementarity", r->info.kkt_compl);
 }
 
 static void json_times(cJSON *root, const ro_design_result *r)
 {
   cJSON *t = cJSON_AddObjectToObject(root, "timings_s");
   if (!t) return;
-  add_num(t, "setup", r->t_setup);
-  add_num(t, "initial_simulation", r->t_guess);
-  add_num(t, "transcription", r->t_transcription);
-  add_num(t, "ipopt", r->t_solve);
-  add_num(t, "ipopt_callbacks", r->info.t_callbacks);
-  add_num(t, "ipopt_hessian", r->info.t_hess);
-  add_num(t, "ipopt_linear_algebra_and_rest", r->info.t_solver);
-  add_num(t, "verification", r->t_verify);
-  add_num(t, "total", r->t_total);
+  ro_json_add_num_(t, "setup", r->t_setup);
+  ro_json_add_num_(t, "initial_simulation", r->t_guess);
+  ro_json_add_num_(t, "transcription", r->t_transcription);
+  ro_json_add_num_(t, "ipopt", r->t_solve);
+  ro_json_add_num_(t, "ipopt_callbacks", r->info.t_callbacks);
+  ro_json_add_num_(t, "ipopt_hessian", r->info.t_hess);
+  ro_json_add_num_(t, "ipopt_linear_algebra_and_rest", r->info.t_solver);
+  ro_json_add_num_(t, "verification", r->t_verify);
+  ro_json_add_num_(t, "total", r->t_total);
 }
 
 static void json_nlp(cJSON *root, const ro_problem *p, const ro_design_result *r)
@@ -102,25 +86,25 @@ char *ro_design_json(const ro_problem *p, const ro_design_result *r)
   cJSON_AddNumberToObject(root, "iterations", r->info.iterations);
   cJSON_AddStringToObject(root, "objective_kind", ro_objective_name(p->objective.kind));
   cJSON_AddStringToObject(root, "objective_output", p->objective.output);
-  add_num(root, "objective", r->objective);
-  add_num(root, "objective_simulated", r->objective_sim);
-  add_num(root, "qf1", is_qf1(p) ? r->objective : NAN); /* QF1 only if it is the objective */
-  add_num(root, "qf1_simulated", r->sim_opt.ok ? r->sim_opt.qf1 : NAN);
-  add_num(root, "qf1_initial_simulated", r->sim_init.qf1);
-  json_coeffs(root, "coefficients", r->A, r->ncoef);
-  json_coeffs(root, "initial_coefficients", r->A0, r->ncoef);
+  ro_json_add_num_(root, "objective", r->objective);
+  ro_json_add_num_(root, "objective_simulated", r->objective_sim);
+  ro_json_add_num_(root, "qf1", is_qf1(p) ? r->objective : NAN); /* QF1 only if it is the objective */
+  ro_json_add_num_(root, "qf1_simulated", r->sim_opt.ok ? r->sim_opt.qf1 : NAN);
+  ro_json_add_num_(root, "qf1_initial_simulated", r->sim_init.qf1);
+  ro_json_add_coeffs_(root, "coefficients", r->A, r->ncoef);
+  ro_json_add_coeffs_(root, "initial_coefficients", r->A0, r->ncoef);
   cJSON *bc = cJSON_AddObjectToObject(root, "bc_residuals");
-  for (ro_int k = 0; bc && k < r->nbc; k++) add_num(bc, r->bc_name[k], r->bc_res[k]);
-  add_num(root, "kkt_error", r->info.kkt_error);
-  add_num(root, "ipopt_inf_pr", r->info.inf_pr);
-  add_num(root, "ipopt_inf_du", r->info.inf_du);
-  add_num(root, "wall_s", r->t_total);
+  for (ro_int k = 0; bc && k < r->nbc; k++) ro_json_add_num_(bc, r->bc_name[k], r->bc_res[k]);
+  ro_json_add_num_(root, "kkt_error", r->info.kkt_error);
+  ro_json_add_num_(root, "ipopt_inf_pr", r->info.inf_pr);
+  ro_json_add_num_(root, "ipopt_inf_du", r->info.inf_du);
+  ro_json_add_num_(root, "wall_s", r->t_total);
   cJSON_AddNumberToObject(root, "peak_rss_kb", (double)r->peak_rss_kb);
   cJSON *sim = cJSON_AddObjectToObject(root, "simulations");
   if (sim) {
     cJSON_AddNumberToObject(sim, "total", (double)r->n_sim);
     cJSON_AddNumberToObject(sim, "with_sensitivities", (double)r->n_sim_sens);
-    add_num(sim, "wall_s", r->t_sim);
+    ro_json_add_num_(sim, "wall_s", r->t_sim);
   }
   json_nlp(root, p, r);
   json_verification(root, r);

@@ -4,6 +4,7 @@ ro_sources += files(
   'compare_report.c',
   'sim_csv.c',
   'json_file.c',
+  'json_util.c',
   'plot_run.c',
   'plot_solve.c',
   'plot_sweep.c',

@@ -3,6 +3,7 @@
  * for an exact round trip, so a report built from read-back records equals one built
  * from the originals.  NaN is written as null. */
 #include "railopt/sweep.h"
+#include "report/json_util.h"
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
 #include "pipeline/sweep_impl.h"
@@ -54,23 +55,6 @@ void ro_sweep_case_init(ro_sweep_case *c)
   c->iterations = -1;
 }
 
-/* A number, or null when not finite. */
-static void add_num(cJSON *o, const char *key, double v)
-{
-  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
-  else cJSON_AddNullToObject(o, key);
-}
-
-static void add_coeffs(cJSON *o, const char *key, const double *A, ro_int n)
-{
-  cJSON *c = cJSON_AddObjectToObject(o, key);
-  for (ro_int i = 0; c && i < n; i++) {
-    char name[16];
-    snprintf(name, sizeof name, "A%d", (int)i + 3);
-    add_num(c, name, A[i]);
-  }
-}
-
 cJSON *ro_sweep_case_json_(const ro_sweep_case *c, int with_wall)
 {
   cJSON *o = cJSON_CreateObject();
@@ -83,9 +67,9 @@ cJSON *ro_sweep_case_json_(const ro_sweep_case *c, int with_wall)
     cJSON_AddNumberToObject(o, inum[k].key, *(const int *)((const char *)c + inum[k].off));
   for (size_t k = 0; k < COUNT(dnum); k++)
     if (with_wall || dnum[k].off != offsetof(ro_sweep_case, wall_s))
-      add_num(o, dnum[k].key, *(const double *)((const char *)c + dnum[k].off));
-  add_coeffs(o, "coefficients", c->A, c->ncoef);
-  if (c->has_printed_A) add_coeffs(o, "printed_coefficients", c->A_printed, c->ncoef);
+      ro_json_add_num_(o, dnum[k].key, *(const double *)((const char *)c + dnum[k].off));
+  ro_json_add_coeffs_(o, "coefficients", c->A, c->ncoef);
+  if (c->has_printed_A) ro_json_add_coeffs_(o, "printed_coefficients", c->A_printed, c->ncoef);
   return o;
 }
 

@@ -2,6 +2,7 @@
  * as CSV, sweep.json (records and derived values), all written atomically; and
  * timings.csv, the one file that depends on the run (wall times). */
 #include "railopt/sweep.h"
+#include "report/json_util.h"
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
 #include "pipeline/sweep_impl.h"
@@ -111,12 +112,6 @@ static void md(FILE *fp, const ro_sweep_set *set, const ro_sweep_row_ *rows)
   ro_sweep_md_(fp, set, rows);
 }
 
-static void add_num(cJSON *o, const char *key, double v)
-{
-  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
-  else cJSON_AddNullToObject(o, key);
-}
-
 /* The derived values of a row as JSON. */
 static void add_derived(cJSON *o, const ro_sweep_row_ *r)
 {
@@ -125,19 +120,19 @@ static void add_derived(cJSON *o, const ro_sweep_row_ *r)
   if (!d) return;
   cJSON_AddNumberToObject(d, "type", r->has_cls ? (int)k->type : 0);
   cJSON_AddStringToObject(d, "type_name", r->has_cls ? ro_curv_type_name(k->type) : "");
-  add_num(d, "dev_line", r->has_cls ? k->dev_line : NAN);
-  add_num(d, "dev_std", r->has_cls ? k->dev_std : NAN);
-  add_num(d, "alpha", r->has_cls ? k->alpha : NAN);
-  add_num(d, "above", r->has_cls ? k->above : NAN);
-  add_num(d, "below", r->has_cls ? k->below : NAN);
+  ro_json_add_num_(d, "dev_line", r->has_cls ? k->dev_line : NAN);
+  ro_json_add_num_(d, "dev_std", r->has_cls ? k->dev_std : NAN);
+  ro_json_add_num_(d, "alpha", r->has_cls ? k->alpha : NAN);
+  ro_json_add_num_(d, "above", r->has_cls ? k->above : NAN);
+  ro_json_add_num_(d, "below", r->has_cls ? k->below : NAN);
   cJSON_AddNumberToObject(d, "sign_changes_f_minus_x", r->has_cls ? k->changes_e : -1);
   cJSON_AddNumberToObject(d, "sign_changes_ddf", r->has_cls ? k->changes_ddf : -1);
-  add_num(d, "x_inflection", r->has_cls ? k->x_inflection : NAN);
+  ro_json_add_num_(d, "x_inflection", r->has_cls ? k->x_inflection : NAN);
   cJSON_AddNumberToObject(d, "type_of_printed_coefficients", r->has_cls_printed ? (int)r->cls_printed.type : 0);
-  add_num(d, "k_end_R_printed", r->k_end_printed);
-  add_num(d, "optimum_over_parabola", r->r_par);
-  add_num(d, "optimum_over_standard", r->r_std);
-  add_num(d, "parabola_over_standard", r->r_par_std);
+  ro_json_add_num_(d, "k_end_R_printed", r->k_end_printed);
+  ro_json_add_num_(d, "optimum_over_parabola", r->r_par);
+  ro_json_add_num_(d, "optimum_over_standard", r->r_std);
+  ro_json_add_num_(d, "parabola_over_standard", r->r_par_std);
 }
 
 static ro_status write_json(const char *out, const ro_sweep_set *set, const ro_sweep_row_ *rows,

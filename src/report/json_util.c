@@ -1,0 +1,21 @@
+/* Small cJSON helpers shared by the report writers (json_util.h). */
+#include "report/json_util.h"
+
+#include <math.h>
+#include <stdio.h>
+
+void ro_json_add_num_(cJSON *o, const char *key, double v)
+{
+  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
+  else cJSON_AddNullToObject(o, key);
+}
+
+void ro_json_add_coeffs_(cJSON *o, const char *key, const double *A, ro_int n)
+{
+  cJSON *c = cJSON_AddObjectToObject(o, key);
+  for (ro_int i = 0; c && i < n; i++) {
+    char name[16];
+    snprintf(name, sizeof name, "A%d", (int)i + 3);
+    ro_json_add_num_(c, name, A[i]);
+  }
+}

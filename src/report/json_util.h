@@ -1,0 +1,16 @@
+/* Small cJSON helpers shared by the report writers (internal to src/report). */
+#ifndef RAILOPT_REPORT_JSON_UTIL_H
+#define RAILOPT_REPORT_JSON_UTIL_H
+
+#include <cjson/cJSON.h>
+
+#include "railopt/common.h"
+
+/* o[key] = v, or null when v is not finite (JSON has no NaN). */
+void ro_json_add_num_(cJSON *o, const char *key, double v);
+
+/* o[key] = {"A3": A[0], ..., "A<n+2>": A[n-1]} (the seed's eq. 4 coefficients), each by
+ * ro_json_add_num_. */
+void ro_json_add_coeffs_(cJSON *o, const char *key, const double *A, ro_int n);
+
+#endif
