@@ -38,6 +38,10 @@ enum ro_design_geom_output {
   RO_DG_N       /**< number of geometry outputs */
 };
 
+/** The geometry outputs of g in the order of ro_design_geom_output (v[RO_DG_N]); also
+ *  for a ro_geom of derivatives (d/dA_i), giving the outputs' derivatives. */
+void ro_design_geom_values(const ro_geom *g, double *v);
+
 /** Create the design OCP.  route: copied (its curve holds the starting coefficients for
  *  families without free ones); model and bc: borrowed, must outlive the OCP; bc NULL
  *  means no free parameters (the curve is fixed).  *out owned by the caller. */

@@ -81,8 +81,8 @@ static void output_scales(solve_ctx *c, const ro_traj *t)
   ro_int nym = c->model->ny;
   for (ro_int k = 0; k < o->ny; k++) o->y_scale[k] = 0.0;
   for (ro_int i = 0; i < t->n; i++) {
-    const ro_geom *g = &t->geom[i];
-    double gv[RO_DG_N] = {g->k, g->dk, g->ddk, g->psi, g->y, g->h, g->dh, g->phi, g->dphi};
+    double gv[RO_DG_N];
+    ro_design_geom_values(&t->geom[i], gv);
     for (ro_int k = 0; k < nym; k++) o->y_scale[k] = fmax(o->y_scale[k], fabs(t->y[i * t->ny + k]));
     for (int k = 0; k < RO_DG_N; k++) o->y_scale[nym + k] = fmax(o->y_scale[nym + k], fabs(gv[k]));
   }
@@ -91,12 +91,12 @@ static void output_scales(solve_ctx *c, const ro_traj *t)
 }
 
 /* Value of OCP output k at the last point of trajectory t (model outputs, then the
- * geometry fields in the order of output_scales). */
+ * geometry fields, ro_design_geom_values). */
 static double end_value(const solve_ctx *c, const ro_traj *t, ro_int k)
 {
   ro_int nym = c->model->ny;
-  const ro_geom *g = &t->geom[t->n - 1];
-  double gv[RO_DG_N] = {g->k, g->dk, g->ddk, g->psi, g->y, g->h, g->dh, g->phi, g->dphi};
+  double gv[RO_DG_N];
+  ro_design_geom_values(&t->geom[t->n - 1], gv);
   return k < nym ? t->y[(t->n - 1) * t->ny + k] : gv[k - nym];
 }
 

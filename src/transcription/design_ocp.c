@@ -54,24 +54,28 @@ static void set_z(design *D, const double *z)
   D->cvalid = 0;
 }
 
+void ro_design_geom_values(const ro_geom *g, double *v)
+{
+  v[RO_DG_K] = g->k, v[RO_DG_DK] = g->dk, v[RO_DG_DDK] = g->ddk, v[RO_DG_PSI] = g->psi;
+  v[RO_DG_Y] = g->y, v[RO_DG_H] = g->h, v[RO_DG_DH] = g->dh, v[RO_DG_PHI] = g->phi;
+  v[RO_DG_DPHI] = g->dphi;
+}
+
 /* Geometry outputs at s (from the reference evaluated by samples()) and, when wanted,
- * their derivatives d/dz. */
+ * their derivatives d/dz = sum_i d/dA_i N_ic. */
 static void geom_outputs(design *D, int want_dz)
 {
-  const ro_geom g = D->gref;
-  double v[RO_DG_N] = {g.k, g.dk, g.ddk, g.psi, g.y, g.h, g.dh, g.phi, g.dphi};
-  memcpy(D->gy, v, sizeof v);
+  ro_design_geom_values(&D->gref, D->gy);
   if (!want_dz) return;
-  for (ro_int c = 0; c < D->nz; c++)
-    for (int q = 0; q < RO_DG_N; q++) {
-      double acc = 0.0;
-      for (ro_int i = 0; i < D->nA; i++) {
-        const ro_geom *e = &D->dgref[i];
-        double dv[RO_DG_N] = {e->k, e->dk, e->ddk, e->psi, e->y, e->h, e->dh, e->phi, e->dphi};
-        acc += dv[q] * D->bc->N[i + D->nA * c];
-      }
-      D->dgy[q + RO_DG_N * c] = acc;
+  memset(D->dgy, 0, sizeof(double) * (size_t)(RO_DG_N * D->nz));
+  for (ro_int i = 0; i < D->nA; i++) {
+    double dv[RO_DG_N];
+    ro_design_geom_values(&D->dgref[i], dv);
+    for (ro_int c = 0; c < D->nz; c++) {
+      double n = D->bc->N[i + D->nA * c];
+      for (int q = 0; q < RO_DG_N; q++) D->dgy[q + RO_DG_N * c] += dv[q] * n;
     }
+  }
 }
 
 /* Samples at every model position relative to the frame at s (ro_samples_rebase), and
@@ -184,8 +188,8 @@ static void grad_p(design *D, const double *wf, const double *wy, double *gp)
     D->v[q] = s;
   }
   for (ro_int i = 0; i < nA; i++) {
-    const ro_geom *e = &D->dgref[i];
-    double dv[RO_DG_N] = {e->k, e->dk, e->ddk, e->psi, e->y, e->h, e->dh, e->phi, e->dphi};
+    double dv[RO_DG_N];
+    ro_design_geom_values(&D->dgref[i], dv);
     double s = 0.0;
     for (ro_int q = 0; q < ng; q++) s += D->dgA[q * nA + i] * D->v[q];
     for (int k = 0; k < RO_DG_N; k++) s += dv[k] * wy[ny + k];
