@@ -45,7 +45,33 @@ typedef int (*ro_model_eval_fn)(void *data, double s, const double *x, const dou
                                 double *f, double *y, double *fx, double *fg, double *yx,
                                 double *yg);
 
-/** A vehicle model. */
+/** Second-order callback: the Hessian of the weighted sum wf^T f + wy^T y (wf[nx], wy[ny];
+ *  either may be NULL, meaning zero weights) with respect to v = (x, g), nv = nx + ng,
+ *  states first, exact up to rounding.  H receives the values of the lower triangle
+ *  (row >= column) in the order of the model's pat_hess (pat_hess->p[nv] entries);
+ *  entries of the pattern that vanish at this point are written as zero.  Returns 0,
+ *  > 0 recoverable (non-finite), < 0 fatal, as the evaluation callback. */
+typedef int (*ro_model_hess_fn)(void *data, double s, const double *x, const double *g,
+                                const double *wf, const double *wy, double *H);
+
+/** What an output is, for the verification and the reports of any model. */
+typedef enum ro_output_kind {
+  RO_OUT_OTHER = 0,   /**< no special role */
+  RO_OUT_WHEEL_LOAD,  /**< a wheel's normal load Q, N: the simulation stops at Q <= 0
+                           (wheel lift); the minimum is reported */
+  RO_OUT_YQ,          /**< a wheel's Y/Q ratio: the maximum is reported */
+  RO_OUT_SHIFT,       /**< a wheelset's lateral displacement in the track plane, m: the
+                           maximum magnitude is reported */
+  RO_OUT_FLANGE,      /**< a wheelset's flange proximity |u| - delta_f, m */
+  RO_OUT_KIND_COUNT
+} ro_output_kind;
+
+/** A vehicle model.
+ *
+ *  Rest state: every model measures its states from the vehicle at rest on straight,
+ *  level, uncanted track, so x = 0 with zero geometry samples is an equilibrium:
+ *  f(s, 0, 0) = 0 exactly (each model's tests check it).  Simulations and the design
+ *  OCP start from x(0) = 0 on the straight before the transition. */
 typedef struct ro_model {
   const char *name;                 /**< model name, e.g. "wagon2" */
   ro_int nx;                        /**< number of states */
@@ -70,6 +96,12 @@ typedef struct ro_model {
   ro_int naxle;                     /**< number of wheelsets */
   const ro_int *out_u;              /**< [naxle] output indices of the lateral displacement u_j, m */
   const ro_int *out_flange;         /**< [naxle] output indices of flange proximity |u_j| - delta_f, m */
+  const unsigned char *output_kind; /**< [ny] ro_output_kind of each output */
+  const ro_csc *pat_hess;           /**< nv x nv lower-triangle pattern (nv = nx + ng, states
+                                         first) of the Hessian of every weighted sum of f and
+                                         y; NULL when hess is NULL */
+  ro_model_hess_fn hess;            /**< second-order callback (NULL: none; callers then
+                                         difference the Jacobians) */
   ro_model_eval_fn eval;            /**< the evaluation callback */
   void (*destroy)(void *data);      /**< frees data (NULL allowed) */
   void *data;                       /**< model-owned data */

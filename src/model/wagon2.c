@@ -40,6 +40,15 @@ static const char *const output_units[NY] = {
     "N", "N", "N", "N", "-", "-", "-", "-",
     "N", "N", "N", "N", "N", "N", "N", "N", "N", "N"};
 
+/* Roles of the outputs (model.h): wheel loads, Y/Q, displacements, flange proximity. */
+static const unsigned char output_kind[NY] = {
+    RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER,
+    RO_OUT_SHIFT, RO_OUT_SHIFT, RO_OUT_FLANGE, RO_OUT_FLANGE,
+    RO_OUT_WHEEL_LOAD, RO_OUT_WHEEL_LOAD, RO_OUT_WHEEL_LOAD, RO_OUT_WHEEL_LOAD,
+    RO_OUT_YQ, RO_OUT_YQ, RO_OUT_YQ, RO_OUT_YQ,
+    RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER,
+    RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER};
+
 static const ro_int out_wheel_load[4] = {O_N, O_N + 1, O_N + 2, O_N + 3};
 static const ro_int out_yq[4] = {O_YQ, O_YQ + 1, O_YQ + 2, O_YQ + 3};
 static const ro_int out_u[2] = {O_U1, O_U2};
@@ -364,6 +373,7 @@ static void fill_table(ro_model *t, w2_model *m)
   t->state_names = state_names;
   t->output_names = output_names;
   t->output_units = output_units;
+  t->output_kind = output_kind;
   t->state_scale = state_scale;
   t->pat_fx = m->pat[0], t->pat_fg = m->pat[1], t->pat_yx = m->pat[2], t->pat_yg = m->pat[3];
   t->out_ab = O_AB, t->out_at = O_AT;
