@@ -78,9 +78,13 @@ static const bad_problem bad_problems[] = {
     {OK "length = 100\n[curve]\nfamily = cosine\n[boundary]\nk_end = 1/R\n", "[boundary]", "[boundary]", "not used by family = cosine"},
     /* [vehicle] */
     {OK "[vehicle]\nspeed = 30\n", "speed = 30", "speed", "duplicate key in [vehicle] (first given at line 2)"},
-    {"[vehicle]\nspeed = 24.26\nmodel = tram\n" ROUTE, "model", "model", "is not allowed (allowed: wagon2)"},
+    {"[vehicle]\nspeed = 24.26\nmodel = tram\n" ROUTE, "model", "model", "is not allowed (allowed: wagon2, vehicle)"},
     {"[vehicle]\nspeed = 24.26\nparameters = no_such_file.ini\n" ROUTE, "parameters", "parameters", "cannot read"},
     {"[vehicle]\nspeed = 24.26\nparameters = .\n" ROUTE, "parameters", "parameters", "cannot read"},
+    {"[vehicle]\nspeed = 24.26\nfile = no_such_file.ini\n" ROUTE, "file", "file", "cannot read"},
+    {"[vehicle]\nspeed = 24.26\nfile = bad.ini\n" ROUTE, "file", "file", "is not a vehicle file"},
+    {"[vehicle]\nspeed = 24.26\nmodel = vehicle\n" ROUTE, "[vehicle]", "file", "missing in [vehicle]"},
+    {"[vehicle]\nspeed = 24.26\nfile = bad.ini\nparameters = bad.ini\n" ROUTE, "parameters", "parameters", "not used with file"},
     /* [objective], [constraints] */
     {OK "[objective]\nkind = median\n", "kind", "kind", "is not allowed (allowed: mean_abs"},
     {OK "[objective]\noutput = a-b\n", "output", "output", "is not a name"},

@@ -1,6 +1,7 @@
 /* Generic functions of the model interface (model.h). */
 #include "railopt/model.h"
 #include "railopt/alloc.h"
+#include "railopt/vehicle.h"
 #include "railopt/wagon2.h"
 
 #include <string.h>
@@ -32,8 +33,12 @@ ro_status ro_model_create(const char *name, const char *param_file, double v,
                           ro_model **out, ro_error *err)
 {
   *out = NULL;
+  if (name && strcmp(name, "vehicle") == 0) {
+    if (!param_file) return ro_error_set(err, RO_ERR_INPUT, "model: 'vehicle' needs a vehicle file");
+    return ro_vehicle_load(param_file, v, out, err);
+  }
   if (!name || strcmp(name, "wagon2") != 0)
-    return ro_error_set(err, RO_ERR_INPUT, "model: unknown model '%s' (allowed: wagon2)",
+    return ro_error_set(err, RO_ERR_INPUT, "model: unknown model '%s' (allowed: wagon2, vehicle)",
                         name ? name : "(null)");
   ro_wagon2_params p = ro_wagon2_params_default();
   if (param_file) {

@@ -18,7 +18,7 @@ static const ro_ini_key schema[] = {
     {"curve", "A8"}, {"curve", "A9"}, {"curve", "A10"}, {"curve", "A11"}, {"curve", "A12"},
     {"curve", "A13"}, {"curve", "A14"}, {"curve", "A15"},
     {"boundary", "*"},
-    {"vehicle", "model"}, {"vehicle", "parameters"}, {"vehicle", "speed"},
+    {"vehicle", "model"}, {"vehicle", "parameters"}, {"vehicle", "file"}, {"vehicle", "speed"},
     {"objective", "kind"}, {"objective", "output"},
     {"constraints", "*"},
     {"collocation", "scheme"}, {"collocation", "h_max"}, {"collocation", "h_min"},

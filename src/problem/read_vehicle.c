@@ -1,11 +1,30 @@
-/* [vehicle] of a problem file: model, parameter file, speed (docs/problem-file.md). */
+/* [vehicle] of a problem file: model, parameter file or vehicle file, speed
+ * (docs/problem-file.md). */
 #include "problem_impl.h"
+#include "railopt/vehicle.h"
 
 #include <stdio.h>
 #include <string.h>
 
-/* Models ro_model_create() knows. */
-static const char *const model_names[] = {"wagon2", NULL};
+/* Models ro_model_create() knows: wagon2, and "vehicle" for a vehicle file. */
+static const char *const model_names[] = {"wagon2", "vehicle", NULL};
+
+/* `file = ...`: an element-based vehicle file (docs/vehicle-file.md); excludes
+ * `parameters`, implies model = vehicle. */
+static ro_status read_file(ro_pb_reader *rd, const ro_ini_entry *f, int model_given)
+{
+  ro_problem *p = rd->p;
+  const ro_ini_entry *e = ro_ini_find(rd->ini, "vehicle", "parameters");
+  if (e) return ro_ini_error(rd->ini, e, rd->err, "not used with file = (a vehicle file holds its parameters)");
+  if (model_given && strcmp(p->model, "vehicle") != 0)
+    return ro_ini_error(rd->ini, f, rd->err, "a vehicle file needs model = vehicle (or no model key)");
+  ro_status st = ro_pb_path(rd, f, p->vehicle_file, sizeof p->vehicle_file);
+  if (st == RO_OK && ro_vehicle_file_is_elements(p->vehicle_file) != 1)
+    st = ro_ini_error(rd->ini, f, rd->err, "'%s' is not a vehicle file (allowed: a file with a "
+                      "[vehicle] section, docs/vehicle-file.md)", p->vehicle_file);
+  snprintf(p->model, sizeof p->model, "vehicle");
+  return st;
+}
 
 ro_status ro_pb_read_vehicle(ro_pb_reader *rd)
 {
@@ -15,8 +34,14 @@ ro_status ro_pb_read_vehicle(ro_pb_reader *rd)
                                    rd->err);
   if (st != RO_OK) return st;
   snprintf(p->model, sizeof p->model, "%s", model_names[m]);
+  const ro_ini_entry *f = ro_ini_find(rd->ini, "vehicle", "file");
+  if (f) st = read_file(rd, f, ro_ini_find(rd->ini, "vehicle", "model") != NULL);
+  else if (m == 1)
+    st = ro_error_set(rd->err, RO_ERR_INPUT, "%s:%d: file: missing in [vehicle] (required with model = vehicle)",
+                      rd->ini->path, ro_ini_section_line(rd->ini, "vehicle"));
+  if (st != RO_OK) return st;
   const ro_ini_entry *e = ro_ini_find(rd->ini, "vehicle", "parameters");
-  if (e) st = ro_pb_path(rd, e, p->vehicle_file, sizeof p->vehicle_file);
+  if (e && !f) st = ro_pb_path(rd, e, p->vehicle_file, sizeof p->vehicle_file);
   if (st != RO_OK) return st;
   /* speed: (0, 150] m/s, far above any railway speed yet finite */
   return ro_ini_get_double(rd->ini, "vehicle", "speed", 1, 0.0, ro_range_left_open(0.0, 150.0),

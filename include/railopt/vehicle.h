@@ -1,0 +1,55 @@
+/**
+ * @file vehicle.h
+ * @brief Vehicles from a file: an element-based rail-vehicle model (bodies, suspension
+ *        elements between attachment points, wheelsets with their contact, measuring
+ *        points), assembled into a model of model.h (docs/vehicle-file.md,
+ *        docs/vehicle-model.md).
+ *
+ * Second stage of the pipeline, like wagon2.  Every body runs in its own track-following
+ * frame that follows heading and cant at its own position along the route; springs act
+ * along the axes of the bodies they join; wheelset normal forces follow from the contact
+ * equilibrium with the contact angles.  Jacobians and the Hessian of any weighted sum of
+ * f and y are exact (the model's hess callback), assembled from small dense blocks per
+ * wheelset, per pair of joined bodies and per body.
+ */
+#ifndef RAILOPT_VEHICLE_H
+#define RAILOPT_VEHICLE_H
+
+#include "railopt/common.h"
+#include "railopt/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** A vehicle specification (opaque): what a vehicle file holds. */
+typedef struct ro_vehicle_spec ro_vehicle_spec;
+
+/** Read and validate a vehicle file.  Errors name `file:line: key: ...` with the allowed
+ *  range (RO_ERR_INPUT), or the unreadable file (RO_ERR_IO).  *out owned by the caller
+ *  (ro_vehicle_spec_free). */
+ro_status ro_vehicle_spec_load(const char *path, ro_vehicle_spec **out, ro_error *err);
+
+/** Free a specification (NULL allowed). */
+void ro_vehicle_spec_free(ro_vehicle_spec *s);
+
+/** Name of the vehicle ([vehicle] name). */
+const char *ro_vehicle_spec_name(const ro_vehicle_spec *s);
+
+/** Assemble the model of a specification at speed v (m/s): states, outputs, groups,
+ *  static preloads, derivative patterns.  *out owned by the caller (ro_model_free). */
+ro_status ro_vehicle_create(const ro_vehicle_spec *s, double v, ro_model **out,
+                            ro_error *err);
+
+/** ro_vehicle_spec_load followed by ro_vehicle_create. */
+ro_status ro_vehicle_load(const char *path, double v, ro_model **out, ro_error *err);
+
+/** 1 if path is an element-based vehicle file (it has a [vehicle] and a [body ...]
+ *  section), 0 if not (e.g. a wagon2 parameter file with its [wagon2] section, or a
+ *  problem file), -1 if unreadable. */
+int ro_vehicle_file_is_elements(const char *path);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

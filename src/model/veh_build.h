@@ -1,0 +1,47 @@
+/* Assembly of an element-based vehicle model from its specification (vehicle.h;
+ * docs/vehicle-model.md section 7): the steps of ro_vehicle_create, in order. */
+#ifndef RAILOPT_VEH_BUILD_H
+#define RAILOPT_VEH_BUILD_H
+
+#include "veh_impl.h"
+
+#include <stddef.h>
+
+/* Route positions and the states: order, names, scales (veh_layout.c); 0 on no memory. */
+int veh_layout_states(veh_model *m);
+/* The outputs: order, names, units, kinds (veh_layout.c); 0 on no memory. */
+int veh_layout_outputs(veh_model *m);
+/* The groups, their local inputs and the element assignment (veh_groups.c). */
+ro_status veh_groups_build(veh_model *m, ro_error *err);
+/* Rest deflections, static preloads and the gravity calibration that makes the rest
+ * state an equilibrium to the last bit (veh_statics.c). */
+ro_status veh_statics(veh_model *m, ro_error *err);
+/* Jacobian patterns (by probing) and the Hessian pattern with each group's map into it
+ * (veh_groups.c). */
+ro_status veh_patterns(veh_model *m, ro_error *err);
+
+/* The model's evaluation without the final division of the state rows by v (the rows
+ * hold time rates), and its Hessian (veh_eval.c).  Return 0, > 0 recoverable, < 0
+ * internal (tape overflow). */
+int veh_eval_raw(veh_model *m, const double *x, const double *g, double *f, double *y,
+                 double *fx, double *fg, double *yx, double *yg);
+int veh_hess_raw(veh_model *m, const double *x, const double *g, const double *wf,
+                 const double *wy, double *H);
+
+/* Largest number of tape nodes of any group at a generic probe point (-1: overflow of
+ * the current tape; veh_eval.c, probe point of veh_groups.c). */
+int veh_tape_need(veh_model *m);
+/* A generic probe point: every state and sample nonzero (veh_groups.c). */
+void veh_probe_point(const veh_model *m, unsigned seed, double *x, double *g);
+
+/* Validation of a specification: every message names the file, line and key
+ * (veh_check.c). */
+ro_status veh_spec_check(const ro_vehicle_spec *s, ro_error *err);
+/* Mirror twins: twin[e] = the element mirrored from e (adjacent in the list) or -1. */
+void veh_find_twins(const ro_vehicle_spec *s, int *twin);
+
+/* wagon2's parameters as a specification in the given physics (VP_*; veh_wagon2.c). */
+struct ro_wagon2_params;
+void veh_spec_wagon2(const struct ro_wagon2_params *p, int physics, ro_vehicle_spec *s);
+
+#endif
