@@ -5,7 +5,9 @@
  *                                     at h = 1, 0.5, 0.25 m for the growth of the cost
  *   bench_solve --schemes [CASE.ini]  accuracy per cost of every scheme and mesh: QF1 by
  *                                     collocation and by CVODES at the optimum
- *   bench_solve --hessian [CASE.ini]  exact, forward and limited-memory Hessians
+ *   bench_solve --hessian [CASE.ini]  exact, differences, forward and limited-memory
+ *                                     Hessians (exact falls back to differences for a
+ *                                     model without second derivatives)
  * Each solve runs in a fresh child process so that peak memory is the solve's own. */
 #include <math.h>
 #include <stdio.h>
@@ -70,15 +72,14 @@ static void header(void)
 
 static void row(const ro_problem *p, const figures *f)
 {
-  static const char *const hn[] = {"exact", "limited-memory", "forward"};
   if (!f->ok) {
     printf("| %s | %g | %s | failed |\n", ro_scheme_name(p->mesh.scheme), p->mesh.h_max,
-           hn[p->solver.hessian]);
+           ro_hessian_name(p->solver.hessian));
     return;
   }
   printf("| %s | %g | %s | %d | %d | %d | %d | %s | %d | %.9f | %.9f | %.2e | %.2f | %.2f | "
          "%.2f | %.2f | %.0f |\n",
-         ro_scheme_name(p->mesh.scheme), p->mesh.h_max, hn[p->solver.hessian], f->nvar,
+         ro_scheme_name(p->mesh.scheme), p->mesh.h_max, ro_hessian_name(p->solver.hessian), f->nvar,
          f->ncon, f->nnzj, f->nnzh, f->converged ? "converged" : "NOT converged", f->iters,
          f->qf1, f->qf1_sim, fabs(f->qf1 - f->qf1_sim) / f->qf1_sim, f->wall, f->t_cb,
          f->t_hess, f->t_lin, f->rss_kb / 1024.0);
@@ -121,8 +122,9 @@ int main(int argc, char **argv)
     return 0;
   }
   if (hess) {
-    const ro_hessian hv[] = {RO_HESSIAN_EXACT, RO_HESSIAN_FORWARD, RO_HESSIAN_LIMITED_MEMORY};
-    for (int k = 0; k < 3; k++) {
+    const ro_hessian hv[] = {RO_HESSIAN_EXACT, RO_HESSIAN_DIFFERENCES, RO_HESSIAN_FORWARD,
+                             RO_HESSIAN_LIMITED_MEMORY};
+    for (int k = 0; k < 4; k++) {
       q = p;
       q.solver.hessian = hv[k];
       figures f = run(&q);

@@ -147,6 +147,14 @@ void ro_route_eval(const ro_route *r, double s, int side, ro_geom *g);
  *  families without coefficients nothing is written. */
 void ro_route_eval_dA(const ro_route *r, double s, int side, ro_geom *dg);
 
+/** Second derivatives in A of the cant-angle fields, weighted: H[i + ncoef j] +=
+ *  sum_k w[k] d2 c_k / (dA_i dA_j) with c = (phi, dphi, ddphi) at s (H column-major
+ *  ncoef x ncoef, both triangles).  Every other ro_geom field is linear in A, so these
+ *  are all the geometry's second derivatives (docs/collocation.md section 7.4).  Only
+ *  the polynomial family's transition has any: returns 1 if it added something there,
+ *  0 (H untouched) elsewhere. */
+int ro_route_cant_d2A(const ro_route *r, double s, int side, const double *w, double *H);
+
 /** Copy the model samples (enum ro_gsample) out of g into out[RO_GS_N]. */
 void ro_geom_samples(const ro_geom *g, double *out);
 

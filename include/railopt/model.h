@@ -125,6 +125,36 @@ ro_int ro_model_output_index(const ro_model *m, const char *name);
 ro_status ro_model_equilibrium(const ro_model *m, double s, const double *g, double *x,
                                double tol, int maxit, ro_error *err);
 
+/** Workspace of ro_model_hess_diff (opaque): the model, the steps, scratch. */
+typedef struct ro_model_hdiff ro_model_hdiff;
+
+/** Dense lower-triangle pattern of an nv x nv symmetric matrix: column j holds rows
+ *  j..nv-1, nv (nv + 1) / 2 entries.  NULL on failure; owned by the caller. */
+ro_csc *ro_model_hess_dense_pattern(ro_int nv);
+
+/** Create the workspace of ro_model_hess_diff for model m (borrowed: must outlive it).
+ *  Allocates everything the differences need (its pattern and scratch), so that
+ *  ro_model_hess_diff allocates nothing.  *out owned by the caller. */
+ro_status ro_model_hdiff_create(const ro_model *m, ro_model_hdiff **out, ro_error *err);
+
+/** Free (NULL allowed). */
+void ro_model_hdiff_free(ro_model_hdiff *w);
+
+/** The pattern of ro_model_hess_diff's values: ro_model_hess_dense_pattern(nx + ng)
+ *  (borrowed from the workspace). */
+const ro_csc *ro_model_hdiff_pattern(const ro_model_hdiff *w);
+
+/** The second-order callback for a model without one (and for checking one): the
+ *  Hessian of wf^T f + wy^T y in v = (x, g) by central differences of the model's
+ *  analytic Jacobians (f_x, f_g, y_x, y_g), column k from v_k +- h_k with
+ *  h_k = cbrt(eps) max(|v_k|, scale_k) (scale: state_scale for states, typical route
+ *  magnitudes for samples, docs/collocation.md section 7.3), then symmetrised.  Same
+ *  signature and contract as ro_model_hess_fn with data = a workspace of
+ *  ro_model_hdiff_create; H in the order of ro_model_hdiff_pattern.  Costs 2 nv
+ *  evaluations of the model with Jacobians; error ~1e-10 relative. */
+int ro_model_hess_diff(void *work, double s, const double *x, const double *g,
+                       const double *wf, const double *wy, double *H);
+
 /** Create a model by name ("wagon2") from its parameter file (NULL: the model's
  *  defaults) at speed v (m/s).  *out owned by the caller (ro_model_free). */
 ro_status ro_model_create(const char *name, const char *param_file, double v,

@@ -75,6 +75,15 @@ typedef struct ro_deriv_check {
 ro_status ro_nlp_check_derivatives(const ro_nlp *nlp, const double *x, const double *lambda,
                                    double atol, ro_deriv_check *chk, ro_error *err);
 
+/** ro_nlp_check_derivatives with the Hessian entries' row-relative floor given:
+ *  hess_row_rel instead of 1e-6.  An analytic Hessian is compared down to a smaller
+ *  floor (1e-9 in the tests: the Richardson-extrapolated differences' own accuracy;
+ *  docs/collocation.md section 7.6). */
+ro_status ro_nlp_check_derivatives_tol(const ro_nlp *nlp, const double *x,
+                                       const double *lambda, double atol,
+                                       double hess_row_rel, ro_deriv_check *chk,
+                                       ro_error *err);
+
 /** Acceptance thresholds of a derivative check (docs/collocation.md section 6): worst
  *  relative error of a Jacobian entry, and of a Hessian entry (a differenced Hessian). */
 #define RO_DERIV_JAC_TOL 1e-6

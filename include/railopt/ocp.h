@@ -19,12 +19,17 @@
  * Jacobians are dense column-major blocks with CSC patterns declared once (as model.h).
  * Outputs flagged `linear_p` depend on p only and linearly (geometry quantities of the
  * curve): the transcription imposes their bounds as linear constraints.
+ *
+ * Second derivatives are optional (docs/collocation.md section 7): an OCP with a `hess`
+ * callback and its lower-triangle pattern `pat_hess` gets an exact Hessian of the
+ * Lagrangian; without one the transcription differences the Jacobians.
  */
 #ifndef RAILOPT_OCP_H
 #define RAILOPT_OCP_H
 
 #include "railopt/common.h"
 #include "railopt/csc.h"
+#include "railopt/nlp.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -45,6 +50,17 @@ typedef int (*ro_ocp_eval_fn)(void *data, double s, int side, const double *x,
 typedef int (*ro_ocp_lag_grad_fn)(void *data, double s, int side, const double *x,
                                   const double *u, const double *p, const double *wf,
                                   const double *wy, double *gx, double *gu, double *gp);
+
+/** Optional second-order callback: the Hessian of wf^T f + wy^T y (wf[nx], wy[ny]) with
+ *  respect to V = (x, u, p), nv = nx + nu + np in that order, exact up to rounding.
+ *  H receives the values of the lower triangle (row >= column of V) in the order of
+ *  the OCP's pat_hess (pat_hess->p[nv] entries); entries of the pattern that vanish at
+ *  this point are written as zero.  with_p = 0 (p_active says f, y do not depend on p
+ *  here): only the entries with row and column in (x, u) are read, the others need not
+ *  be written.  Never allocates.  Returns 0, > 0 recoverable (non-finite), < 0 fatal. */
+typedef int (*ro_ocp_hess_fn)(void *data, double s, int side, const double *x,
+                              const double *u, const double *p, const double *wf,
+                              const double *wy, int with_p, double *H);
 
 /** 1 if f or y may depend on p at (s, side), 0 if structurally not (e.g. on the
  *  straight before the transition).  NULL callback: always 1. */
@@ -89,6 +105,17 @@ typedef struct ro_ocp {
   ro_ocp_eval_fn eval;            /**< evaluation callback */
   ro_ocp_p_active_fn p_active;    /**< parameter dependence (NULL: always) */
   ro_ocp_lag_grad_fn lag_grad;    /**< contracted gradient (NULL: from eval) */
+  ro_ocp_hess_fn hess;            /**< second-order callback (NULL: none; the transcription
+                                       then differences the Jacobians) */
+  ro_csc *pat_hess;               /**< nv x nv lower-triangle pattern of hess, rows sorted
+                                       in each column, V = (x, u, p) (owned, freed by
+                                       ro_ocp_free; NULL when hess is NULL) */
+  int hess_by_differences;        /**< 1: hess itself differences Jacobians (the design OCP
+                                       of a model without second derivatives, through
+                                       ro_model_hess_diff): `hessian = exact` then uses the
+                                       transcription's own differences, which need fewer
+                                       evaluations, and says so; hess stays available for
+                                       checks (RO_COLLOC_HESS_OCP).  0: hess is analytic */
   void (*destroy)(void *data);    /**< frees data and the arrays (NULL allowed) */
   void *data;                     /**< problem data */
 } ro_ocp;
@@ -104,6 +131,18 @@ ro_ocp *ro_ocp_alloc(ro_int nx, ro_int nu, ro_int np, ro_int ny, ro_int nlinend)
 
 /** Index of an output by name, -1 if none. */
 ro_int ro_ocp_output_index(const ro_ocp *ocp, const char *name);
+
+/** Check the derivatives of an OCP at one point: (s, side), V[nv] = (x, u, p), weights
+ *  wf[nx], wy[ny].  The point is seen as an NLP in V whose constraints are (f, y) with
+ *  multipliers (wf, wy), and ro_nlp_check_derivatives_tol compares every Jacobian entry
+ *  and, when the OCP has hess, every entry of hess (with_p = 1) against
+ *  Richardson-extrapolated central differences of the Jacobians, counting difference
+ *  entries outside the declared patterns (chk->jac_missing, hess_missing).  Steps follow
+ *  x_scale, u_scale and p_step (or p_scale).  hess_row_rel: the Hessian entries' floor
+ *  relative to their row's largest (docs/collocation.md section 7.6).  Allocates. */
+ro_status ro_ocp_check_point(const ro_ocp *o, double s, int side, const double *V,
+                             const double *wf, const double *wy, double atol,
+                             double hess_row_rel, ro_deriv_check *chk, ro_error *err);
 
 #ifdef __cplusplus
 }

@@ -45,6 +45,12 @@ typedef struct ro_design_result {
   int converged;               /**< 1 only when the optimizer reported success */
   ro_solve_info info;          /**< Ipopt's outcome and recomputed KKT figures */
   ro_colloc_sizes sizes;       /**< NLP size */
+  char hessian_used[24];       /**< the Hessian the solve used: "exact" (analytic),
+                                    "differences" (central differences of the Jacobian:
+                                    `hessian = differences`, or the fallback of
+                                    `hessian = exact` for a model without second
+                                    derivatives), "forward", "limited-memory"; "" when
+                                    not a collocation solve */
   ro_int ncoef;                /**< coefficients A_3..A_n */
   ro_int nz;                   /**< free parameters */
   double A0[RO_MAX_COEF];      /**< starting coefficients */

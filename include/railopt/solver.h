@@ -25,14 +25,26 @@ extern "C" {
 /** Largest number of extra Ipopt options from a problem file. */
 #define RO_SOLVER_MAX_OPTIONS 32
 
-/** Hessian of the Lagrangian. */
+/** Hessian of the Lagrangian (docs/collocation.md section 7).  The values keep their
+ *  numbers across versions; ro_hessian_name() gives the problem-file word. */
 typedef enum ro_hessian {
-  RO_HESSIAN_EXACT = 0,      /**< central differences of the hand-coded Jacobian, block by
-                                  block (error ~1e-10 relative) */
+  RO_HESSIAN_EXACT = 0,      /**< analytic second derivatives (the OCP's second-order
+                                  callback, exact up to rounding); where the problem has
+                                  none (a vehicle model without one) the transcription falls
+                                  back to RO_HESSIAN_DIFFERENCES and the solve says so
+                                  (ro_design_result.hessian_used, JSON "hessian_used") */
   RO_HESSIAN_LIMITED_MEMORY, /**< Ipopt's L-BFGS */
-  RO_HESSIAN_FORWARD         /**< forward differences of the hand-coded Jacobian (half the
-                                  evaluations, error ~1e-8 relative) */
+  RO_HESSIAN_FORWARD,        /**< forward differences of the hand-coded Jacobian (half the
+                                  evaluations of central ones, error ~1e-8 relative) */
+  RO_HESSIAN_DIFFERENCES,    /**< central differences of the hand-coded Jacobian, point by
+                                  point (error ~1e-10 relative): the method before analytic
+                                  second derivatives, kept for checks */
+  RO_HESSIAN_COUNT
 } ro_hessian;
+
+/** Problem-file word of a Hessian choice ("exact", "limited-memory", "forward",
+ *  "differences"); NULL for an invalid value. */
+const char *ro_hessian_name(ro_hessian h);
 
 /** One Ipopt option passed through verbatim. */
 typedef struct ro_ipopt_option {
@@ -46,7 +58,7 @@ typedef struct ro_solver_settings {
   double tol;                 /**< problem tolerance (default 1e-9) */
   int max_iter;               /**< iteration limit */
   double time_limit;          /**< wall-clock limit, s (0: none) */
-  ro_hessian hessian;         /**< exact or limited-memory */
+  ro_hessian hessian;         /**< Hessian choice (default exact) */
   int print_level;            /**< Ipopt print level (default 0: railopt prints its own log) */
   int progress;               /**< 1: one line per iteration on stderr */
   char option_file[256];      /**< Ipopt options file to read ("" : none, not even ./ipopt.opt) */

@@ -13,6 +13,7 @@
 #include "railopt/common.h"
 #include "railopt/nlp.h"
 #include "railopt/ocp.h"
+#include "railopt/solver.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -112,8 +113,33 @@ void ro_colloc_free(ro_colloc *c);
 /** The NLP view of the transcription, for ro_solver_solve (borrowed). */
 const ro_nlp *ro_colloc_nlp(const ro_colloc *c);
 
-/** How the exact Hessian is differenced: 1 central (default), 0 forward. */
-void ro_colloc_set_hessian_central(ro_colloc *c, int central);
+/** How the transcription forms the Hessian of the Lagrangian (docs/collocation.md
+ *  section 7). */
+typedef enum ro_colloc_hessian {
+  RO_COLLOC_HESS_EXACT = 0, /**< the OCP's analytic second derivatives (its hess, unless
+                                 hess_by_differences); central differences for an OCP
+                                 without them (the fallback; ro_colloc_hessian_method says
+                                 which).  The default */
+  RO_COLLOC_HESS_OCP,       /**< the OCP's hess whatever it is (also one that differences
+                                 inside: checks and benchmarks) */
+  RO_COLLOC_HESS_CENTRAL,   /**< central differences of the Jacobian, point by point */
+  RO_COLLOC_HESS_FORWARD    /**< forward differences of the Jacobian */
+} ro_colloc_hessian;
+
+/** Choose the Hessian (setup: rebuilds its triplet structure when the method changes,
+ *  so call it before handing the NLP to a solver).  RO_ERR_INPUT for RO_COLLOC_HESS_OCP
+ *  when the OCP has no hess. */
+ro_status ro_colloc_set_hessian(ro_colloc *c, ro_colloc_hessian how, ro_error *err);
+
+/** The transcription's method for a solver Hessian choice (solver.h): exact -> EXACT,
+ *  differences -> CENTRAL, forward -> FORWARD, limited-memory (Ipopt approximates the
+ *  Hessian and never calls the callback) -> EXACT. */
+ro_colloc_hessian ro_colloc_hessian_for(ro_hessian h);
+
+/** The Hessian in use: "exact" (the OCP's analytic second derivatives),
+ *  "model-differences" (the OCP's hess over a model differenced by ro_model_hess_diff),
+ *  "differences" (central differences of the Jacobian) or "forward". */
+const char *ro_colloc_hessian_method(const ro_colloc *c);
 
 /** Sizes. */
 void ro_colloc_get_sizes(const ro_colloc *c, ro_colloc_sizes *sz);

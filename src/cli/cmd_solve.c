@@ -90,6 +90,9 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
          r->sim_opt.max_abs_u, r->sim_opt.min_wheel_load, r->sim_opt.max_yq);
   printf("NLP         %d variables, %d constraints, %d Jacobian and %d Hessian nonzeros\n",
          r->sizes.nvar, r->sizes.ncon, r->sizes.nnz_jac, r->sizes.nnz_hess);
+  printf("Hessian     %s%s\n", r->hessian_used, p->solver.hessian == RO_HESSIAN_EXACT &&
+         strcmp(r->hessian_used, "exact") != 0 ? " (no analytic second derivatives of the "
+         "model: hessian = exact falls back to central differences of the Jacobian)" : "");
   printf("timings/s   setup %.3f, initial simulation %.3f, transcription %.3f, Ipopt %.3f\n"
          "            (callbacks %.3f of which Hessian %.3f; Ipopt and linear solver %.3f),\n"
          "            verification %.3f, total %.3f; peak memory %.1f MB\n",

@@ -126,18 +126,19 @@ static double hess_at(const ro_csc *H, ro_int i, ro_int j)
 }
 
 /* Entries are compared when their difference exceeds atol, the rounding noise of the
- * difference quotient, noise[i] = 1e3 eps max(|F+_i|, |F-_i|) / (2h), and a fraction of
- * the largest entry of their row (rmax): 1e-8 for the Jacobian, 1e-6 for a Hessian that
- * is itself a difference of Jacobians (its rounding floor; docs/collocation.md). */
+ * difference quotient, noise[i] = 1e3 eps max(|F+_i|, |F-_i|) / (2h), and a fraction
+ * row_rel of the largest entry of their row (rmax): 1e-8 for the Jacobian; for the
+ * Hessian the caller's (1e-6 for one that is itself a difference of Jacobians, its
+ * rounding floor; docs/collocation.md section 7.6). */
 #define RO_JAC_ROW_REL 1e-8
 #define RO_HESS_ROW_REL 1e-6
 static void compare_column(const ro_csc *A, ro_int j, const double *d, const double *noise,
-                           const double *rmax, ro_int m, double atol, double *worst, ro_int *wr,
-                           ro_int *wc, double *wa, double *wd, ro_int *checked,
-                           ro_int *missing, int sym)
+                           const double *rmax, ro_int m, double atol, double row_rel,
+                           double *worst, ro_int *wr, ro_int *wc, double *wa, double *wd,
+                           ro_int *checked, ro_int *missing, int sym)
 {
   for (ro_int i = 0; i < m; i++) {
-    double tol = fmax(fmax(atol, noise[i]), (sym ? RO_HESS_ROW_REL : RO_JAC_ROW_REL) * rmax[i]);
+    double tol = fmax(fmax(atol, noise[i]), row_rel * rmax[i]);
     double a = sym ? hess_at(A, i, j) : NAN;
     if (!sym) {
       for (ro_int k = A->p[j]; k < A->p[j + 1]; k++)
@@ -196,6 +197,14 @@ static int column(const ro_nlp *nlp, work *w, vecfn F, ro_int j, ro_int len)
 ro_status ro_nlp_check_derivatives(const ro_nlp *nlp, const double *x, const double *lambda,
                                    double atol, ro_deriv_check *chk, ro_error *err)
 {
+  return ro_nlp_check_derivatives_tol(nlp, x, lambda, atol, RO_HESS_ROW_REL, chk, err);
+}
+
+ro_status ro_nlp_check_derivatives_tol(const ro_nlp *nlp, const double *x,
+                                       const double *lambda, double atol,
+                                       double hess_row_rel, ro_deriv_check *chk,
+                                       ro_error *err)
+{
   work w;
   memset(chk, 0, sizeof *chk);
   chk->jac_row = chk->jac_col = chk->hess_row = chk->hess_col = -1;
@@ -203,13 +212,13 @@ ro_status ro_nlp_check_derivatives(const ro_nlp *nlp, const double *x, const dou
   for (ro_int j = 0; st == RO_OK && j < w.n; j++) {
     int bad = column(nlp, &w, cons, j, w.m);
     if (!bad)
-      compare_column(w.J, j, w.a, w.noise, w.jrmax, w.m, atol, &chk->jac_worst, &chk->jac_row,
+      compare_column(w.J, j, w.a, w.noise, w.jrmax, w.m, atol, RO_JAC_ROW_REL, &chk->jac_worst, &chk->jac_row,
                      &chk->jac_col, &chk->jac_analytic, &chk->jac_fd, &chk->jac_checked,
                      &chk->jac_missing, 0);
     if (!bad && w.nzh) {
       bad = column(nlp, &w, lag_grad, j, w.n);
       if (!bad)
-        compare_column(w.H, j, w.a, w.noise, w.hrmax, w.n, atol, &chk->hess_worst,
+        compare_column(w.H, j, w.a, w.noise, w.hrmax, w.n, atol, hess_row_rel, &chk->hess_worst,
                        &chk->hess_row, &chk->hess_col, &chk->hess_analytic, &chk->hess_fd,
                        &chk->hess_checked, &chk->hess_missing, 1);
     }

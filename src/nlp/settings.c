@@ -17,6 +17,13 @@ ro_solver_settings ro_solver_settings_default(void)
   return s;
 }
 
+const char *ro_hessian_name(ro_hessian h)
+{
+  static const char *const names[RO_HESSIAN_COUNT] = {"exact", "limited-memory", "forward",
+                                                      "differences"};
+  return h >= 0 && h < RO_HESSIAN_COUNT ? names[h] : NULL;
+}
+
 void ro_solve_info_clear(ro_solve_info *info)
 {
   if (!info) return;

@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <string.h>
 
-static const char *const hessian_list[] = {"exact", "limited-memory", "forward", NULL};
 static const char *const linsol_list[] = {"dense", "klu", NULL};
 
 static ro_status read_collocation(ro_pb_reader *rd)
@@ -38,6 +37,9 @@ static ro_status read_solver(ro_pb_reader *rd)
   ro_solver_settings *s = &rd->p->solver;
   ro_error *err = rd->err;
   int h = (int)s->hessian;
+  const char *hessian_list[RO_HESSIAN_COUNT + 1]; /* in the order of ro_hessian */
+  for (int k = 0; k < RO_HESSIAN_COUNT; k++) hessian_list[k] = ro_hessian_name((ro_hessian)k);
+  hessian_list[RO_HESSIAN_COUNT] = NULL;
   ro_status st = ro_ini_get_double(ini, "solver", "tol", 0, s->tol,
                                    ro_range_left_open(0.0, 1e-2), &s->tol, err);
   if (st == RO_OK)

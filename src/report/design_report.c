@@ -66,8 +66,8 @@ static void json_nlp(cJSON *root, const ro_problem *p, const ro_design_result *r
   cJSON_AddStringToObject(n, "scheme", ro_scheme_name(p->mesh.scheme));
   cJSON_AddNumberToObject(n, "h_max", p->mesh.h_max);
   cJSON_AddNumberToObject(n, "h_min", p->mesh.h_min);
-  static const char *const hnames[] = {"exact", "limited-memory", "forward"};
-  cJSON_AddStringToObject(n, "hessian", hnames[p->solver.hessian]);
+  cJSON_AddStringToObject(n, "hessian", ro_hessian_name(p->solver.hessian));
+  cJSON_AddStringToObject(n, "hessian_used", r->hessian_used);
 }
 
 char *ro_design_json(const ro_problem *p, const ro_design_result *r)

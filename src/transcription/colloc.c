@@ -16,13 +16,12 @@ static ro_status alloc_buffers(ro_colloc *c, ro_error *err)
 {
   const ro_ocp *o = c->ocp;
   size_t per = buf_len(o);
-  ro_int nv = o->nx + o->nu + o->np;
   c->buf = ro_calloc((size_t)c->npt + 1, sizeof *c->buf);
   double *blk = ro_calloc(per * (size_t)c->npt + 1, sizeof(double));
   c->vcache = ro_malloc(sizeof(double) * (size_t)(c->nvar + 1));
   c->wf = ro_malloc(sizeof(double) * (size_t)(c->npt * o->nx + 1));
   c->wy = ro_malloc(sizeof(double) * (size_t)(c->npt * o->ny + 1));
-  c->hwork = ro_malloc(sizeof(double) * (per + (size_t)(3 * nv + nv * nv + 1)));
+  c->hwork = ro_calloc(per + ro_colloc_hess_scratch(o) + 1, sizeof(double));
   if (!c->buf || !blk || !c->vcache || !c->wf || !c->wy || !c->hwork) {
     ro_free(blk);
     return ro_error_set(err, RO_ERR_NOMEM, "collocation: out of memory (%d points)", c->npt);
@@ -95,6 +94,8 @@ ro_status ro_colloc_create(const ro_ocp *ocp, const ro_mesh_settings *ms,
   c->obj = obj;
   c->L = ocp->s1 - ocp->s0;
   c->hess_central = 1;
+  c->hess_how = RO_COLLOC_HESS_EXACT;
+  c->hess_ocp = ocp->hess && ocp->pat_hess && !ocp->hess_by_differences;
   st = ro_colloc_layout(c, err);
   if (st == RO_OK) st = ro_colloc_patterns(c, err);
   if (st == RO_OK) st = alloc_buffers(c, err);
@@ -115,7 +116,8 @@ void ro_colloc_free(ro_colloc *c)
   for (int t = 0; t < 4; t++) ro_free(c->dpat[t].row), ro_free(c->dpat[t].col);
   csr *rows[] = {&c->yx_rows, &c->yu_rows, &c->yp_rows};
   for (int k = 0; k < 3; k++) ro_free(rows[k]->ptr), ro_free(rows[k]->col);
-  ro_free(c->jrow), ro_free(c->jcol), ro_free(c->hrow), ro_free(c->hcol);
+  ro_free(c->jrow), ro_free(c->jcol);
+  ro_colloc_hess_pattern_free(c);
   if (c->buf) ro_free(c->buf[0].f);
   ro_free(c->buf), ro_free(c->vcache), ro_free(c->wf), ro_free(c->wy), ro_free(c->hwork);
   ro_free(c);
@@ -123,7 +125,34 @@ void ro_colloc_free(ro_colloc *c)
 
 const ro_nlp *ro_colloc_nlp(const ro_colloc *c) { return &c->nlp; }
 
-void ro_colloc_set_hessian_central(ro_colloc *c, int central) { c->hess_central = central != 0; }
+ro_status ro_colloc_set_hessian(ro_colloc *c, ro_colloc_hessian how, ro_error *err)
+{
+  const ro_ocp *o = c->ocp;
+  int has = o->hess && o->pat_hess;
+  if (how < RO_COLLOC_HESS_EXACT || how > RO_COLLOC_HESS_FORWARD)
+    return ro_error_set(err, RO_ERR_INPUT, "collocation: unknown Hessian method %d", (int)how);
+  if (how == RO_COLLOC_HESS_OCP && !has)
+    return ro_error_set(err, RO_ERR_INPUT, "collocation: %s has no second-order callback (hess)",
+                        o->name);
+  int use = how == RO_COLLOC_HESS_OCP || (how == RO_COLLOC_HESS_EXACT && has && !o->hess_by_differences);
+  c->hess_how = how;
+  c->hess_central = how != RO_COLLOC_HESS_FORWARD;
+  if (use == c->hess_ocp) return RO_OK;
+  c->hess_ocp = use;
+  return ro_colloc_hess_pattern(c, err);
+}
+
+ro_colloc_hessian ro_colloc_hessian_for(ro_hessian h)
+{
+  if (h == RO_HESSIAN_DIFFERENCES) return RO_COLLOC_HESS_CENTRAL;
+  return h == RO_HESSIAN_FORWARD ? RO_COLLOC_HESS_FORWARD : RO_COLLOC_HESS_EXACT;
+}
+
+const char *ro_colloc_hessian_method(const ro_colloc *c)
+{
+  if (c->hess_ocp) return c->ocp->hess_by_differences ? "model-differences" : "exact";
+  return c->hess_central ? "differences" : "forward";
+}
 
 void ro_colloc_get_sizes(const ro_colloc *c, ro_colloc_sizes *sz)
 {

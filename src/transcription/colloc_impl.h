@@ -88,6 +88,20 @@ typedef struct cbuf {
   double *yx, *yu, *yp;
 } cbuf;
 
+/* The Hessian entries of one evaluation point (pattern.c, docs/collocation.md 7.2): a
+ * lower triangle over its V = (x, u, p), grouped by block: (x, u) x (x, u) first
+ * (entries [0, n_xu)), then p x (x, u) ([n_xu, n_xu + n_xp)), then p x p (the rest,
+ * summed over the points into one shared block).  Differences: every entry; exact: the
+ * OCP's pat_hess and the Gauss-Newton pairs of a mean-square objective. */
+typedef struct hpat {
+  ro_int nv;                   /* nx + nu + np */
+  ro_int n, n_xu, n_xp;        /* entries, of which (x,u) x (x,u), p x (x,u) */
+  ro_int *row, *col;           /* [n] row >= col in V */
+  ro_int *ocp_pos;             /* [nnz pat_hess] local position of each OCP entry */
+  ro_int ngn;                  /* Gauss-Newton pairs (i >= j) of the objective output */
+  ro_int *gn_row, *gn_col, *gn_pos;
+} hpat;
+
 struct ro_colloc {
   const ro_ocp *ocp;
   const scheme_table *sch;
@@ -121,18 +135,21 @@ struct ro_colloc {
   /* Jacobian triplets */
   ro_int nnz_jac;
   ro_int *jrow, *jcol;
-  /* Hessian triplets: per point a dense lower triangle over (x, u) and an (x,u) x p
-   * block, plus one shared p x p lower triangle */
+  /* Hessian triplets: per point its (x,u) x (x,u) and p x (x,u) entries of hp, plus one
+   * shared p x p lower triangle */
   ro_int nnz_hess;
   ro_int *hrow, *hcol;
   ro_int hess_pp;                 /* first triplet of the shared p block */
+  hpat hp;                        /* entries of one point */
+  ro_colloc_hessian hess_how;     /* requested method */
+  int hess_ocp;                   /* 1: values from the OCP's hess, 0: differences */
 
   /* evaluation state */
   cbuf *buf;                      /* [npt] */
   double *vcache;                 /* [nvar] point of the cached evaluations */
   int have_vals, have_jac;
   double *wf, *wy;                /* [npt*nx], [npt*ny] Lagrangian weights (Hessian) */
-  double *hwork;                  /* scratch for the Hessian differences */
+  double *hwork;                  /* scratch of the Hessian (differences, point values) */
   ro_nlp nlp;
   int eval_error;                 /* last OCP error code */
   int hess_central;               /* 1: central differences, 0: forward */
@@ -144,6 +161,12 @@ int ro_colloc_pat_type(const ro_colloc *c, const cinterval *I, int r, int j);
 ro_status ro_colloc_layout(ro_colloc *c, ro_error *err);
 /* Jacobian and Hessian structures (pattern.c). */
 ro_status ro_colloc_patterns(ro_colloc *c, ro_error *err);
+/* The Hessian structure alone, for c->hess_ocp (pattern.c); frees a previous one. */
+ro_status ro_colloc_hess_pattern(ro_colloc *c, ro_error *err);
+/* Free the Hessian structure (pattern.c). */
+void ro_colloc_hess_pattern_free(ro_colloc *c);
+/* Doubles of Hessian scratch c->hwork needs besides the point buffers (hess.c). */
+size_t ro_colloc_hess_scratch(const ro_ocp *o);
 /* Evaluate every point at v: values (jac = 0) or values and Jacobians (jac = 1). */
 int ro_colloc_eval_points(ro_colloc *c, const double *v, int jac);
 /* Variable and constraint bounds, scaling (bounds.c). */

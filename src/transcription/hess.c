@@ -1,11 +1,14 @@
-/* Hessian of the Lagrangian of a transcription by central (or forward) differences of
- * the hand-coded Jacobian, point by point (docs/collocation.md, "Hessian").
+/* Hessian of the Lagrangian of a transcription, point by point (docs/collocation.md
+ * section 7).
  *
  * At every evaluation point the Lagrangian contributes wf^T f + wy^T y, with weights wf
  * collected from the defect multipliers and wy from the path, slack and objective terms.
- * Its gradient over the point's variables V = (x, u, p) is J^T (wf, wy); the columns of
- * the Hessian block are central differences of that gradient, then symmetrised.  The
- * error is O(h^2) with h = eps^(1/3) max(|v|, scale): about 1e-10 relative. */
+ * Its Hessian over the point's variables V = (x, u, p) comes either from the OCP's
+ * second-order callback (values in the order of its pat_hess, placed by hp.ocp_pos) or
+ * from differences: the columns are central (forward) differences of the gradient
+ * J^T (wf, wy), then symmetrised, with error O(h^2), h = eps^(1/3) max(|v|, scale):
+ * about 1e-10 relative.  Either way the point fills its entries of c->hp, which are
+ * scattered in the order of pattern.c, the p x p ones summed into one shared block. */
 #include "colloc_impl.h"
 
 #include <float.h>
@@ -77,9 +80,17 @@ static void lag_grad(const ro_colloc *c, const cbuf *B, const double *wf, const 
 typedef struct hscratch {
   double *xu, *p;     /* perturbed point */
   double *gp, *gm;    /* gradients at +h, -h */
-  double *H;          /* nv x nv dense, column-major */
+  double *H;          /* nv x nv dense, column-major (differences) */
+  double *L;          /* [hp.n] the point's entries */
+  double *Hv;         /* [nnz pat_hess] the OCP's values */
   cbuf B;             /* Jacobians at the perturbed point */
 } hscratch;
+
+size_t ro_colloc_hess_scratch(const ro_ocp *o)
+{
+  size_t nv = (size_t)(o->nx + o->nu + o->np);
+  return 3 * nv + nv * nv + nv * (nv + 1) / 2 + (o->pat_hess ? (size_t)o->pat_hess->p[nv] : 0);
+}
 
 static hscratch scratch(const ro_colloc *c)
 {
@@ -92,6 +103,8 @@ static hscratch scratch(const ro_colloc *c)
   s.gp = w, w += nv;
   s.gm = w, w += nv;
   s.H = w, w += nv * nv;
+  s.L = w, w += nv * (nv + 1) / 2;
+  s.Hv = w, w += o->pat_hess ? o->pat_hess->p[nv] : 0;
   s.B.f = w, w += o->nx;
   s.B.y = w, w += o->ny;
   s.B.fx = w, w += o->nx * o->nx;
@@ -173,20 +186,23 @@ static int point_hessian(const ro_colloc *c, const double *v, ro_int q, hscratch
   return 0;
 }
 
-/* Gauss-Newton part 2 w y_x y_x^T of the mean-square objective at point q. */
-static void add_gauss_newton(const ro_colloc *c, ro_int q, double a, hscratch *S, ro_int nv)
+/* d y_k / d V_i at point buffer B. */
+static double out_grad(const ro_ocp *o, const cbuf *B, ro_int k, ro_int i)
 {
-  const ro_ocp *o = c->ocp;
+  ro_int nxu = o->nx + o->nu;
+  if (i < o->nx) return B->yx[k + o->ny * i];
+  return i < nxu ? B->yu[k + o->ny * (i - o->nx)] : B->yp[k + o->ny * (i - nxu)];
+}
+
+/* Gauss-Newton part 2 w y_V y_V^T of the mean-square objective at point q (a = 2 w times
+ * the objective factor) into the point's entries L. */
+static void add_gauss_newton(const ro_colloc *c, ro_int q, double a, double *L)
+{
+  const hpat *hp = &c->hp;
   const cbuf *B = &c->buf[q];
-  double *g = S->gp;
-  ro_int k = c->obj;
-  for (ro_int i = 0; i < nv; i++) {
-    if (i < o->nx) g[i] = B->yx[k + o->ny * i];
-    else if (i < o->nx + o->nu) g[i] = B->yu[k + o->ny * (i - o->nx)];
-    else g[i] = B->yp[k + o->ny * (i - o->nx - o->nu)];
-  }
-  for (ro_int j = 0; j < nv; j++)
-    for (ro_int i = 0; i < nv; i++) S->H[i + nv * j] += a * g[i] * g[j];
+  for (ro_int t = 0; t < hp->ngn; t++)
+    L[hp->gn_pos[t]] += a * out_grad(c->ocp, B, c->obj, hp->gn_row[t]) *
+                        out_grad(c->ocp, B, c->obj, hp->gn_col[t]);
 }
 
 static int has_weight(const ro_colloc *c, ro_int q)
@@ -195,6 +211,56 @@ static int has_weight(const ro_colloc *c, ro_int q)
   for (ro_int i = 0; i < o->nx; i++) if (c->wf[q * o->nx + i] != 0.0) return 1;
   for (ro_int k = 0; k < o->ny; k++) if (c->wy[q * o->ny + k] != 0.0) return 1;
   return 0;
+}
+
+/* Point q's entries by differences of the Jacobian, symmetrised. */
+static int diff_values(const ro_colloc *c, const double *v, ro_int q, hscratch *S)
+{
+  ro_int nv;
+  if (point_hessian(c, v, q, S, &nv)) return 1;
+  for (ro_int e = 0; e < c->hp.n; e++) {
+    ro_int i = c->hp.row[e], j = c->hp.col[e];
+    if (i < nv) S->L[e] = 0.5 * (S->H[i + nv * j] + S->H[j + nv * i]);
+  }
+  return 0;
+}
+
+/* Point q's entries from the OCP's second-order callback (only its (x, u) entries are
+ * meaningful where p is inactive; the others are not scattered). */
+static int ocp_values(const ro_colloc *c, const double *v, ro_int q, hscratch *S)
+{
+  const ro_ocp *o = c->ocp;
+  const cpoint *P = &c->pt[q];
+  int r = o->hess(o->data, P->s, P->side, v + P->xv, o->nu ? v + P->uv : NULL, v,
+                  c->wf + q * o->nx, c->wy + q * o->ny, P->pact, S->Hv);
+  if (r) return r;
+  for (ro_int k = 0; k < o->pat_hess->p[c->hp.nv]; k++) S->L[c->hp.ocp_pos[k]] += S->Hv[k];
+  return 0;
+}
+
+static int point_values(const ro_colloc *c, const double *v, ro_int q, double obj_factor,
+                        hscratch *S)
+{
+  const cpoint *P = &c->pt[q];
+  memset(S->L, 0, sizeof(double) * (size_t)c->hp.n);
+  if (has_weight(c, q)) {
+    int r = c->hess_ocp ? ocp_values(c, v, q, S) : diff_values(c, v, q, S);
+    if (r) return r;
+  }
+  if (c->kind == RO_OBJ_MEAN_SQUARE && P->w > 0 && c->obj >= 0)
+    add_gauss_newton(c, q, obj_factor * 2.0 * P->w, S->L);
+  return 0;
+}
+
+/* Point q's entries into the triplet values at *n, its p x p entries into pp. */
+static void scatter(const ro_colloc *c, ro_int q, const double *L, double *val, ro_int *n,
+                    double *pp)
+{
+  const hpat *hp = &c->hp;
+  ro_int nxp = hp->n_xu + hp->n_xp;
+  int pact = c->pt[q].pact;
+  for (ro_int e = 0; e < (pact ? nxp : hp->n_xu); e++) val[(*n)++] = L[e];
+  for (ro_int e = nxp; pact && e < hp->n; e++) pp[e - nxp] += L[e];
 }
 
 int ro_colloc_hesss_cb(void *d, ro_int *irow, ro_int *jcol)
@@ -209,34 +275,20 @@ int ro_colloc_hess_cb(void *d, const double *v, int new_x, double obj_factor,
                       const double *lam, int new_lambda, double *val)
 {
   ro_colloc *c = d;
-  const ro_ocp *o = c->ocp;
-  const ro_int nxu = o->nx + o->nu, np = o->np;
   (void)new_x, (void)new_lambda;
   if (ro_colloc_eval_points(c, v, 1)) return 1;
   collect_weights(c, v, obj_factor, lam);
   hscratch S = scratch(c);
   double *pp = val + c->hess_pp;
-  memset(pp, 0, sizeof(double) * (size_t)(np * (np + 1) / 2));
+  memset(pp, 0, sizeof(double) * (size_t)(c->nnz_hess - c->hess_pp));
   ro_int n = 0;
   for (ro_int q = 0; q < c->npt; q++) {
-    const cpoint *P = &c->pt[q];
-    ro_int nv = nxu + (P->pact ? np : 0);
-    int active = has_weight(c, q) || (c->kind == RO_OBJ_MEAN_SQUARE && P->w > 0);
-    if (active) {
-      memset(S.H, 0, sizeof(double) * (size_t)(nv * nv));
-      if (has_weight(c, q) && point_hessian(c, v, q, &S, &nv)) return 1;
-      if (c->kind == RO_OBJ_MEAN_SQUARE && P->w > 0 && c->obj >= 0)
-        add_gauss_newton(c, q, obj_factor * 2.0 * P->w, &S, nv);
+    int r = point_values(c, v, q, obj_factor, &S);
+    if (r) {
+      c->eval_error = r;
+      return 1;
     }
-    for (ro_int a = 0; a < nxu; a++) {
-      for (ro_int b = 0; b <= a; b++)
-        val[n++] = active ? 0.5 * (S.H[a + nv * b] + S.H[b + nv * a]) : 0.0;
-      for (ro_int b = 0; P->pact && b < np; b++)
-        val[n++] = active ? 0.5 * (S.H[a + nv * (nxu + b)] + S.H[nxu + b + nv * a]) : 0.0;
-    }
-    for (ro_int a = 0; active && P->pact && a < np; a++)
-      for (ro_int b = 0; b <= a; b++)
-        pp[a * (a + 1) / 2 + b] += 0.5 * (S.H[nxu + a + nv * (nxu + b)] + S.H[nxu + b + nv * (nxu + a)]);
+    scatter(c, q, S.L, val, &n, pp);
   }
   return n == c->hess_pp ? 0 : -1;
 }

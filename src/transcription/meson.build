@@ -10,6 +10,7 @@ ro_sources += files(
   'mesh.c',
   'objective.c',
   'ocp.c',
+  'ocp_check.c',
   'pattern.c',
   'scheme.c',
   'verify.c',

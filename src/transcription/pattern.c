@@ -1,6 +1,6 @@
 /* Jacobian and Hessian triplet structures of a transcription, built once
- * (docs/collocation.md, "Derivatives").  eval.c and hess.c fill values in exactly the
- * order written here. */
+ * (docs/collocation.md sections 6 and 7.2).  eval.c and hess.c fill values in exactly
+ * the order written here. */
 #include "colloc_impl.h"
 #include "railopt/alloc.h"
 
@@ -120,34 +120,154 @@ static void jac_rest(ro_colloc *c, ro_int *n)
     }
 }
 
-/* Hessian: per point a lower triangle over (x, u) and the block (x, u) x p; then one
- * shared p x p lower triangle.  Variables p come first, so p columns are below. */
+/* NLP variable of entry a of a point's V = (x, u, p); parameters come first in v. */
+static ro_int var_of(const ro_ocp *o, const cpoint *P, ro_int a)
+{
+  ro_int nxu = o->nx + o->nu;
+  return a < o->nx ? P->xv + a : a < nxu ? P->uv + (a - o->nx) : a - nxu;
+}
+
+/* Append the lower-triangle triplet of local entry e of point P (or only count). */
+static void hput(ro_colloc *c, ro_int *n, const cpoint *P, ro_int e)
+{
+  ro_int va = var_of(c->ocp, P, c->hp.row[e]), vb = var_of(c->ocp, P, c->hp.col[e]);
+  if (c->hrow) c->hrow[*n] = va > vb ? va : vb, c->hcol[*n] = va > vb ? vb : va;
+  (*n)++;
+}
+
+/* Hessian: per point its (x, u) entries and, where p is active, its p x (x, u) entries;
+ * then the shared p x p block (docs/collocation.md 7.2). */
 static ro_int hess_walk(ro_colloc *c)
 {
-  const ro_ocp *o = c->ocp;
-  ro_int n = 0, nxu = o->nx + o->nu;
+  const hpat *hp = &c->hp;
+  ro_int n = 0, nxp = hp->n_xu + hp->n_xp;
   for (ro_int q = 0; q < c->npt; q++) {
     const cpoint *P = &c->pt[q];
-    for (ro_int a = 0; a < nxu; a++) {
-      ro_int va = a < o->nx ? P->xv + a : P->uv + (a - o->nx);
-      for (ro_int b = 0; b <= a; b++) {
-        ro_int vb = b < o->nx ? P->xv + b : P->uv + (b - o->nx);
-        if (c->hrow) c->hrow[n] = va > vb ? va : vb, c->hcol[n] = va > vb ? vb : va;
-        n++;
-      }
-      for (ro_int b = 0; P->pact && b < o->np; b++) {
-        if (c->hrow) c->hrow[n] = va, c->hcol[n] = b;
-        n++;
-      }
-    }
+    for (ro_int e = 0; e < (P->pact ? nxp : hp->n_xu); e++) hput(c, &n, P, e);
   }
   c->hess_pp = n;
-  for (ro_int a = 0; a < o->np; a++)
-    for (ro_int b = 0; b <= a; b++) {
-      if (c->hrow) c->hrow[n] = a, c->hcol[n] = b;
-      n++;
-    }
+  for (ro_int e = nxp; e < hp->n; e++) hput(c, &n, &c->pt[0], e);
   return n;
+}
+
+/* Mark the entries a point computes in the nv x nv lower mask: every one for
+ * differences, else the OCP's pattern (checked) and the Gauss-Newton pairs. */
+static ro_status hess_mask(const ro_colloc *c, ro_int *idx, ro_error *err)
+{
+  const ro_ocp *o = c->ocp;
+  const ro_int nv = c->hp.nv;
+  const ro_csc *H = o->pat_hess;
+  for (ro_int j = 0; j < nv; j++)
+    for (ro_int i = j; i < nv; i++) idx[i + nv * j] = c->hess_ocp ? -1 : 0;
+  for (ro_int j = 0; c->hess_ocp && j < nv; j++)
+    for (ro_int e = H->p[j]; e < H->p[j + 1]; e++) {
+      if (H->i[e] < j || H->i[e] >= nv)
+        return ro_error_set(err, RO_ERR_INPUT, "collocation: %s: pat_hess entry (%d, %d) is not in "
+                            "the lower triangle of %d x %d", o->name, H->i[e], j, nv, nv);
+      idx[H->i[e] + nv * j] = 0;
+    }
+  for (ro_int t = 0; t < c->hp.ngn; t++) idx[c->hp.gn_row[t] + nv * c->hp.gn_col[t]] = 0;
+  return RO_OK;
+}
+
+/* Number the marked entries block by block: (x,u) x (x,u), p x (x,u), p x p. */
+static void hess_number(ro_colloc *c, ro_int *idx)
+{
+  hpat *hp = &c->hp;
+  const ro_int nv = hp->nv, nxu = c->ocp->nx + c->ocp->nu;
+  ro_int n = 0;
+  for (int blk = 0; blk < 3; blk++) {
+    for (ro_int j = 0; j < nv; j++)
+      for (ro_int i = j; i < nv; i++) {
+        int b = i < nxu ? 0 : j < nxu ? 1 : 2;
+        if (b != blk || idx[i + nv * j] < 0) continue;
+        if (hp->row) hp->row[n] = i, hp->col[n] = j;
+        idx[i + nv * j] = n++;
+      }
+    if (blk == 0) hp->n_xu = n;
+    if (blk == 1) hp->n_xp = n - hp->n_xu;
+  }
+  hp->n = n;
+}
+
+/* Gauss-Newton pairs of the mean-square objective: the objective output's Jacobian
+ * pattern over V, every pair i >= j (only counted when gn_row is NULL). */
+static void gn_pairs(ro_colloc *c)
+{
+  const ro_ocp *o = c->ocp;
+  hpat *hp = &c->hp;
+  ro_int k = c->obj, nx = o->nx, nxu = nx + o->nu, nz = 0, t = 0;
+  ro_int *vars = hp->gn_pos; /* borrowed as scratch until the positions are known */
+  if (c->kind != RO_OBJ_MEAN_SQUARE || k < 0) return;
+  const csr *rows[3] = {&c->yx_rows, &c->yu_rows, &c->yp_rows};
+  ro_int off[3] = {0, nx, nxu};
+  for (int b = 0; b < 3; b++)
+    for (ro_int e = rows[b]->ptr[k]; (b != 1 || o->nu) && e < rows[b]->ptr[k + 1]; e++, nz++)
+      if (hp->gn_row) vars[nz] = off[b] + rows[b]->col[e];
+  for (ro_int a = 0; a < nz; a++)
+    for (ro_int b = 0; b <= a; b++, t++)
+      if (hp->gn_row) {
+        ro_int i = vars[a], j = vars[b];
+        hp->gn_row[t] = i > j ? i : j, hp->gn_col[t] = i > j ? j : i;
+      }
+  hp->ngn = t;
+}
+
+void ro_colloc_hess_pattern_free(ro_colloc *c)
+{
+  hpat *hp = &c->hp;
+  ro_free(hp->row), ro_free(hp->ocp_pos), ro_free(hp->gn_row);
+  ro_free(c->hrow), ro_free(c->hcol);
+  memset(hp, 0, sizeof *hp);
+  c->hrow = c->hcol = NULL;
+}
+
+/* The point entries (hp) from the mask idx[nv * nv]. */
+static ro_status hess_local(ro_colloc *c, ro_int *idx, ro_error *err)
+{
+  hpat *hp = &c->hp;
+  const ro_csc *H = c->ocp->pat_hess;
+  ro_int nh = c->hess_ocp ? H->p[hp->nv] : 0;
+  gn_pairs(c); /* count */
+  hp->gn_row = ro_malloc(sizeof(ro_int) * (size_t)(3 * hp->ngn + hp->nv + 1));
+  hp->ocp_pos = ro_malloc(sizeof(ro_int) * (size_t)(nh + 1));
+  if (!hp->gn_row || !hp->ocp_pos) return RO_ERR_NOMEM;
+  hp->gn_col = hp->gn_row + hp->ngn, hp->gn_pos = hp->gn_col + hp->ngn;
+  gn_pairs(c);
+  ro_status st = hess_mask(c, idx, err);
+  if (st != RO_OK) return st;
+  hess_number(c, idx); /* count */
+  hp->row = ro_malloc(sizeof(ro_int) * (size_t)(2 * hp->n + 1));
+  if (!hp->row) return RO_ERR_NOMEM;
+  hp->col = hp->row + hp->n;
+  hess_mask(c, idx, err);
+  hess_number(c, idx);
+  for (ro_int j = 0; j < hp->nv && nh; j++)
+    for (ro_int e = H->p[j]; e < H->p[j + 1]; e++) hp->ocp_pos[e] = idx[H->i[e] + hp->nv * j];
+  for (ro_int t = 0; t < hp->ngn; t++) hp->gn_pos[t] = idx[hp->gn_row[t] + hp->nv * hp->gn_col[t]];
+  return RO_OK;
+}
+
+ro_status ro_colloc_hess_pattern(ro_colloc *c, ro_error *err)
+{
+  const ro_ocp *o = c->ocp;
+  ro_colloc_hess_pattern_free(c);
+  c->hp.nv = o->nx + o->nu + o->np;
+  ro_int *idx = ro_malloc(sizeof(ro_int) * (size_t)(c->hp.nv * c->hp.nv + 1));
+  ro_status st = idx ? hess_local(c, idx, err) : RO_ERR_NOMEM;
+  ro_free(idx);
+  if (st == RO_OK) {
+    c->nnz_hess = hess_walk(c);
+    c->hrow = ro_malloc(sizeof(ro_int) * (size_t)(c->nnz_hess + 1));
+    c->hcol = ro_malloc(sizeof(ro_int) * (size_t)(c->nnz_hess + 1));
+    if (!c->hrow || !c->hcol) st = RO_ERR_NOMEM;
+  }
+  if (st == RO_ERR_NOMEM)
+    return ro_error_set(err, st, "collocation: out of memory (%d Hessian entries)", c->nnz_hess);
+  if (st != RO_OK) return st;
+  hess_walk(c);
+  c->nlp.nnz_hess = c->nnz_hess;
+  return RO_OK;
 }
 
 ro_status ro_colloc_patterns(ro_colloc *c, ro_error *err)
@@ -168,10 +288,5 @@ ro_status ro_colloc_patterns(ro_colloc *c, ro_error *err)
   n = 0;
   jac_defects(c, &n);
   jac_rest(c, &n);
-  c->nnz_hess = hess_walk(c);
-  c->hrow = ro_malloc(sizeof(ro_int) * (size_t)(c->nnz_hess + 1));
-  c->hcol = ro_malloc(sizeof(ro_int) * (size_t)(c->nnz_hess + 1));
-  if (!c->hrow || !c->hcol) return ro_error_set(err, RO_ERR_NOMEM, "collocation: out of memory (%d Hessian entries)", c->nnz_hess);
-  hess_walk(c);
-  return RO_OK;
+  return ro_colloc_hess_pattern(c, err);
 }
