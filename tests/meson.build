@@ -33,6 +33,7 @@ ro_tests += [['simulate_cli', ['test_simulate_cli.c', 'pkit.c'], 'fast']]
 # --- transcription and NLP (issue 4) ----------------------------------------
 ro_tests += [['colloc', ['test_colloc.c'], 'fast']]
 ro_tests += [['design', ['test_design.c'], 'fast']]
+ro_tests += [['hessian', ['test_hessian.c'], 'fast']]
 ro_tests += [['solve_cli', ['test_solve_cli.c', 'pkit.c'], 'fast']]
 ro_tests += [['validate_cli', ['test_validate_cli.c', 'pkit.c'], 'fast']]
 

@@ -138,7 +138,7 @@ ro_int ro_ocp_output_index(const ro_ocp *ocp, const char *name);
  *  and, when the OCP has hess, every entry of hess (with_p = 1) against
  *  Richardson-extrapolated central differences of the Jacobians, counting difference
  *  entries outside the declared patterns (chk->jac_missing, hess_missing).  Steps follow
- *  x_scale, u_scale and p_step (or p_scale).  hess_row_rel: the Hessian entries' floor
+ *  x_scale, u_scale and p_scale.  hess_row_rel: the Hessian entries' floor
  *  relative to their row's largest (docs/collocation.md section 7.6).  Allocates. */
 ro_status ro_ocp_check_point(const ro_ocp *o, double s, int side, const double *V,
                              const double *wf, const double *wy, double atol,

@@ -32,6 +32,18 @@ static int eval(void *d, double t, int side, const double *x, const double *u,
   return 0;
 }
 
+/* Hessian of wf^T f + wy^T y over V = (y1, y2, p), pattern (y1, y1), (p, p):
+ * d2 y / dy1^2 = 2; d2 f2 / dp^2 = -2 sin(pt) - 4 p t cos(pt) + (mu^2 + p^2) t^2 sin(pt). */
+static int hess(void *d, double t, int side, const double *x, const double *u,
+                const double *p, const double *wf, const double *wy, int with_p, double *H)
+{
+  (void)d, (void)side, (void)x, (void)u, (void)with_p;
+  double sp = sin(p[0] * t), cp = cos(p[0] * t);
+  H[0] = 2.0 * wy[0];
+  H[1] = wf[1] * (-2.0 * sp - 4.0 * p[0] * t * cp + (MU * MU + p[0] * p[0]) * t * t * sp);
+  return 0;
+}
+
 static void guess(double t, double *x, double *u, double *p)
 {
   (void)u;
@@ -52,6 +64,11 @@ ro_status ro_bench_betts_huffman(ro_ocp **out, ro_benchmark *b, ro_error *err)
   o->x_scale[1] = RO_PI;
   o->p_scale[0] = RO_PI;
   o->eval = eval;
+  static const ro_int diag[] = {0, 2};
+  if (ro_bench_diag_hessian(o, hess, diag, 2, err) != RO_OK) {
+    ro_ocp_free(o);
+    return RO_ERR_NOMEM;
+  }
   *b = (ro_benchmark){"betts-huffman",
                       "Betts & Huffman 2003, SIAM J. Optim. 14(1): exact solution p = pi, J = 0",
                       0.0, 1, RO_PI, RO_OBJ_INTEGRAL, 0, 0.01, guess};

@@ -24,6 +24,16 @@ static int eval(void *d, double t, int side, const double *x, const double *u,
   return 0;
 }
 
+/* Hessian of wf^T f + wy^T y over V = (x, u): f is linear, y = (x^2 + u^2)/2, so
+ * (x, x) = (u, u) = wy. */
+static int hess(void *d, double t, int side, const double *x, const double *u,
+                const double *p, const double *wf, const double *wy, int with_p, double *H)
+{
+  (void)d, (void)t, (void)side, (void)x, (void)u, (void)p, (void)wf, (void)with_p;
+  H[0] = H[1] = wy[0];
+  return 0;
+}
+
 static void guess(double t, double *x, double *u, double *p)
 {
   (void)p;
@@ -41,6 +51,11 @@ ro_status ro_bench_hypersensitive(ro_ocp **out, ro_benchmark *b, ro_error *err)
   o->x0_lo[0] = o->x0_hi[0] = 1.5;
   o->x1_lo[0] = o->x1_hi[0] = 1.0;
   o->eval = eval;
+  static const ro_int diag[] = {0, 1};
+  if (ro_bench_diag_hessian(o, hess, diag, 2, err) != RO_OK) {
+    ro_ocp_free(o);
+    return RO_ERR_NOMEM;
+  }
   *b = (ro_benchmark){"hypersensitive",
                       "Rao & Mease 2000 (linear case): J = 1.673093978373 from the closed-form solution",
                       1.673093978373, 0, 0.0, RO_OBJ_INTEGRAL, 0, 0.1, guess};

@@ -3,6 +3,7 @@ ro_sources += files(
   'betts_huffman.c',
   'double_integrator.c',
   'hypersensitive.c',
+  'pattern.c',
   'registry.c',
   'solve.c',
 )

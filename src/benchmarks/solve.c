@@ -62,6 +62,7 @@ ro_status ro_benchmark_solve(const char *name, ro_scheme sch, double h,
   ro_mesh_settings ms = ro_mesh_settings_default();
   ms.scheme = sch, ms.h_max = ms.h_min = h;
   if (st == RO_OK) st = ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, err);
+  if (st == RO_OK && set) st = ro_colloc_set_hessian(c, ro_colloc_hessian_for(set->hessian), err);
   if (st == RO_OK) st = solve_on(c, o, &b, set, check, out, err);
   ro_colloc_free(c);
   ro_ocp_free(o);

@@ -1,7 +1,8 @@
 /* The design problem as an OCP (design.h; docs/collocation.md, "The design OCP").
  * Chain rule to the parameters: df/dz = (df/dg) (dg/dA) N, with dg/dA from the
- * geometry module and N from the boundary conditions. */
-#include "railopt/design.h"
+ * geometry module and N from the boundary conditions; second derivatives in
+ * design_hess.c. */
+#include "design_impl.h"
 #include "railopt/alloc.h"
 
 #include <math.h>
@@ -12,39 +13,17 @@ static const char *const geom_names[RO_DG_N] = {"k", "dk", "ddk", "psi", "y",
                                                 "h", "dh", "phi", "dphi"};
 static const unsigned char geom_linear[RO_DG_N] = {1, 1, 1, 1, 1, 1, 1, 0, 0};
 
-typedef struct design {
-  ro_route route;          /* working copy; curve.A follows z */
-  const ro_model *m;
-  const ro_bc *bc;
-  ro_int nz, nA, ng, nym, ny;
-  double z[RO_MAX_COEF];   /* parameters of route.curve.A (cache key) */
-  int zset;
-  double cs;               /* samples cache: s, side, with d/dA, valid */
-  int cside, cdz, cvalid;
-  double *g;               /* [ng] geometry samples */
-  double *dgA;             /* [ng * nA] d sample / dA, row-major */
-  double *G;               /* [ng * nz] d sample / dz, column-major */
-  double *fg, *yg, *yx;    /* the model's Jacobians wrt samples, and its yx */
-  double *fx;              /* the model's fx (Lagrangian gradient) */
-  double *v;               /* [ng] gradient of the Lagrangian in the samples */
-  double gy[RO_DG_N];      /* geometry outputs at s */
-  double dgy[RO_DG_N * RO_MAX_COEF]; /* their d / dz, column-major RO_DG_N x nz */
-  ro_geom dgeom[RO_MAX_COEF];
-  ro_geom gref;            /* geometry at s (reference of the relative samples) */
-  ro_geom dgref[RO_MAX_COEF]; /* its derivatives in A */
-  const char **names;      /* [ny] output names */
-} design;
-
 static void design_free(void *d)
 {
   design *D = d;
   if (!D) return;
+  ro_design_hess_free(D);
   ro_free(D->g);
   ro_free(D->names);
   ro_free(D);
 }
 
-static void set_z(design *D, const double *z)
+void ro_design_set_z(design *D, const double *z)
 {
   if (D->nz == 0) return;
   if (D->zset && memcmp(z, D->z, sizeof(double) * (size_t)D->nz) == 0) return;
@@ -79,7 +58,7 @@ static void geom_outputs(design *D, int want_dz)
 }
 
 /* Samples at every model position relative to the frame at s (ro_samples_rebase), and
- * d samples / dA when wanted. */
+ * d samples / dA when wanted; the piece of each position. */
 static void samples_only(design *D, double s, int side, int want_dz)
 {
   const ro_model *m = D->m;
@@ -93,6 +72,7 @@ static void samples_only(design *D, double s, int side, int want_dz)
     ro_geom g;
     ro_route_eval(&D->route, s + m->offsets[j], side, &g);
     ro_geom_samples(&g, D->g + j * RO_GS_N);
+    D->piece[j] = g.piece;
     if (!want_dz) continue;
     ro_route_eval_dA(&D->route, s + m->offsets[j], side, D->dgeom);
     for (ro_int i = 0; i < D->nA; i++) {
@@ -106,8 +86,7 @@ static void samples_only(design *D, double s, int side, int want_dz)
     ro_samples_rebase(m->offsets, m->npos, D->dgref[i].psi, D->dgref[i].y, D->dgA + i, D->nA);
 }
 
-/* samples_only() and the chain G = (dg/dA) N. */
-static void samples(design *D, double s, int side, int want_dz)
+void ro_design_samples(design *D, double s, int side, int want_dz)
 {
   samples_only(D, s, side, want_dz);
   if (!want_dz) return;
@@ -138,9 +117,9 @@ static int eval(void *d, double s, int side, const double *x, const double *u,
   design *D = d;
   const ro_model *m = D->m;
   (void)u, (void)fu, (void)yu;
-  set_z(D, p);
+  ro_design_set_z(D, p);
   int want_dz = D->nz > 0 && (fp || yp);
-  samples(D, s, side, want_dz);
+  ro_design_samples(D, s, side, want_dz);
   int r = m->eval(m->data, s, x, D->g, f, y, fx, fp ? D->fg : NULL, yx ? D->yx : NULL,
                   yp ? D->yg : NULL);
   if (r) return r;
@@ -175,18 +154,22 @@ static void grad_x(const design *D, const double *wf, const double *wy, double *
   }
 }
 
+double ro_design_sample_grad(const design *D, const double *wf, const double *wy, ro_int q)
+{
+  const ro_int nx = D->m->nx, ny = D->nym;
+  double s = 0.0;
+  for (ro_int r = 0; r < nx; r++) s += D->fg[r + nx * q] * wf[r];
+  for (ro_int k = 0; k < ny; k++)
+    if (wy[k] != 0.0) s += D->yg[k + ny * q] * wy[k];
+  return s;
+}
+
 /* gp = N^T (dg/dA^T v + d(geometry outputs)/dA^T wy_geom), v = fg^T wf + yg^T wy. */
 static void grad_p(design *D, const double *wf, const double *wy, double *gp)
 {
-  const ro_int nx = D->m->nx, ny = D->nym, ng = D->ng, nA = D->nA;
+  const ro_int ny = D->nym, ng = D->ng, nA = D->nA;
   double a[RO_MAX_COEF];
-  for (ro_int q = 0; q < ng; q++) {
-    double s = 0.0;
-    for (ro_int r = 0; r < nx; r++) s += D->fg[r + nx * q] * wf[r];
-    for (ro_int k = 0; k < ny; k++)
-      if (wy[k] != 0.0) s += D->yg[k + ny * q] * wy[k];
-    D->v[q] = s;
-  }
+  for (ro_int q = 0; q < ng; q++) D->v[q] = ro_design_sample_grad(D, wf, wy, q);
   for (ro_int i = 0; i < nA; i++) {
     double dv[RO_DG_N];
     ro_design_geom_values(&D->dgref[i], dv);
@@ -209,7 +192,7 @@ static int lag_grad(void *d, double s, int side, const double *x, const double *
   design *D = d;
   const ro_model *m = D->m;
   (void)u, (void)gu;
-  set_z(D, p);
+  ro_design_set_z(D, p);
   int want_p = gp && D->nz > 0;
   samples_only(D, s, side, want_p);
   int r = m->eval(m->data, s, x, D->g, NULL, NULL, D->fx, want_p ? D->fg : NULL, D->yx,
@@ -334,6 +317,11 @@ ro_status ro_design_ocp_create(const ro_route *route, const ro_model *model,
     return ro_error_set(err, st, st == RO_ERR_UNSUPPORTED ? "design: more than %d breakpoints"
                                                           : "design: out of memory (%d)",
                         RO_OCP_MAX_BREAKS);
+  }
+  st = ro_design_hess_setup(o, D, err);
+  if (st != RO_OK) {
+    ro_ocp_free(o); /* frees D through destroy */
+    return st;
   }
   *out = o;
   return RO_OK;

@@ -2,6 +2,7 @@
 ro_sources += files(
   'bounds.c',
   'colloc.c',
+  'design_hess.c',
   'design_ocp.c',
   'eval.c',
   'guess.c',

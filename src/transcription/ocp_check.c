@@ -103,7 +103,10 @@ static int hess_cb(void *d, const double *x, int new_x, double obj_factor,
                  P->V + o->nx + o->nu, lam, lam + o->nx, 1, val);
 }
 
-/* Steps of the checker: 1 / (typical magnitude) as the NLP's variable scaling. */
+/* Steps of the checker: 1 / (typical magnitude) as the NLP's variable scaling.  For p
+ * that is p_scale, not the smaller p_step of the transcription's Hessian differences:
+ * the extrapolated differences are accurate to O(h^4), and steps of cbrt(eps) p_step
+ * lose digits to the cancellation in the design OCP's relative samples (docs 7.6). */
 static int scaling_cb(void *d, double *obj, double *xs, double *gs)
 {
   pnlp *P = d;
@@ -132,8 +135,7 @@ static void typical(pnlp *P)
   const ro_ocp *o = P->o;
   for (ro_int k = 0; k < o->nx; k++) P->typ[k] = o->x_scale[k];
   for (ro_int k = 0; k < o->nu; k++) P->typ[o->nx + k] = o->u_scale[k];
-  for (ro_int k = 0; k < o->np; k++)
-    P->typ[o->nx + o->nu + k] = o->p_step > 0 ? o->p_step : o->p_scale[k];
+  for (ro_int k = 0; k < o->np; k++) P->typ[o->nx + o->nu + k] = o->p_scale[k];
 }
 
 static ro_nlp point_nlp(pnlp *P)
