@@ -14,3 +14,5 @@ executable('bench_shoot', 'bench_shoot.c',
   include_directories: inc, dependencies: [railopt_dep])
 executable('bench_sens', 'bench_sens.c',
   include_directories: inc, dependencies: [railopt_dep, gsl_dep])
+executable('bench_hess', 'bench_hess.c',
+  include_directories: inc, dependencies: [railopt_dep])
