@@ -17,6 +17,7 @@
 
 #include <cjson/cJSON.h>
 
+#include "railopt/alloc.h"
 #include "railopt/benchmarks.h"
 #include "railopt/design.h"
 #include "railopt/pipeline.h"
@@ -551,6 +552,40 @@ static void test_solve_report(void)
   }
 }
 
+/* Allocation failures in every setup of this issue: each fails cleanly (a status, no
+ * object, no leak under -Db_sanitize=address) until enough allocations succeed. */
+static void test_alloc(void)
+{
+  int done[3] = {0, 0, 0};
+  for (long k = 0; k < 200 && !(done[0] && done[1] && done[2]); k++) {
+    ro_error err;
+    ro_model_hdiff *w = NULL;
+    ro_ocp *o = NULL, *b = NULL;
+    ro_benchmark bi;
+    ro_colloc *c = NULL;
+    ro_mesh_settings ms = ro_mesh_settings_default();
+    ro_alloc_fail_after(k);
+    ro_status s0 = ro_model_hdiff_create(D2.m, &w, &err);
+    ro_alloc_fail_after(k);
+    ro_status s1 = ro_design_ocp_create(&D2.route, D2.m, D2.bc, &o, &err);
+    ro_alloc_fail_after(k);
+    ro_status s2 = ro_benchmark_create("betts-huffman", &b, &bi, &err);
+    if (s2 == RO_OK) s2 = ro_colloc_create(b, &ms, bi.kind, bi.obj_output, &c, &err);
+    if (s2 == RO_OK) s2 = ro_colloc_set_hessian(c, RO_COLLOC_HESS_CENTRAL, &err);
+    if (s2 == RO_OK) s2 = ro_colloc_set_hessian(c, RO_COLLOC_HESS_OCP, &err);
+    ro_alloc_fail_after(-1);
+    CU_ASSERT((s0 == RO_OK) == (w != NULL) && (s0 == RO_OK || s0 == RO_ERR_NOMEM));
+    CU_ASSERT((s1 == RO_OK) == (o != NULL) && (s1 == RO_OK || s1 == RO_ERR_NOMEM));
+    CU_ASSERT(s2 == RO_OK || s2 == RO_ERR_NOMEM);
+    done[0] |= s0 == RO_OK, done[1] |= s1 == RO_OK, done[2] |= s2 == RO_OK;
+    ro_model_hdiff_free(w);
+    ro_ocp_free(o);
+    ro_colloc_free(c);
+    ro_ocp_free(b);
+  }
+  CU_ASSERT(done[0] && done[1] && done[2]);
+}
+
 int main(void)
 {
   static CU_TestInfo model_tests[] = {
@@ -568,6 +603,7 @@ int main(void)
       {"derivative checker on the exact path", test_nlp_check_exact},
       {"methods and fallback", test_methods},
       {"solve report names the Hessian", test_solve_report},
+      {"allocation failures", test_alloc},
       CU_TEST_INFO_NULL};
   static CU_SuiteInfo suites[] = {
       {"model", init_case2, clean_case2, NULL, NULL, model_tests},

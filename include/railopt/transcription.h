@@ -128,7 +128,8 @@ typedef enum ro_colloc_hessian {
 
 /** Choose the Hessian (setup: rebuilds its triplet structure when the method changes,
  *  so call it before handing the NLP to a solver).  RO_ERR_INPUT for RO_COLLOC_HESS_OCP
- *  when the OCP has no hess. */
+ *  when the OCP has no hess; after RO_ERR_NOMEM the NLP has no Hessian (nnz_hess = 0:
+ *  the solver falls back to limited-memory) until a later call succeeds. */
 ro_status ro_colloc_set_hessian(ro_colloc *c, ro_colloc_hessian how, ro_error *err);
 
 /** The transcription's method for a solver Hessian choice (solver.h): exact -> EXACT,

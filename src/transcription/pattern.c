@@ -220,6 +220,7 @@ void ro_colloc_hess_pattern_free(ro_colloc *c)
   ro_free(c->hrow), ro_free(c->hcol);
   memset(hp, 0, sizeof *hp);
   c->hrow = c->hcol = NULL;
+  c->nnz_hess = c->hess_pp = c->nlp.nnz_hess = 0; /* no exact Hessian until rebuilt */
 }
 
 /* The point entries (hp) from the mask idx[nv * nv]. */
