@@ -181,10 +181,12 @@ static void test_model_hess_diff(void)
 
 /* --------------------------------------------------------------- cant curvature */
 
-/* ro_route_cant_d2A against central differences in A of ro_route_eval_dA's
- * w . (dphi, ddphi, dddphi)/dA_i, for degrees 5..11 at random points of the transition
- * and at both its ends; step 1e-6 (the fields are polynomial in A through u, smooth:
- * error ~1e-10 relative).  Elsewhere and for other families nothing is added. */
+/* ro_route_cant_d2A against Richardson-extrapolated central differences in A of
+ * ro_route_eval_dA's w . d(phi, dphi, ddphi)/dA_i, for degrees 5..11 at random points of
+ * the transition and at both its ends, relative to the largest entry: step 1e-4 (plain
+ * central differences measured 7.9e-6 at h = 1e-4, h^2 truncation, and 1.1e-6 at 1e-7,
+ * rounding; extrapolated they reach ~1e-9), so 1e-7 is allowed.  Elsewhere and for
+ * other families nothing is added. */
 static void test_cant_d2A(void)
 {
   double worst = 0.0;
@@ -202,16 +204,18 @@ static void test_cant_d2A(void)
       CU_ASSERT_EQUAL(ro_route_cant_d2A(&r, s, side, w, H), 1);
       for (ro_int k = 0; k < na * na; k++) Hmax = fmax(Hmax, fabs(H[k]));
       for (ro_int j = 0; j < na; j++) {
-        double a0 = r.curve.A[j], hs = 1e-6, g[2][RO_MAX_COEF];
-        for (int sg = 0; sg < 2; sg++) {
+        double a0 = r.curve.A[j], hs = 1e-4, g[4][RO_MAX_COEF];
+        for (int sg = 0; sg < 4; sg++) { /* A_j + h, - h, + h/2, - h/2 */
           ro_geom dg[RO_MAX_COEF];
-          r.curve.A[j] = a0 + (sg ? -hs : hs);
+          r.curve.A[j] = a0 + ((sg & 1) ? -1 : 1) * (sg < 2 ? hs : 0.5 * hs);
           ro_route_eval_dA(&r, s, side, dg);
           for (ro_int i = 0; i < na; i++) g[sg][i] = w[0] * dg[i].phi + w[1] * dg[i].dphi + w[2] * dg[i].ddphi;
         }
         r.curve.A[j] = a0;
-        for (ro_int i = 0; i < na; i++)
-          worst = fmax(worst, fabs(H[i + na * j] - (g[0][i] - g[1][i]) / (2 * hs)) / Hmax);
+        for (ro_int i = 0; i < na; i++) {
+          double d1 = (g[0][i] - g[1][i]) / (2 * hs), d2 = (g[2][i] - g[3][i]) / hs;
+          worst = fmax(worst, fabs(H[i + na * j] - (4.0 * d2 - d1) / 3.0) / Hmax);
+        }
       }
     }
     double H[RO_MAX_COEF * RO_MAX_COEF] = {0}, w[3] = {1, 1, 1};

@@ -154,7 +154,9 @@ static void grad_x(const design *D, const double *wf, const double *wy, double *
   }
 }
 
-double ro_design_sample_grad(const design *D, const double *wf, const double *wy, ro_int q)
+/* dL/dg_q (design_impl.h), inlined in grad_p: the differences call it ng times per
+ * gradient. */
+static inline double sample_grad(const design *D, const double *wf, const double *wy, ro_int q)
 {
   const ro_int nx = D->m->nx, ny = D->nym;
   double s = 0.0;
@@ -164,12 +166,17 @@ double ro_design_sample_grad(const design *D, const double *wf, const double *wy
   return s;
 }
 
+double ro_design_sample_grad(const design *D, const double *wf, const double *wy, ro_int q)
+{
+  return sample_grad(D, wf, wy, q);
+}
+
 /* gp = N^T (dg/dA^T v + d(geometry outputs)/dA^T wy_geom), v = fg^T wf + yg^T wy. */
 static void grad_p(design *D, const double *wf, const double *wy, double *gp)
 {
   const ro_int ny = D->nym, ng = D->ng, nA = D->nA;
   double a[RO_MAX_COEF];
-  for (ro_int q = 0; q < ng; q++) D->v[q] = ro_design_sample_grad(D, wf, wy, q);
+  for (ro_int q = 0; q < ng; q++) D->v[q] = sample_grad(D, wf, wy, q);
   for (ro_int i = 0; i < nA; i++) {
     double dv[RO_DG_N];
     ro_design_geom_values(&D->dgref[i], dv);
