@@ -210,7 +210,8 @@ static split time_mode(setup *S, ro_colloc_hessian how, ro_error *err)
 static split median_split(split *a, int reps)
 {
   double t[3][64];
-  for (int k = 0; k < reps; k++) t[0][k] = a[k].total, t[1][k] = a[k].model_hess, t[2][k] = a[k].model_eval;
+  for (int k = 0; k < reps; k++)
+    t[0][k] = a[k].total, t[1][k] = a[k].model_hess, t[2][k] = a[k].model_eval;
   split m = a[0];
   m.total = median(t[0], reps), m.model_hess = median(t[1], reps), m.model_eval = median(t[2], reps);
   return m;

@@ -130,8 +130,10 @@ int ro_route_cant_d2A(const ro_route *r, double s, int side, const double *w, do
     for (int a = 0; a < 3; a++) U[a][i] = hb * fA[a];
   }
   for (int a = 0; a < 3; a++)
-    for (ro_int j = 0; j < n; j++) WU[a][j] = W[a][0] * U[0][j] + W[a][1] * U[1][j] + W[a][2] * U[2][j];
+    for (ro_int j = 0; j < n; j++)
+      WU[a][j] = W[a][0] * U[0][j] + W[a][1] * U[1][j] + W[a][2] * U[2][j];
   for (ro_int j = 0; j < n; j++) /* H += U^T W U */
-    for (ro_int i = 0; i < n; i++) H[i + n * j] += U[0][i] * WU[0][j] + U[1][i] * WU[1][j] + U[2][i] * WU[2][j];
+    for (ro_int i = 0; i < n; i++)
+      H[i + n * j] += U[0][i] * WU[0][j] + U[1][i] * WU[1][j] + U[2][i] * WU[2][j];
   return 1;
 }

@@ -212,9 +212,9 @@ ro_status ro_nlp_check_derivatives_tol(const ro_nlp *nlp, const double *x,
   for (ro_int j = 0; st == RO_OK && j < w.n; j++) {
     int bad = column(nlp, &w, cons, j, w.m);
     if (!bad)
-      compare_column(w.J, j, w.a, w.noise, w.jrmax, w.m, atol, RO_JAC_ROW_REL, &chk->jac_worst, &chk->jac_row,
-                     &chk->jac_col, &chk->jac_analytic, &chk->jac_fd, &chk->jac_checked,
-                     &chk->jac_missing, 0);
+      compare_column(w.J, j, w.a, w.noise, w.jrmax, w.m, atol, RO_JAC_ROW_REL, &chk->jac_worst,
+                     &chk->jac_row, &chk->jac_col, &chk->jac_analytic, &chk->jac_fd,
+                     &chk->jac_checked, &chk->jac_missing, 0);
     if (!bad && w.nzh) {
       bad = column(nlp, &w, lag_grad, j, w.n);
       if (!bad)

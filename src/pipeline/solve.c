@@ -148,7 +148,8 @@ static ro_status transcribe(solve_ctx *c, ro_design_result *res, ro_error *err)
   output_scales(c, &res->sim_init.traj);
   bound_hint(c, res);
   st = ro_colloc_create(c->ocp, &p->mesh, p->objective.kind, obj, &c->col, err);
-  if (st == RO_OK) st = ro_colloc_set_hessian(c->col, ro_colloc_hessian_for(p->solver.hessian), err);
+  if (st == RO_OK)
+    st = ro_colloc_set_hessian(c->col, ro_colloc_hessian_for(p->solver.hessian), err);
   if (st == RO_OK) /* say which Hessian, the fallback included (docs/collocation.md 7.5) */
     snprintf(res->hessian_used, sizeof res->hessian_used, "%s",
              p->solver.hessian == RO_HESSIAN_LIMITED_MEMORY ? "limited-memory"

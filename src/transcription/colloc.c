@@ -134,7 +134,8 @@ ro_status ro_colloc_set_hessian(ro_colloc *c, ro_colloc_hessian how, ro_error *e
   if (how == RO_COLLOC_HESS_OCP && !has)
     return ro_error_set(err, RO_ERR_INPUT, "collocation: %s has no second-order callback (hess)",
                         o->name);
-  int use = how == RO_COLLOC_HESS_OCP || (how == RO_COLLOC_HESS_EXACT && has && !o->hess_by_differences);
+  int use = how == RO_COLLOC_HESS_OCP ||
+            (how == RO_COLLOC_HESS_EXACT && has && !o->hess_by_differences);
   c->hess_how = how;
   c->hess_central = how != RO_COLLOC_HESS_FORWARD;
   if (use == c->hess_ocp) return RO_OK;
