@@ -400,6 +400,20 @@ static double exact_vs_diff(ro_colloc *c, const double *p, ro_int n, const doubl
   return worst;
 }
 
+/* Validation problem `name` transcribed with scheme sc on nint uniform intervals and
+ * objective kind over its objective output; NULL on failure. */
+static ro_colloc *bench_colloc(const char *name, ro_scheme sc, int nint, ro_objective_kind kind,
+                               ro_ocp **o, ro_benchmark *b)
+{
+  ro_colloc *c = NULL;
+  ro_error err;
+  if (ro_benchmark_create(name, o, b, &err) != RO_OK) return NULL;
+  ro_mesh_settings ms = ro_mesh_settings_default();
+  ms.scheme = sc, ms.h_max = ms.h_min = ((*o)->s1 - (*o)->s0) / nint;
+  if (ro_colloc_create(*o, &ms, kind, b->obj_output, &c, &err) != RO_OK) printf("%s\n", err.msg);
+  return c;
+}
+
 /* Every validation problem, scheme and objective kind with a Hessian (integral, and
  * mean_square for the Gauss-Newton pairs): analytic and central-difference NLP Hessians
  * agree to 1e-7 on compare_hessians' measure (the differences' error: ~1e-10 relative). */
@@ -411,14 +425,10 @@ static void test_nlp_bench(void)
   for (int k = 0; names[k]; k++)
     for (int sc = 0; sc < RO_SCHEME_COUNT; sc++)
       for (int kk = 0; kk < 2; kk++) {
-        ro_ocp *o;
+        ro_ocp *o = NULL;
         ro_benchmark b;
-        ro_colloc *c;
-        ro_error err;
-        CU_ASSERT_EQUAL_FATAL(ro_benchmark_create(names[k], &o, &b, &err), RO_OK);
-        ro_mesh_settings ms = ro_mesh_settings_default();
-        ms.scheme = sc, ms.h_max = ms.h_min = (o->s1 - o->s0) / 10.0;
-        CU_ASSERT_EQUAL_FATAL(ro_colloc_create(o, &ms, kinds[kk], b.obj_output, &c, &err), RO_OK);
+        ro_colloc *c = bench_colloc(names[k], (ro_scheme)sc, 10, kinds[kk], &o, &b);
+        CU_ASSERT_PTR_NOT_NULL_FATAL(c);
         CU_ASSERT_STRING_EQUAL(ro_colloc_hessian_method(c), "exact");
         double s[21], x[21 * 4], u[21 * 2], p[4] = {0};
         for (int i = 0; i < 21; i++) {
@@ -471,14 +481,11 @@ static void test_nlp_check_exact(void)
 {
   const char *const *names = ro_benchmark_names();
   for (int k = 0; names[k]; k++) {
-    ro_ocp *o;
+    ro_ocp *o = NULL;
     ro_benchmark b;
-    ro_colloc *c;
     ro_error err;
-    CU_ASSERT_EQUAL_FATAL(ro_benchmark_create(names[k], &o, &b, &err), RO_OK);
-    ro_mesh_settings ms = ro_mesh_settings_default();
-    ms.scheme = RO_SCHEME_HERMITE_SIMPSON, ms.h_max = ms.h_min = (o->s1 - o->s0) / 8.0;
-    CU_ASSERT_EQUAL_FATAL(ro_colloc_create(o, &ms, RO_OBJ_MEAN_SQUARE, b.obj_output, &c, &err), RO_OK);
+    ro_colloc *c = bench_colloc(names[k], RO_SCHEME_HERMITE_SIMPSON, 8, RO_OBJ_MEAN_SQUARE, &o, &b);
+    CU_ASSERT_PTR_NOT_NULL_FATAL(c);
     const ro_nlp *nlp = ro_colloc_nlp(c);
     double *v = calloc((size_t)nlp->n, sizeof(double));
     for (ro_int j = 0; j < nlp->n; j++) v[j] = tk_rand(-0.5, 0.5);
