@@ -526,6 +526,11 @@ static void test_methods(void)
   }
   CU_ASSERT_EQUAL(ro_colloc_set_hessian(c, (ro_colloc_hessian)9, &err), RO_ERR_INPUT);
   ro_colloc_free(c);
+  o->pat_hess->i[1] = 0; /* entry (0, 1): above the diagonal, refused at setup */
+  c = NULL;
+  CU_ASSERT_EQUAL(ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, &err), RO_ERR_INPUT);
+  CU_ASSERT_PTR_NULL(c);
+  printf("\n    %s ", err.msg);
   ro_csc_free(o->pat_hess); /* without second derivatives: the OCP path is refused */
   o->pat_hess = NULL, o->hess = NULL;
   CU_ASSERT_EQUAL_FATAL(ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, &err), RO_OK);

@@ -9,6 +9,13 @@
  * free.  Outputs are the model's outputs followed by RO_DG_N geometry quantities at the
  * car-body position s (curvature, cant, ramp inclination, ...), on which path bounds
  * may be put; those linear in the coefficients are flagged linear_p.
+ *
+ * Second derivatives (docs/collocation.md section 7.3): the OCP's hess is the model's
+ * second-order callback carried to (x, z) by the chain rule through the samples, with
+ * the curvature of the cant samples in A (ro_route_cant_d2A).  For a model without a
+ * callback it differences the model's Jacobians (ro_model_hess_diff) and is marked
+ * hess_by_differences, so that `hessian = exact` uses the transcription's cheaper
+ * differences.
  */
 #ifndef RAILOPT_DESIGN_H
 #define RAILOPT_DESIGN_H

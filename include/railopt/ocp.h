@@ -124,8 +124,9 @@ typedef struct ro_ocp {
 void ro_ocp_free(ro_ocp *ocp);
 
 /** Allocate an OCP of the given sizes with every bound array allocated and set to
- *  "none" (+-HUGE_VAL), every scale to 1, linear_p to 0 and dense patterns; the caller
- *  fills the callbacks and names and may replace the patterns.  destroy must free data
+ *  "none" (+-HUGE_VAL), every scale to 1, linear_p to 0, dense Jacobian patterns and no
+ *  second derivatives (hess, pat_hess NULL); the caller fills the callbacks and names
+ *  and may replace the patterns.  destroy must free data
  *  only: the arrays and patterns are freed by ro_ocp_free.  NULL on failure. */
 ro_ocp *ro_ocp_alloc(ro_int nx, ro_int nu, ro_int np, ro_int ny, ro_int nlinend);
 
