@@ -252,7 +252,7 @@ static void solve(setup *S, ro_colloc_hessian how, const char *label)
   set.progress = 0;
   if (ro_solver_solve(nlp, &set, v, NULL, NULL, NULL, NULL, NULL, &info, &err) == RO_OK &&
       ro_colloc_verify(S->c, v, &chk, &err) == RO_OK)
-    printf("| %s | %s | %d | %.9f | %.2f | %.2f |\n", label, ro_solve_status_name(info.status),
+    printf("| %s | %s | %d | %.12f | %.2f | %.2f |\n", label, ro_solve_status_name(info.status),
            info.iterations, chk.objective, info.t_total, info.t_hess);
   ro_solve_info_clear(&info);
   free(v);
