@@ -2,6 +2,7 @@
 ro_sources += files(
   'bounds.c',
   'colloc.c',
+  'design_hess.c',
   'design_ocp.c',
   'eval.c',
   'guess.c',
@@ -10,6 +11,7 @@ ro_sources += files(
   'mesh.c',
   'objective.c',
   'ocp.c',
+  'ocp_check.c',
   'pattern.c',
   'scheme.c',
   'verify.c',
