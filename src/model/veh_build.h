@@ -40,6 +40,8 @@ ro_status veh_spec_check(const ro_vehicle_spec *s, ro_error *err);
 /* Mirror twins: twin[e] = the element mirrored from e (adjacent in the list) or -1. */
 void veh_find_twins(const ro_vehicle_spec *s, int *twin);
 
+/* Size of a specification (for callers outside the vehicle files). */
+size_t veh_spec_size(void);
 /* wagon2's parameters as a specification in the given physics (VP_*; veh_wagon2.c). */
 struct ro_wagon2_params;
 void veh_spec_wagon2(const struct ro_wagon2_params *p, int physics, ro_vehicle_spec *s);

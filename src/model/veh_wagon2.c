@@ -52,3 +52,5 @@ void veh_spec_wagon2(const ro_wagon2_params *p, int physics, ro_vehicle_spec *s)
   C->mu = p->mu;
   for (int j = 1; j <= 2; j++) add_axlebox(s, p, j, 1.0), add_axlebox(s, p, j, -1.0);
 }
+
+size_t veh_spec_size(void) { return sizeof(ro_vehicle_spec); }

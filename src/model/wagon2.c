@@ -3,6 +3,8 @@
 #include "wagon2_impl.h"
 #include "railopt/alloc.h"
 #include "railopt/geometry.h"
+#include "railopt/vehicle.h"
+#include "veh_build.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -60,6 +62,9 @@ typedef struct w2_model {
   w2_const_set c;
   double off[NPOS];             /* 0, +a, -a */
   ro_csc *pat[4];               /* fx, fg, yx, yg */
+  ro_model *el;                 /* the same wagon assembled from elements in the contract's
+                                   physics: its exact Hessian is wagon2's (veh_contract.c) */
+  double *wy;                   /* [el->ny] wagon2's output weights, zero-padded */
 } w2_model;
 
 /* Gradient of one quantity with respect to the global states and samples. */
@@ -318,7 +323,34 @@ static void w2_destroy(void *data)
   w2_model *m = data;
   if (!m) return;
   for (int i = 0; i < 4; i++) ro_csc_free(m->pat[i]);
+  ro_model_free(m->el);
+  ro_free(m->wy);
   ro_free(m);
+}
+
+/* wagon2's second-order callback: the element assembly in the contract's physics
+ * reproduces wagon2's f, y and Jacobians to rounding (tests/test_vehicle.c), so its
+ * exact Hessian is wagon2's; wagon2's outputs are its first NY, in the same order. */
+static int w2_hess(void *data, double s, const double *x, const double *g, const double *wf,
+                   const double *wy, double *H)
+{
+  w2_model *m = data;
+  for (int k = 0; k < m->el->ny; k++) m->wy[k] = (wy && k < NY) ? wy[k] : 0.0;
+  return m->el->hess(m->el->data, s, x, g, wf, m->wy, H);
+}
+
+/* The element assembly of the same wagon (veh_wagon2.c). */
+static ro_status element_twin(w2_model *m, double v, ro_error *err)
+{
+  ro_vehicle_spec *s = ro_calloc(1, veh_spec_size());
+  if (!s) return ro_error_set(err, RO_ERR_NOMEM, "wagon2: out of memory");
+  veh_spec_wagon2(&m->p, VP_CONTRACT, s);
+  ro_status st = ro_vehicle_create(s, v, &m->el, err);
+  ro_free(s);
+  if (st != RO_OK) return st;
+  m->wy = ro_calloc((size_t)m->el->ny, sizeof(double));
+  if (!m->wy) return ro_error_set(err, RO_ERR_NOMEM, "wagon2: out of memory");
+  return RO_OK;
 }
 
 /* Deterministic generic probe point: every state and sample nonzero (docs/model.md 11). */
@@ -380,6 +412,8 @@ static void fill_table(ro_model *t, w2_model *m)
   t->nwheel = 4, t->out_wheel_load = out_wheel_load, t->out_yq = out_yq;
   t->naxle = 2, t->out_u = out_u, t->out_flange = out_flange;
   t->eval = w2_eval;
+  t->hess = w2_hess;
+  t->pat_hess = m->el->pat_hess;
   t->destroy = w2_destroy;
   t->data = m;
 }
@@ -410,6 +444,11 @@ ro_status ro_wagon2_create(const ro_wagon2_params *p, double v, ro_model **out,
     w2_destroy(m), ro_free(t);
     return ro_error_set(err, st, "wagon2: building the Jacobian patterns failed (%s)",
                         ro_status_str(st));
+  }
+  st = element_twin(m, v, err);
+  if (st != RO_OK) {
+    w2_destroy(m), ro_free(t);
+    return st;
   }
   fill_table(t, m);
   *out = t;
