@@ -34,7 +34,7 @@ typedef struct dcase {
   double z[RO_MAX_COEF];
 } dcase;
 
-static dcase D2;
+static dcase D2, D2X; /* wagon2 differenced, and with its exact hess */
 
 static void dcase_close(dcase *d)
 {
@@ -44,13 +44,16 @@ static void dcase_close(dcase *d)
   memset(d, 0, sizeof *d);
 }
 
-/* Case 2's design OCP at the standard curve projected onto its boundary conditions. */
-static int dcase_open(dcase *d)
+/* Case 2's design OCP at the standard curve projected onto its boundary conditions;
+ * exact = 0: wagon2 without its second-order callback (the design OCP then differences
+ * the model's Jacobians, ro_model_hess_diff). */
+static int dcase_open(dcase *d, int exact)
 {
   ro_error err;
   memset(d, 0, sizeof *d);
   ro_status st = ro_problem_load(tk_path("problems/zboinski2021/case02.ini"), &d->p, &err);
   if (st == RO_OK) st = ro_model_create(d->p.model, NULL, d->p.v, &d->m, &err);
+  if (st == RO_OK && !exact) d->m->hess = NULL, d->m->pat_hess = NULL;
   d->route = d->p.route;
   int n = d->route.curve.degree;
   if (st == RO_OK) st = ro_curve_standard(n, &d->route.curve, &err);
@@ -64,10 +67,11 @@ static int dcase_open(dcase *d)
   return st == RO_OK ? 0 : -1;
 }
 
-static int init_case2(void) { return dcase_open(&D2); }
+static int init_case2(void) { return dcase_open(&D2, 0) || dcase_open(&D2X, 1); }
 static int clean_case2(void)
 {
   dcase_close(&D2);
+  dcase_close(&D2X);
   return 0;
 }
 
@@ -289,24 +293,24 @@ static void test_bench_points(void)
  * ro_model_hess_diff's central differences: truncation (h/L)^2 with h = cbrt(eps) 0.05 m
  * the step in a wheelset offset and L = 0.5 mm the flange's length scale, ~4e-7
  * (measured 4.8e-7); allowed 4e-6.  No difference nonzero may lie outside pat_hess. */
-static void test_design_points(void)
+static void design_points(const dcase *dc, int by_diff, double tol)
 {
-  const ro_ocp *o = D2.o;
-  const ro_route *r = &D2.route;
+  const ro_ocp *o = dc->o;
+  const ro_route *r = &dc->route;
   CU_ASSERT_PTR_NOT_NULL_FATAL(o->hess);
-  CU_ASSERT_EQUAL(o->hess_by_differences, 1);
-  double a = D2.m->offsets[1];
+  CU_ASSERT_EQUAL(o->hess_by_differences, by_diff);
+  double a = dc->m->offsets[1];
   const double sv[] = {30.0, r->Ls - a, r->Ls - a + 1.5, r->Ls, r->Ls + 0.3 * r->l0,
                        r->Ls + 0.7 * r->l0, r->Ls + r->l0, r->Ls + r->l0 + a - 0.5,
                        r->Ls + r->l0 + 20.0};
   const int sd[] = {1, 1, 1, -1, 1, 1, 1, -1, 1};
   double V[64], vc[64] = {0}, wf[32], wy[64], worst = 0.0;
   ro_int checked = 0, missing = 0;
-  for (ro_int k = 0; k < o->np; k++) vc[o->nx + k] = D2.z[k];
+  for (ro_int k = 0; k < o->np; k++) vc[o->nx + k] = dc->z[k];
   for (size_t t = 0; t < sizeof sv / sizeof sv[0]; t++) {
     random_point(o, vc, V, wf, wy);
-    random_state(D2.m, V);
-    for (ro_int k = 0; k < o->np; k++) V[o->nx + k] = D2.z[k] + 0.01 * tk_rand(-1, 1);
+    random_state(dc->m, V);
+    for (ro_int k = 0; k < o->np; k++) V[o->nx + k] = dc->z[k] + 0.01 * tk_rand(-1, 1);
     ro_deriv_check chk;
     ro_error err;
     CU_ASSERT_EQUAL_FATAL(ro_ocp_check_point(o, sv[t], sd[t], V, wf, wy, 0.0, 1e-10, &chk, &err), RO_OK);
@@ -315,16 +319,23 @@ static void test_design_points(void)
       printf("\n      s = %g: jac worst %.2e at (%d, %d): %.10e vs %.10e", sv[t], chk.jac_worst,
              chk.jac_row, chk.jac_col, chk.jac_analytic, chk.jac_fd);
     worst = fmax(worst, chk.hess_worst), checked += chk.hess_checked, missing += chk.hess_missing;
-    if (chk.hess_worst > 4e-6)
+    if (chk.hess_worst > tol)
       printf("\n      s = %g: worst %.2e at (%d, %d): %.10e vs %.10e", sv[t], chk.hess_worst,
              chk.hess_row, chk.hess_col, chk.hess_analytic, chk.hess_fd);
   }
-  printf("\n    design: %d Hessian entries, worst %.2e, %d outside the pattern ", checked, worst,
-         missing);
+  printf("\n    design (%s): %d Hessian entries, worst %.2e, %d outside the pattern ",
+         by_diff ? "model differenced" : "model exact", checked, worst, missing);
   CU_ASSERT(checked > 1000);
-  CU_ASSERT(worst <= 4e-6);
+  CU_ASSERT(worst <= tol);
   CU_ASSERT_EQUAL(missing, 0);
 }
+
+static void test_design_points(void) { design_points(&D2, 1, 4e-6); }
+
+/* The same with wagon2's exact second derivatives (its element assembly,
+ * veh_contract.c): the only error left is the reference's, Richardson-extrapolated
+ * differences of the analytic Jacobian (~1e-8 on this measure); allowed 1e-6. */
+static void test_design_points_exact(void) { design_points(&D2X, 0, 1e-6); }
 
 /* ------------------------------------------------------------ the transcription */
 
@@ -544,12 +555,13 @@ static void test_methods(void)
 }
 
 /* `railopt solve`'s result and JSON name the Hessian used: case 2 with hessian = exact
- * falls back to differences (wagon2 has no second derivatives). */
+ * uses wagon2's second derivatives. */
 static void test_solve_report(void)
 {
-  const ro_hessian h[3] = {RO_HESSIAN_EXACT, RO_HESSIAN_FORWARD, RO_HESSIAN_LIMITED_MEMORY};
-  const char *want[3] = {"differences", "forward", "limited-memory"};
-  for (int k = 0; k < 3; k++) {
+  const ro_hessian h[4] = {RO_HESSIAN_EXACT, RO_HESSIAN_DIFFERENCES, RO_HESSIAN_FORWARD,
+                           RO_HESSIAN_LIMITED_MEMORY};
+  const char *want[4] = {"exact", "differences", "forward", "limited-memory"};
+  for (int k = 0; k < 4; k++) {
     ro_problem p = D2.p;
     p.solver.hessian = h[k];
     p.mesh.h_max = p.mesh.h_min = 8.0;
@@ -612,6 +624,7 @@ int main(void)
   static CU_TestInfo ocp_tests[] = {
       {"validation problems: hess entry by entry", test_bench_points},
       {"design OCP (case 2): hess entry by entry", test_design_points},
+      {"design OCP (case 2): wagon2's exact hess entry by entry", test_design_points_exact},
       CU_TEST_INFO_NULL};
   static CU_TestInfo nlp_tests[] = {
       {"validation problems: exact vs differences NLP Hessian", test_nlp_bench},

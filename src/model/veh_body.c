@@ -81,16 +81,22 @@ void veh_transport(veh_ctx *c, const veh_bst *b, double g, ro_ad *ay, ro_ad *az)
   double v2 = c->m->v * c->m->v;
   ro_ad v2k = ro_ad_scale(T, v2, t->k);
   /* (omega x w)_y = om_z w_x - om_x w_z; (omega x w)_z = om_x w_y - om_y w_x */
-  ro_ad cy = ro_ad_sub(T, ro_ad_mul(T, t->om[2], b->w[0]), ro_ad_mul(T, t->om[0], b->w[2]));
-  ro_ad cz = ro_ad_sub(T, ro_ad_mul(T, t->om[0], b->w[1]), ro_ad_mul(T, t->om[1], b->w[0]));
+  ro_ad cy = ro_ad_c(0.0), cz = ro_ad_c(0.0);
+  if (c->m->spec.transport == VT_FULL) {
+    cy = ro_ad_det2(T, t->om[2], b->w[0], t->om[0], b->w[2]);
+    cz = ro_ad_det2(T, t->om[0], b->w[1], t->om[1], b->w[0]);
+  }
   *ay = ro_ad_sub(T, ro_ad_sub(T, ro_ad_scale(T, g, t->t.s.x), ro_ad_mul(T, v2k, t->t.c.x)), cy);
   *az = ro_ad_sub(T, ro_ad_add(T, ro_ad_scale(T, g, t->t.c.x), ro_ad_mul(T, v2k, t->t.s.x)), cz);
 }
 
 /* Gyroscopic parts of the roll and yaw accelerations (Euler, principal axes, pitch
  * constrained): -(I_z - I_y) Om_y Om_z / I_x, -(I_y - I_x) Om_x Om_y / I_z. */
-static void gyro(ro_ad_tape *T, const veh_body *B, const veh_bst *b, ro_ad *gx, ro_ad *gz)
+static void gyro(ro_ad_tape *T, const veh_body *B, const veh_bst *b, int full, ro_ad *gx,
+                 ro_ad *gz)
 {
+  *gx = *gz = ro_ad_c(0.0);
+  if (!full) return;
   *gx = ro_ad_scale(T, -(B->I[2] - B->I[1]) / B->I[0], ro_ad_mul(T, b->Om[1], b->Om[2]));
   *gz = ro_ad_scale(T, -(B->I[1] - B->I[0]) / B->I[2], ro_ad_mul(T, b->Om[0], b->Om[1]));
 }
@@ -106,8 +112,8 @@ static void body_outputs(veh_ctx *c, const veh_bst *b, ro_ad ay, ro_ad gx, ro_ad
   double v = m->v;
   /* a_b: -v^2 k + (v k)^2 y_H, y_H = c_t y - s_t z */
   ro_ad yH = ro_ad_sub(T, ro_ad_mul(T, t->t.c.x, b->y.x), ro_ad_mul(T, t->t.s.x, b->z.x));
-  emit(c, orow(m, o->ab), ro_ad_sub(T, ro_ad_mul(T, ro_ad_sq(T, t->Psid), yH),
-                                    ro_ad_scale(T, v * v, t->k)));
+  ro_ad cen = m->spec.transport == VT_FULL ? ro_ad_mul(T, ro_ad_sq(T, t->Psid), yH) : ro_ad_c(0.0);
+  emit(c, orow(m, o->ab), ro_ad_sub(T, cen, ro_ad_scale(T, v * v, t->k)));
   /* a_t: the transport part + v^2 phi_t'' z + v phi_t' z' */
   ro_ad at = ro_ad_add(T, ro_ad_add(T, ay, ro_ad_scale(T, v * v, ro_ad_mul(T, t->ddphi, b->z.x))),
                        ro_ad_mul(T, t->om[0], b->z.d));
@@ -119,8 +125,8 @@ static void body_outputs(veh_ctx *c, const veh_bst *b, ro_ad ay, ro_ad gx, ro_ad
   for (int p = 0; p < m->spec.npoint; p++) {
     const veh_point *P = &m->spec.point[p];
     if (P->body != b->body) continue;
-    ro_ad cp[3];
-    centripetal(T, b->Om, P->p, cp);
+    ro_ad cp[3] = {ro_ad_c(0.0), ro_ad_c(0.0), ro_ad_c(0.0)};
+    if (m->spec.transport == VT_FULL) centripetal(T, b->Om, P->p, cp);
     emit(c, orow(m, m->po_asf[p]), ro_ad_add(T, cp[1], ro_ad_lin(T, P->p[0], gz, -P->p[2], gx)));
     emit(c, orow(m, m->po_az[p]), ro_ad_add(T, cp[2], ro_ad_scale(T, P->p[1], gx)));
   }
@@ -139,7 +145,7 @@ void veh_body_group(veh_ctx *c)
   emit(c, L->q[2], b.r.a.d), emit(c, L->q[3], b.psi.d);
   ro_ad ay, az, gx, gz;
   veh_transport(c, &b, m->g[b.body], &ay, &az);
-  gyro(T, B, &b, &gx, &gz);
+  gyro(T, B, &b, m->spec.transport == VT_FULL, &gx, &gz);
   emit(c, L->w[0], ay), emit(c, L->w[1], az), emit(c, L->w[2], gx), emit(c, L->w[3], gz);
   body_outputs(c, &b, ay, gx, gz);
 }

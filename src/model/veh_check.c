@@ -50,8 +50,8 @@ static ro_status check_contact(const ro_vehicle_spec *s, int k, ro_error *err)
     return bad(s, C->line, "contact", n, "gamma_f_deg", err, "allowed (0, 89] with tan(gamma_f) > lambda");
   if (!pos(C->delta_f) || C->delta_f > 0.1) return bad(s, C->line, "contact", n, "delta_f", err, "allowed (0, 0.1] m");
   if (!pos(C->w_f) || C->w_f > 0.01) return bad(s, C->line, "contact", n, "w_f", err, "allowed (0, 0.01] m");
-  if (!pos(C->f11) || !pos(C->f22) || !nonneg(C->f23) || !nonneg(C->f33))
-    return bad(s, C->line, "contact", n, "f11", err, "Kalker coefficients: f11, f22 > 0, f23, f33 >= 0");
+  if (!nonneg(C->f11) || !nonneg(C->f22) || !nonneg(C->f23) || !nonneg(C->f33))
+    return bad(s, C->line, "contact", n, "f11", err, "Kalker coefficients must be >= 0");
   if (!pos(C->mu) || C->mu > 2) return bad(s, C->line, "contact", n, "mu", err, "allowed (0, 2]");
   return RO_OK;
 }

@@ -18,7 +18,8 @@ typedef struct rd {
 } rd;
 
 static const char *const sec_kind[] = {"vehicle", "contact", "body", "element", "point"};
-static const char *const keys_vehicle[] = {"name", "description", "physics", "car_body", NULL};
+static const char *const keys_vehicle[] = {"name", "description", "physics", "transport",
+                                           "car_body", NULL};
 static const char *const keys_contact[] = {"model", "b0", "lambda", "gamma_f_deg", "delta_f",
                                            "w_f", "f11", "f22", "f23", "f33", "mu", NULL};
 static const char *const keys_body[] = {"kind", "mass", "Ixx", "Iyy", "Izz", "x", "height",
@@ -121,9 +122,11 @@ static ro_status read_vehicle(rd *r)
   const char *name = NULL;
   ro_status st = ro_ini_get_string(r->ini, "vehicle", "name", 0, NULL, &name, r->err);
   if (st == RO_OK) snprintf(s->name, sizeof s->name, "%s", name ? name : "vehicle");
-  int p = VP_CONSISTENT;
+  static const char *const tr[] = {"full", "first-order", NULL};
+  int p = VP_CONSISTENT, t = VT_FULL;
   if (st == RO_OK) st = ro_ini_get_choice(r->ini, "vehicle", "physics", 0, p, phys, &p, r->err);
-  s->physics = p;
+  if (st == RO_OK) st = ro_ini_get_choice(r->ini, "vehicle", "transport", 0, t, tr, &t, r->err);
+  s->physics = p, s->transport = t;
   return st;
 }
 
@@ -145,8 +148,8 @@ static ro_status read_contact(rd *r, const char *sec, const char *name)
   if (st == RO_OK) C->gamma_f = gf * RO_PI / 180.0;
   if (st == RO_OK) st = num(r, sec, "delta_f", 1, 0, ro_range_left_open(0, 0.1), &C->delta_f);
   if (st == RO_OK) st = num(r, sec, "w_f", 0, 0.0005, ro_range_left_open(0, 0.01), &C->w_f);
-  if (st == RO_OK) st = num(r, sec, "f11", 1, 0, ro_range_gt(0), &C->f11);
-  if (st == RO_OK) st = num(r, sec, "f22", 1, 0, ro_range_gt(0), &C->f22);
+  if (st == RO_OK) st = num(r, sec, "f11", 1, 0, ro_range_ge(0), &C->f11);
+  if (st == RO_OK) st = num(r, sec, "f22", 1, 0, ro_range_ge(0), &C->f22);
   if (st == RO_OK) st = num(r, sec, "f23", 1, 0, ro_range_ge(0), &C->f23);
   if (st == RO_OK) st = num(r, sec, "f33", 1, 0, ro_range_ge(0), &C->f33);
   if (st == RO_OK) st = num(r, sec, "mu", 1, 0, ro_range_left_open(0, 2), &C->mu);

@@ -36,6 +36,10 @@ enum { VE_SPRING = 0, VE_ROTATIONAL, VE_BUMPSTOP };
 enum { AX_MEAN = 0, AX_A, AX_B };
 /* Physics of the assembly: the consistent moving frames, or MODEL.md's contract. */
 enum { VP_CONSISTENT = 0, VP_CONTRACT };
+/* Transport terms of the consistent physics: all of them, or only those of first order
+ * (MODEL.md's level: no products of frame rates with relative motion, no gyroscopic
+ * products of the bodies' angular rates; docs/vehicle-model.md 3.5). */
+enum { VT_FULL = 0, VT_FIRST };
 
 /* A rigid body. */
 typedef struct veh_body {
@@ -100,6 +104,7 @@ struct ro_vehicle_spec {
   char name[64];
   char path[512];           /* the vehicle file ("" when built in code) */
   int physics;              /* VP_* */
+  int transport;            /* VT_* */
   int car;                  /* index of the car body */
   int nbody, nelem, ncontact, npoint;
   veh_body body[VEH_MAX_BODY];

@@ -38,22 +38,24 @@ static void creepages(ro_ad_tape *T, const veh_model *m, const veh_contact *k, c
                       int w, ro_ad rs, ro_ad cg, ro_ad sg, ro_ad xi[3])
 {
   double sig = w == 0 ? 1.0 : -1.0, v = m->v, b0 = k->b0;
+  int full = m->spec.transport == VT_FULL;
+  ro_ad wx = full ? in->w[0] : ro_ad_c(0.0), Omy = full ? in->Om[1] : ro_ad_c(0.0);
   /* CoM velocity in body axes: yaw, then roll (first order in psi) */
-  ro_ad a = ro_ad_addc(T, in->w[0], v);
+  ro_ad a = ro_ad_addc(T, wx, v);
   ro_ad yv = ro_ad_sub(T, in->w[1], ro_ad_mul(T, in->psi, a));
   ro_ad Vby = ro_ad_add(T, ro_ad_mul(T, in->cr, yv), ro_ad_mul(T, in->sr, in->w[2]));
   ro_ad Vbz = ro_ad_sub(T, ro_ad_mul(T, in->cr, in->w[2]), ro_ad_mul(T, in->sr, yv));
   /* xi_x = -sigma (rho_+ - rho_-)/(2 r_ref) + (w_x + psi w_y + Om_y r - sigma b0 Om_z)/v */
   ro_ad hd = ro_ad_scale(T, 0.5, ro_ad_sub(T, in->rho[0], in->rho[1]));
-  ro_ad slip = ro_ad_add(T, ro_ad_add(T, in->w[0], ro_ad_mul(T, in->psi, in->w[1])),
-                         ro_ad_sub(T, ro_ad_mul(T, in->Om[1], rs), ro_ad_scale(T, sig * b0, in->Om[2])));
+  ro_ad slip = ro_ad_add(T, ro_ad_add(T, wx, ro_ad_mul(T, in->psi, in->w[1])),
+                         ro_ad_sub(T, ro_ad_mul(T, Omy, rs), ro_ad_scale(T, sig * b0, in->Om[2])));
   xi[0] = ro_ad_sub(T, ro_ad_scale(T, 1.0 / v, slip), ro_ad_scale(T, sig, ro_ad_div(T, hd, in->rref)));
   /* xi_y = (cos g (V_y - Om_x r) - sigma sin g (V_z + sigma b0 Om_x))/v */
   ro_ad Vcy = ro_ad_sub(T, Vby, ro_ad_mul(T, in->Om[0], rs));
   ro_ad Vcz = ro_ad_add(T, Vbz, ro_ad_scale(T, sig * b0, in->Om[0]));
   xi[1] = ro_ad_scale(T, 1.0 / v, ro_ad_sub(T, ro_ad_mul(T, cg, Vcy), ro_ad_scale(T, sig, ro_ad_mul(T, sg, Vcz))));
   /* xi_sp = (sigma sin g (Om_y + Om_s) + cos g Om_z)/v, Om_s = -v/r_ref */
-  ro_ad sp = ro_ad_sub(T, ro_ad_scale(T, sig / v, ro_ad_mul(T, sg, in->Om[1])),
+  ro_ad sp = ro_ad_sub(T, ro_ad_scale(T, sig / v, ro_ad_mul(T, sg, Omy)),
                        ro_ad_scale(T, sig, ro_ad_div(T, sg, in->rref)));
   xi[2] = ro_ad_add(T, sp, ro_ad_scale(T, 1.0 / v, ro_ad_mul(T, cg, in->Om[2])));
 }
@@ -113,13 +115,14 @@ static void base_residual(ro_ad_tape *T, const veh_model *m, const veh_body *B, 
                           ro_ad A[2])
 {
   double v = m->v;
-  ro_ad cz = ro_ad_sub(T, ro_ad_mul(T, in->om[0], in->w[1]), ro_ad_mul(T, in->om[1], in->w[0]));
+  int full = m->spec.transport == VT_FULL;
+  ro_ad cz = full ? ro_ad_det2(T, in->om[0], in->w[1], in->om[1], in->w[0]) : ro_ad_c(0.0);
   ro_ad gn = ro_ad_sub(T, ro_ad_add(T, ro_ad_scale(T, RO_G, in->ct),
                                     ro_ad_scale(T, v * v, ro_ad_mul(T, in->k, in->st))), cz);
   A[0] = ro_ad_add(T, in->Fz, ro_ad_scale(T, B->m, gn));
   ro_ad oz = in->Om[2];
-  ro_ad gy = ro_ad_add(T, ro_ad_scale(T, B->I[2] - B->I[1], ro_ad_mul(T, in->Om[1], oz)),
-                       ro_ad_scale(T, B->I[1] * v, ro_ad_div(T, oz, in->rref)));
+  ro_ad gp = full ? ro_ad_scale(T, B->I[2] - B->I[1], ro_ad_mul(T, in->Om[1], oz)) : ro_ad_c(0.0);
+  ro_ad gy = ro_ad_add(T, gp, ro_ad_scale(T, B->I[1] * v, ro_ad_div(T, oz, in->rref)));
   A[1] = ro_ad_sub(T, in->Mx, gy);
 }
 
@@ -224,7 +227,9 @@ static void wheelset_rows(veh_ctx *c, const veh_bst *s, const veh_body *B, veh_l
   veh_load_emit(c, s, tot);
   if (L->w[3] < 0) return;
   /* -(I_y - I_x) Om_x Om_y - I_y Om_s Om_x, Om_s = -v/r_ref, over I_z */
-  ro_ad g1 = ro_ad_scale(T, -(B->I[1] - B->I[0]) / B->I[2], ro_ad_mul(T, s->Om[0], s->Om[1]));
+  ro_ad g1 = m->spec.transport == VT_FULL
+                 ? ro_ad_scale(T, -(B->I[1] - B->I[0]) / B->I[2], ro_ad_mul(T, s->Om[0], s->Om[1]))
+                 : ro_ad_c(0.0);
   ro_ad g2 = ro_ad_scale(T, B->I[1] * m->v / B->I[2], ro_ad_div(T, s->Om[0], s->rref));
   veh_emit_row(c, L->w[3], ro_ad_add(T, g1, g2));
 }
