@@ -23,6 +23,7 @@ ro_tests += [['cli', ['test_cli.c', 'pkit.c'], 'fast']]
 
 # --- model (issue 3) ------------------------------------------------------
 ro_tests += [['wagon2', ['test_wagon2.c'], 'fast']]
+ro_tests += [['vehicle', ['test_vehicle.c'], 'fast']]
 
 
 # --- simulation (issue 3) -------------------------------------------------

@@ -155,6 +155,20 @@ const ro_csc *ro_model_hdiff_pattern(const ro_model_hdiff *w);
 int ro_model_hess_diff(void *work, double s, const double *x, const double *g,
                        const double *wf, const double *wy, double *H);
 
+/** Linear stability at the model's speed on straight track (docs/vehicle-model.md 10). */
+typedef struct ro_stability {
+  double v;           /**< speed, m/s */
+  double max_re;      /**< largest real part of the eigenvalues of v df/dx at rest, 1/s
+                           (> 0: unstable) */
+  double freq_hz;     /**< frequency of the least damped oscillatory mode, Hz (NaN: none) */
+  double damping;     /**< its damping ratio -Re/|lambda| */
+  double wavelength;  /**< its wavelength along the track v / freq, m */
+} ro_stability;
+
+/** Eigenvalues of the time-domain Jacobian v df/dx at x = 0 on straight track (GSL's
+ *  nonsymmetric eigensolver), summarised in *out. */
+ro_status ro_model_stability(const ro_model *m, ro_stability *out, ro_error *err);
+
 /** Create a model by name ("wagon2") from its parameter file (NULL: the model's
  *  defaults) at speed v (m/s).  *out owned by the caller (ro_model_free). */
 ro_status ro_model_create(const char *name, const char *param_file, double v,

@@ -44,6 +44,13 @@ ro_status ro_vehicle_create(const ro_vehicle_spec *s, double v, ro_model **out,
 /** ro_vehicle_spec_load followed by ro_vehicle_create. */
 ro_status ro_vehicle_load(const char *path, double v, ro_model **out, ro_error *err);
 
+/** Linear critical speed of a vehicle on straight track: the lowest speed in
+ *  [vlo, vhi] at which an eigenvalue of v df/dx at rest crosses into the right half
+ *  plane (nscan speeds scanned, then bisection to 1 mm/s); NaN in *vcrit if stable
+ *  throughout (docs/vehicle-model.md section 10). */
+ro_status ro_vehicle_critical_speed(const ro_vehicle_spec *s, double vlo, double vhi,
+                                    int nscan, double *vcrit, ro_error *err);
+
 /** 1 if path is an element-based vehicle file (it has a [vehicle] and a [body ...]
  *  section), 0 if not (e.g. a wagon2 parameter file with its [wagon2] section, or a
  *  problem file), -1 if unreadable. */

@@ -2,6 +2,7 @@
 ro_sources += files(
   'equilibrium.c',
   'model.c',
+  'stability.c',
   'model_hess_diff.c',
   'wagon2.c',
   'wagon2_contact.c',

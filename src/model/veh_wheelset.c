@@ -152,8 +152,9 @@ static void share(ro_ad_tape *S, const veh_contact *k, const cin *kc, const wkin
 }
 
 /* The normal forces by the chord method: the residuals in plain numbers, their exact
- * Jacobian at the start only (each wheel's share depends on its own N, so the Jacobian
- * has one column per wheel), steps until below 1e-14 N.  The start is half the normal
+ * Jacobian at the start, renewed whenever a step shrinks by less than a factor 4 (each
+ * wheel's share depends on its own N, so the Jacobian has one column per wheel), steps
+ * until below 1e-14 N.  The start is half the normal
  * load on each wheel, the same for mirrored states, so that the solution is
  * mirror-symmetric to the last bit (docs/vehicle-model.md 5.2). */
 static int solve_normal(veh_ctx *c, const veh_body *B, const cin *in, const wkin q[2],
@@ -168,18 +169,22 @@ static int solve_normal(veh_ctx *c, const veh_body *B, const cin *in, const wkin
   ro_ad_begin(S, RO_AD_VAL, 0);
   base_residual(S, c->m, B, &kc, A);
   N[0] = N[1] = 0.5 * A[0].v;
-  double d[2][2] = {{0, 0}, {0, 0}}, det = 0.0;
+  double d[2][2] = {{0, 0}, {0, 0}}, det = 0.0, last = HUGE_VAL;
+  int renew = 1;
   for (int it = 0; it < 60; it++) {
     double r[2][2];  /* [wheel][residual] */
-    for (int w = 0; w < 2; w++) share(S, k, &kc, &qc[w], w, N[w], it == 0, r[w], d[w]);
-    if (it == 0) det = d[0][0] * d[1][1] - d[1][0] * d[0][1];
+    for (int w = 0; w < 2; w++) share(S, k, &kc, &qc[w], w, N[w], renew, r[w], d[w]);
+    if (renew) det = d[0][0] * d[1][1] - d[1][0] * d[0][1];
     c->m->newton_its++;
     double R0 = A[0].v + (r[0][0] + r[1][0]), R1 = A[1].v + (r[0][1] + r[1][1]);
     double d0 = (d[1][1] * R0 - d[1][0] * R1) / det;
     double d1 = (d[0][0] * R1 - d[0][1] * R0) / det;
     N[0] -= d0, N[1] -= d1;
     if (!isfinite(N[0]) || !isfinite(N[1])) return 1;
-    if (fmax(fabs(d0), fabs(d1)) <= 1e-14 * fmax(fabs(N[0]), fabs(N[1]))) return 0;
+    double step = fmax(fabs(d0), fabs(d1));
+    if (step <= 1e-14 * fmax(fabs(N[0]), fabs(N[1]))) return 0;
+    renew = step > 0.25 * last;
+    last = step;
   }
   return 1;
 }
