@@ -155,12 +155,12 @@ static int check_jacobians(ro_model *m, const double *x, const double *g, double
       double J = r < nx ? (k < nx ? fx[r + nx * k] : fg[r + nx * (k - nx)])
                         : (k < nx ? yx[r - nx + ny * k] : yg[r - nx + ny * (k - nx)]);
       double s = sc[k] / rs[r], e = fabs(J - D2[r]) * s, big = fmax(fabs(J), fabs(D2[r])) * s;
+      *worst = fmax(*worst, e);  /* reported: error relative to the row's largest entry */
       if (e <= 1e-6 * big + 2.0 * fabs(D1[r] - D2[r]) * s + 1e-9) continue;
       if (bad++ < 4)
         printf("\n      %s row %s, column %d: analytic %.10e, differences %.10e, %.10e",
                r < nx ? "f" : "y", r < nx ? m->state_names[r] : m->output_names[r - nx], k, J,
                D1[r], D2[r]);
-      *worst = fmax(*worst, e / big);
     }
   }
   ro_free(v);
@@ -199,9 +199,15 @@ static void rest_exact(ro_model *m, double Qstatic)
   int nz = 0;
   for (int i = 0; i < m->nx; i++) nz += f[i] != 0.0;
   CU_ASSERT_EQUAL(nz, 0);
+  /* every acceleration output (a_b, a_t, a_sf, a_z of bodies and points) is zero at rest:
+   * the specific forces are measured from the static ones (docs/vehicle-model.md 6) */
+  int na = 0;
+  for (int k = 0; k < m->ny; k++)
+    if (strncmp(m->output_names[k], "a_", 2) == 0) na += y[k] != 0.0;
+  CU_ASSERT_EQUAL(na, 0);
   int q = ro_model_output_index(m, "Q_1p");
   if (q >= 0) CU_ASSERT_DOUBLE_EQUAL(y[q], Qstatic, 1e-8 * Qstatic);
-  printf("\n    %s: %d nonzero rates at rest, Q_1p %.6f N", m->name, nz, q >= 0 ? y[q] : NAN);
+  printf("\n    %s: %d nonzero rates, %d nonzero accelerations at rest, Q_1p %.6f N", m->name, nz, na, q >= 0 ? y[q] : NAN);
 }
 
 static void test_rest(void)
@@ -324,8 +330,8 @@ static void jacobians_of(ro_model *m, int trials, double umax)
     bad += check_jacobians(m, x, g, &worst);
     outside += outside_patterns(m, x, g);
   }
-  printf("\n    %s (|u| <= %g mm): worst %.2e, %d failing, %d outside the patterns", m->name,
-         umax * 1e3, worst, bad, outside);
+  printf("\n    %s (|u| <= %g mm): worst %.2e of the row's largest entry, %d failing, "
+         "%d outside the patterns", m->name, umax * 1e3, worst, bad, outside);
   CU_ASSERT_EQUAL(bad, 0);
   CU_ASSERT_EQUAL(outside, 0);
 }

@@ -101,8 +101,8 @@ static void gyro(ro_ad_tape *T, const veh_body *B, const veh_bst *b, int full, r
   *gz = ro_ad_scale(T, -(B->I[1] - B->I[0]) / B->I[2], ro_ad_mul(T, b->Om[0], b->Om[1]));
 }
 
-/* Outputs of the body's own terms: a_b, a_t, a_z, roll rate and acceleration, y and the
- * measuring points' rotational terms (docs/vehicle-model.md 6). */
+/* Outputs of the body's own terms: a_b, a_t, a_z (+g: zero at rest), roll rate and
+ * acceleration, y and the measuring points' rotational terms and +g (docs/vehicle-model.md 6). */
 static void body_outputs(veh_ctx *c, const veh_bst *b, ro_ad ay, ro_ad gx, ro_ad gz)
 {
   veh_model *m = c->m;
@@ -128,7 +128,8 @@ static void body_outputs(veh_ctx *c, const veh_bst *b, ro_ad ay, ro_ad gx, ro_ad
     ro_ad cp[3] = {ro_ad_c(0.0), ro_ad_c(0.0), ro_ad_c(0.0)};
     if (m->spec.transport == VT_FULL) centripetal(T, b->Om, P->p, cp);
     emit(c, orow(m, m->po_asf[p]), ro_ad_add(T, cp[1], ro_ad_lin(T, P->p[0], gz, -P->p[2], gx)));
-    emit(c, orow(m, m->po_az[p]), ro_ad_add(T, cp[2], ro_ad_scale(T, P->p[1], gx)));
+    ro_ad az = ro_ad_add(T, cp[2], ro_ad_scale(T, P->p[1], gx));
+    emit(c, orow(m, m->po_az[p]), ro_ad_add(T, az, ro_ad_c(m->g[b->body])));
   }
 }
 
