@@ -169,6 +169,11 @@ typedef struct ro_stability {
  *  nonsymmetric eigensolver), summarised in *out. */
 ro_status ro_model_stability(const ro_model *m, ro_stability *out, ro_error *err);
 
+/** Linear critical speed of a model made by ro_model_create(name, param_file, v) on
+ *  straight track: as ro_vehicle_critical_speed (vehicle.h), for any model. */
+ro_status ro_model_critical_speed(const char *name, const char *param_file, double vlo,
+                                  double vhi, int nscan, double *vcrit, ro_error *err);
+
 /** Create a model by name ("wagon2") from its parameter file (NULL: the model's
  *  defaults) at speed v (m/s).  *out owned by the caller (ro_model_free). */
 ro_status ro_model_create(const char *name, const char *param_file, double v,

@@ -14,6 +14,7 @@
 #include "railopt/bc.h"
 #include "railopt/common.h"
 #include "railopt/geometry.h"
+#include "railopt/model.h"
 #include "railopt/sim.h"
 #include "railopt/solver.h"
 #include "railopt/transcription.h"
@@ -91,6 +92,18 @@ ro_status ro_problem_load(const char *path, ro_problem *p, ro_error *err);
 /** Unbalanced lateral acceleration on the arc, linearised:
  *  a_unb = v^2/R - g H/(2 b0), m/s^2 (docs/problem-file.md). */
 double ro_problem_a_unb(const ro_problem *p);
+
+/** Replace the problem's vehicle by the file at path, taken as given (relative to the
+ *  working directory; `--vehicle FILE`, docs/cli.md): an element-based vehicle file
+ *  (ro_vehicle_file_is_elements) makes the model "vehicle", any other file is taken as
+ *  a wagon2 parameter file (model "wagon2").  The file is read and validated here, so
+ *  that its errors (`file:line: key: ...`, RO_ERR_INPUT; RO_ERR_IO if unreadable) come
+ *  before any work; p is unchanged on failure. */
+ro_status ro_problem_set_vehicle(ro_problem *p, const char *path, ro_error *err);
+
+/** The problem's vehicle model at its speed: ro_model_create(p->model, p->vehicle_file,
+ *  p->v) (no file: the model's defaults).  *out owned by the caller (ro_model_free). */
+ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err);
 
 /** 1 if the seed's printed length and the rule length differ by more than
  *  RO_L0_FLAG_RTOL relative to the rule (0 when either is absent). */

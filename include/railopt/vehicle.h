@@ -36,6 +36,20 @@ void ro_vehicle_spec_free(ro_vehicle_spec *s);
 /** Name of the vehicle ([vehicle] name). */
 const char *ro_vehicle_spec_name(const ro_vehicle_spec *s);
 
+/** What a vehicle holds, for reports (`railopt vehicle`). */
+typedef struct ro_vehicle_info {
+  int ncarbody;    /**< car bodies (1) */
+  int nframe;      /**< bogie frames */
+  int nwheelset;   /**< wheelsets */
+  int nelement;    /**< suspension elements, mirror twins counted */
+  int npoint;      /**< measuring points */
+  double mass;     /**< total mass, kg */
+  double length;   /**< distance between the first and the last wheelset, m */
+} ro_vehicle_info;
+
+/** Counts and totals of a specification. */
+void ro_vehicle_spec_info(const ro_vehicle_spec *s, ro_vehicle_info *out);
+
 /** Assemble the model of a specification at speed v (m/s): states, outputs, groups,
  *  static preloads, derivative patterns.  *out owned by the caller (ro_model_free). */
 ro_status ro_vehicle_create(const ro_vehicle_spec *s, double v, ro_model **out,

@@ -132,3 +132,11 @@ ro_status cli_output_close(FILE *fp, ro_afile *af, ro_error *err)
     return ro_error_set(err, RO_ERR_IO, "standard output: write failed");
   return RO_OK;
 }
+
+int cli_load_problem(const char *path, const char *vehicle, ro_problem *p)
+{
+  ro_error err;
+  if (ro_problem_load(path, p, &err) != RO_OK) return cli_fail(&err);
+  if (vehicle && ro_problem_set_vehicle(p, vehicle, &err) != RO_OK) return cli_fail(&err);
+  return CLI_GO;
+}

@@ -8,6 +8,7 @@
 
 #include "railopt/fileio.h"
 #include "railopt/ini.h"
+#include "railopt/problem.h"
 
 /** Exit codes of every subcommand (docs/cli.md). */
 enum cli_exit {
@@ -78,6 +79,16 @@ int cli_number(const char *cmd, const char *opt, const char *text, ro_range r, d
 /** An output stream: stdout when path is NULL or "-", else an atomically written file
  *  (its folder is created).  *af is NULL for stdout. */
 ro_status cli_output_open(const char *path, FILE **fp, ro_afile **af, ro_error *err);
+
+/** Load the problem file at path; when vehicle is not NULL, replace the problem's
+ *  vehicle by that file (`--vehicle FILE`, relative to the working directory).
+ *  Returns CLI_GO, or the exit code after printing the error. */
+int cli_load_problem(const char *path, const char *vehicle, ro_problem *p);
+
+/** The help line of `--vehicle FILE`, shared by the commands that take it. */
+#define CLI_VEHICLE_HELP                                                                  \
+  "  --vehicle FILE       replace the problem's vehicle by FILE (a vehicle file or a\n"    \
+  "                       wagon2 parameter file; path from the working directory)\n"
 
 /** Finish the output of cli_output_open(): commit the file (or flush stdout). */
 ro_status cli_output_close(FILE *fp, ro_afile *af, ro_error *err);

@@ -14,7 +14,7 @@
 
 static const char usage[] =
     "usage: railopt compare FILE [--method gradient|nelder-mead] [--no-mesh-check] [--json]\n"
-    "                       [-o FILE]\n"
+    "                       [--vehicle FILE] [-o FILE]\n"
     "\n"
     "Computes, on one problem, the 3rd-degree parabola of the same length, the standard\n"
     "curve, the collocation optimum (`railopt solve`) and the shooting optimum\n"
@@ -25,6 +25,8 @@ static const char usage[] =
     "  --method NAME     the shooting optimizer: gradient (default) or nelder-mead\n"
     "  --no-mesh-check   skip the collocation on the mesh halved (then the coefficients\n"
     "                    are not judged, only the objective)\n"
+    "  --vehicle FILE    replace the problem's vehicle by FILE (a vehicle file or a\n"
+    "                    wagon2 parameter file; path from the working directory)\n"
     "  --json            print one JSON object instead of the table\n"
     "  -o, --output FILE write the JSON object to FILE as well (atomically)\n"
     "Exit status: 0 the optima agree, 1 they do not (or an optimizer did not converge),\n"
@@ -80,11 +82,12 @@ static int write_json(const char *path, const char *txt)
 
 int cli_cmd_compare(int argc, char **argv)
 {
-  const char *pos[8], *out = NULL, *method = NULL;
+  const char *pos[8], *out = NULL, *method = NULL, *veh = NULL;
   int npos = 0, json = 0, no_mesh = 0;
   const cli_opt opts[] = {{"method", 0, &method, NULL}, {"no-mesh-check", 0, NULL, &no_mesh},
-                          {"json", 0, NULL, &json}, {"output", 'o', &out, NULL}};
-  const cli_spec spec = {"compare", usage, opts, 4, 1, 1};
+                          {"json", 0, NULL, &json}, {"output", 'o', &out, NULL},
+                          {"vehicle", 0, &veh, NULL}};
+  const cli_spec spec = {"compare", usage, opts, 5, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   ro_compare_options o = ro_compare_options_default();
@@ -94,7 +97,7 @@ int cli_cmd_compare(int argc, char **argv)
   static ro_problem p;
   static ro_compare_result r;
   ro_error err;
-  if (ro_problem_load(pos[0], &p, &err) != RO_OK) return cli_fail(&err);
+  if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
   signal(SIGINT, on_sigint);
   ro_status st = ro_compare_run(&p, &o, &r, &err);
   signal(SIGINT, SIG_DFL);

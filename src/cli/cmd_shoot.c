@@ -17,7 +17,7 @@
 static const char usage[] =
     "usage: railopt shoot FILE [--method gradient|nelder-mead] [--rtol X] [--max-evals N]\n"
     "                     [--nm-step X] [--nm-size-tol X] [--sens-errcon] [--json]\n"
-    "                     [-o DIR] [--quiet]\n"
+    "                     [--vehicle FILE] [-o DIR] [--quiet]\n"
     "\n"
     "Optimises the free coefficients z of A = A_p + N z (boundary conditions exact) by\n"
     "shooting: every evaluation is a CVODES simulation of the whole route.  gradient:\n"
@@ -34,6 +34,7 @@ static const char usage[] =
     "  --nm-size-tol X      Nelder-Mead stop on the simplex size in w (default 1e-6)\n"
     "  --sens-errcon        sensitivities in CVODES's error test (gradient error 9-900\n"
     "                       times smaller, each simulation 2-4 times slower)\n"
+    CLI_VEHICLE_HELP
     "  --json               print the JSON summary on stdout instead of the text report\n"
     "  -o, --output DIR     output folder (default: [output] dir of the problem)\n"
     "  --quiet              no progress log\n"
@@ -128,14 +129,14 @@ static int report(const ro_problem *p, ro_design_result *r, const char *out, int
 int cli_cmd_shoot(int argc, char **argv)
 {
   const char *pos[8], *out = NULL, *method = NULL, *rtol = NULL, *evals = NULL, *step = NULL,
-             *size = NULL;
+             *size = NULL, *veh = NULL;
   int npos = 0, json = 0, quiet = 0, sens_errcon = 0;
   const cli_opt opts[] = {{"method", 0, &method, NULL},  {"rtol", 0, &rtol, NULL},
                           {"max-evals", 0, &evals, NULL}, {"nm-step", 0, &step, NULL},
                           {"nm-size-tol", 0, &size, NULL}, {"json", 0, NULL, &json},
                           {"output", 'o', &out, NULL},     {"quiet", 0, NULL, &quiet},
-                          {"sens-errcon", 0, NULL, &sens_errcon}};
-  const cli_spec spec = {"shoot", usage, opts, 9, 1, 1};
+                          {"sens-errcon", 0, NULL, &sens_errcon}, {"vehicle", 0, &veh, NULL}};
+  const cli_spec spec = {"shoot", usage, opts, 10, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   ro_shoot_options o = ro_shoot_options_default();
@@ -143,7 +144,7 @@ int cli_cmd_shoot(int argc, char **argv)
   o.sens_errcon = sens_errcon;
   static ro_problem p;
   ro_error err;
-  if (ro_problem_load(pos[0], &p, &err) != RO_OK) return cli_fail(&err);
+  if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
   signal(SIGINT, on_sigint);
   ro_design_result r;
   ro_status st = ro_shoot_solve(&p, &o, quiet || !p.solver.progress ? NULL : progress, stderr,

@@ -1,4 +1,4 @@
-/* railopt simulate FILE [--curve NAME] [--coefficients FILE] [--json] [-o DIR]
+/* railopt simulate FILE [--curve NAME] [--coefficients FILE] [--vehicle FILE] [--json] [-o DIR]
  * (docs/cli.md, docs/simulation.md): one CVODES run of the problem's vehicle along its
  * route, the trajectory as CSV and a summary. */
 #include "cli.h"
@@ -17,7 +17,8 @@
 #include "railopt/sim.h"
 
 static const char usage[] =
-    "usage: railopt simulate FILE [--curve NAME] [--coefficients FILE] [--json] [-o DIR]\n"
+    "usage: railopt simulate FILE [--curve NAME] [--coefficients FILE] [--vehicle FILE]\n"
+    "                        [--json] [-o DIR]\n"
     "\n"
     "Simulates the problem's vehicle along its route with CVODES ([simulation] settings)\n"
     "and prints QF1 = (1/Lc) int |a_b| ds, max |a_b|, max |u_j|, min N, max Y/Q.  Writes\n"
@@ -28,6 +29,8 @@ static const char usage[] =
     "                        helmert, viennese (default: the problem's starting curve)\n"
     "  --coefficients FILE   polynomial coefficients, one `A3 = value` line each (A3 ...\n"
     "                        An of the problem's degree n; absent ones are 0)\n"
+    "  --vehicle FILE        replace the problem's vehicle by FILE (a vehicle file or a\n"
+    "                        wagon2 parameter file; path from the working directory)\n"
     "  --json                print one JSON object instead of the text summary\n"
     "  -o, --output DIR      output folder (default: [output] dir of the problem)\n"
     "Exit status: 0 completed, 1 simulation failed (wheel lift, non-finite values),\n"
@@ -133,8 +136,7 @@ static int simulate(const ro_problem *p, const char *curve, const char *dir, int
   ro_error err;
   ro_sim_result r;
   char csv[RO_PATH_LEN + 64];
-  if (ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v, &m, &err)
-      != RO_OK)
+  if (ro_problem_model(p, &m, &err) != RO_OK)
     return cli_fail(&err);
   ro_status st = ro_sim_run(m, &p->route, &p->sim, &r, &err);
   snprintf(csv, sizeof csv, "%s/simulation_%s.csv", dir, curve);
@@ -152,11 +154,12 @@ static int simulate(const ro_problem *p, const char *curve, const char *dir, int
 
 int cli_cmd_simulate(int argc, char **argv)
 {
-  const char *curve = NULL, *coef = NULL, *dir = NULL, *pos[1];
+  const char *curve = NULL, *coef = NULL, *dir = NULL, *veh = NULL, *pos[1];
   int json = 0, npos;
   const cli_opt opts[] = {{"curve", 0, &curve, NULL}, {"coefficients", 0, &coef, NULL},
-                          {"json", 0, NULL, &json}, {"output", 'o', &dir, NULL}};
-  const cli_spec spec = {"simulate", usage, opts, 4, 1, 1};
+                          {"json", 0, NULL, &json}, {"output", 'o', &dir, NULL},
+                          {"vehicle", 0, &veh, NULL}};
+  const cli_spec spec = {"simulate", usage, opts, 5, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   if (curve && coef)
@@ -164,7 +167,7 @@ int cli_cmd_simulate(int argc, char **argv)
   ro_problem *p = ro_malloc(sizeof *p);  /* large: not on the stack */
   ro_error err;
   if (!p) return CLI_EXIT_ERROR;
-  if (ro_problem_load(pos[0], p, &err) != RO_OK) rc = cli_fail(&err);
+  if ((rc = cli_load_problem(pos[0], veh, p)) != CLI_GO) ;
   else if (curve && !choose_curve(curve, &p->route.curve))
     rc = cli_usage_error("simulate", "--curve %s: unknown curve (allowed standard, parabola,"
                          " bloss, cosine, sine, helmert, viennese)", curve);

@@ -16,14 +16,15 @@
 #include "railopt/solver.h"
 
 static const char usage[] =
-    "usage: railopt solve FILE [--json] [-o DIR] [--check-derivatives] [--mesh-study]\n"
-    "                     [--polish] [--quiet]\n"
+    "usage: railopt solve FILE [--vehicle FILE] [--json] [-o DIR] [--check-derivatives]\n"
+    "                     [--mesh-study] [--polish] [--quiet]\n"
     "\n"
     "Solves the problem by direct collocation and Ipopt, then verifies the optimum:\n"
     "residuals recomputed from the raw problem, boundary conditions, KKT residuals, and\n"
     "the objective re-simulated by CVODES.  Prints the Ipopt progress (stderr), the\n"
     "status, the optimum coefficients, the verification block and timings; writes\n"
     "summary.json, solution.csv, simulation.csv and history.csv to the output folder.\n"
+    CLI_VEHICLE_HELP
     "  --json               print the JSON summary on stdout instead of the text report\n"
     "  -o, --output DIR     output folder (default: [output] dir of the problem)\n"
     "  --check-derivatives  compare the NLP Jacobian and Hessian with central differences\n"
@@ -204,20 +205,21 @@ static int run_polish(const ro_problem *p, const ro_design_result *r, const char
 
 int cli_cmd_solve(int argc, char **argv)
 {
-  const char *pos[8], *out = NULL;
+  const char *pos[8], *out = NULL, *veh = NULL;
   int npos = 0, json = 0, check = 0, study = 0, quiet = 0, polish = 0;
   const cli_opt opts[] = {{"json", 0, NULL, &json},
+                          {"vehicle", 0, &veh, NULL},
                           {"output", 'o', &out, NULL},
                           {"check-derivatives", 0, NULL, &check},
                           {"mesh-study", 0, NULL, &study},
                           {"polish", 0, NULL, &polish},
                           {"quiet", 0, NULL, &quiet}};
-  const cli_spec spec = {"solve", usage, opts, 6, 1, 1};
+  const cli_spec spec = {"solve", usage, opts, 7, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   static ro_problem p;
   ro_error err;
-  if (ro_problem_load(pos[0], &p, &err) != RO_OK) return cli_fail(&err);
+  if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
   if (check) return run_check(&p);
   if (study) return run_mesh_study(&p);
   if (polish && ro_shoot_check(&p, &err) != RO_OK) return cli_fail(&err);  /* before solving */

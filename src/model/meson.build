@@ -21,6 +21,7 @@ ro_sources += files(
   'veh_elem.c',
   'veh_eval.c',
   'veh_file.c',
+  'veh_info.c',
   'veh_frame.c',
   'veh_groups.c',
   'veh_layout.c',

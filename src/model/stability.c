@@ -63,36 +63,39 @@ ro_status ro_model_stability(const ro_model *m, ro_stability *out, ro_error *err
             : RO_OK;
 }
 
-/* Largest real part at speed v (NAN on failure). */
-static double max_re(const ro_vehicle_spec *s, double v, ro_error *err)
+/* Largest real part at speed v (NAN on failure), from a model made by a factory. */
+typedef ro_status (*make_fn)(const void *ctx, double v, ro_model **m, ro_error *err);
+
+static double max_re(make_fn make, const void *ctx, double v, ro_error *err)
 {
   ro_model *m = NULL;
   ro_stability st;
   double r = NAN;
-  if (ro_vehicle_create(s, v, &m, err) == RO_OK && ro_model_stability(m, &st, err) == RO_OK)
+  if (make(ctx, v, &m, err) == RO_OK && ro_model_stability(m, &st, err) == RO_OK)
     r = st.max_re;
   ro_model_free(m);
   return r;
 }
 
-ro_status ro_vehicle_critical_speed(const ro_vehicle_spec *s, double vlo, double vhi,
-                                    int nscan, double *vcrit, ro_error *err)
+/* The scan and bisection of docs/vehicle-model.md 10 over models made by make(). */
+static ro_status critical_speed(make_fn make, const void *ctx, double vlo, double vhi,
+                                int nscan, double *vcrit, ro_error *err)
 {
   *vcrit = NAN;
   if (!(vlo > 0 && vhi > vlo) || nscan < 2)
     return ro_error_set(err, RO_ERR_INPUT, "critical speed: need 0 < vlo < vhi and nscan >= 2");
-  double a = vlo, ra = max_re(s, a, err);
+  double a = vlo, ra = max_re(make, ctx, a, err);
   if (isnan(ra)) return ro_error_set(err, RO_ERR_NUMERIC, "critical speed: no eigenvalues at %g m/s", a);
   if (ra >= 0) return *vcrit = a, RO_OK;
   for (int k = 1; k < nscan; k++) {
-    double b = vlo + (vhi - vlo) * k / (nscan - 1.0), rb = max_re(s, b, err);
+    double b = vlo + (vhi - vlo) * k / (nscan - 1.0), rb = max_re(make, ctx, b, err);
     if (isnan(rb)) return ro_error_set(err, RO_ERR_NUMERIC, "critical speed: no eigenvalues at %g m/s", b);
     if (rb < 0) {
       a = b;
       continue;
     }
     for (int it = 0; it < 40 && b - a > 1e-3; it++) {  /* bisection to 1 mm/s */
-      double c = 0.5 * (a + b), rc = max_re(s, c, err);
+      double c = 0.5 * (a + b), rc = max_re(make, ctx, c, err);
       if (isnan(rc)) return ro_error_set(err, RO_ERR_NUMERIC, "critical speed: no eigenvalues at %g m/s", c);
       if (rc < 0) a = c;
       else b = c;
@@ -101,4 +104,33 @@ ro_status ro_vehicle_critical_speed(const ro_vehicle_spec *s, double vlo, double
     return RO_OK;
   }
   return RO_OK;
+}
+
+static ro_status make_spec(const void *ctx, double v, ro_model **m, ro_error *err)
+{
+  return ro_vehicle_create(ctx, v, m, err);
+}
+
+ro_status ro_vehicle_critical_speed(const ro_vehicle_spec *s, double vlo, double vhi,
+                                    int nscan, double *vcrit, ro_error *err)
+{
+  return critical_speed(make_spec, s, vlo, vhi, nscan, vcrit, err);
+}
+
+/* A named model and its file (ro_model_create's arguments). */
+typedef struct named_model {
+  const char *name, *file;
+} named_model;
+
+static ro_status make_named(const void *ctx, double v, ro_model **m, ro_error *err)
+{
+  const named_model *n = ctx;
+  return ro_model_create(n->name, n->file, v, m, err);
+}
+
+ro_status ro_model_critical_speed(const char *name, const char *param_file, double vlo,
+                                  double vhi, int nscan, double *vcrit, ro_error *err)
+{
+  named_model n = {name, param_file};
+  return critical_speed(make_named, &n, vlo, vhi, nscan, vcrit, err);
 }

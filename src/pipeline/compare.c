@@ -170,8 +170,7 @@ ro_status ro_compare_run(const ro_problem *p, const ro_compare_options *opt,
   if (!opt) opt = &dflt;
   memset(res, 0, sizeof *res);
   ro_model *m = NULL;
-  ro_status st = ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v,
-                                 &m, err);
+  ro_status st = ro_problem_model(p, &m, err);
   if (st == RO_OK) st = fixed_curve(p, m, 0, &res->curve[RO_CMP_PARABOLA], err);
   if (st == RO_OK) st = fixed_curve(p, m, 1, &res->curve[RO_CMP_STANDARD], err);
   ro_model_free(m);

@@ -82,8 +82,7 @@ static ro_status setup(shoot_ctx *c, ro_design_result *res, ro_int *out, ro_erro
   const ro_problem *p = c->p;
   ro_status st = ro_shoot_check(p, err);
   if (st == RO_OK)
-    st = ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v,
-                         &c->model, err);
+    st = ro_problem_model(p, &c->model, err);
   if (st != RO_OK) return st;
   *out = ro_model_output_index(c->model, p->objective.output);
   if (*out < 0)

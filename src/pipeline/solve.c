@@ -54,8 +54,7 @@ static ro_status start_curve(solve_ctx *c, ro_design_result *res, ro_error *err)
 static ro_status setup(solve_ctx *c, ro_design_result *res, ro_error *err)
 {
   const ro_problem *p = c->p;
-  ro_status st = ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v,
-                                 &c->model, err);
+  ro_status st = ro_problem_model(p, &c->model, err);
   if (st == RO_OK) st = start_curve(c, res, err);
   return st;
 }

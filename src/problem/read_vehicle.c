@@ -1,7 +1,9 @@
 /* [vehicle] of a problem file: model, parameter file or vehicle file, speed
  * (docs/problem-file.md). */
 #include "problem_impl.h"
+#include "railopt/model.h"
 #include "railopt/vehicle.h"
+#include "railopt/wagon2.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -46,4 +48,31 @@ ro_status ro_pb_read_vehicle(ro_pb_reader *rd)
   /* speed: (0, 150] m/s, far above any railway speed yet finite */
   return ro_ini_get_double(rd->ini, "vehicle", "speed", 1, 0.0, ro_range_left_open(0.0, 150.0),
                            &p->v, rd->err);
+}
+
+ro_status ro_problem_set_vehicle(ro_problem *p, const char *path, ro_error *err)
+{
+  int kind = ro_vehicle_file_is_elements(path);
+  if (kind < 0) return ro_error_set(err, RO_ERR_IO, "--vehicle %s: cannot read the file", path);
+  if (strlen(path) >= sizeof p->vehicle_file)
+    return ro_error_set(err, RO_ERR_INPUT, "--vehicle %s: path longer than %d characters", path,
+                        (int)sizeof p->vehicle_file - 1);
+  ro_status st;
+  if (kind) {
+    ro_vehicle_spec *s = NULL;
+    st = ro_vehicle_spec_load(path, &s, err);
+    ro_vehicle_spec_free(s);
+  } else {
+    ro_wagon2_params w = ro_wagon2_params_default();
+    st = ro_wagon2_params_load(path, &w, err);
+  }
+  if (st != RO_OK) return st;
+  snprintf(p->model, sizeof p->model, "%s", kind ? "vehicle" : "wagon2");
+  snprintf(p->vehicle_file, sizeof p->vehicle_file, "%s", path);
+  return RO_OK;
+}
+
+ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err)
+{
+  return ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v, out, err);
 }

@@ -65,6 +65,7 @@ char *ro_compare_json(const ro_problem *p, const ro_compare_result *r)
   cJSON_AddStringToObject(root, "problem", p->name);
   cJSON_AddStringToObject(root, "file", p->path);
   if (p->case_number) cJSON_AddNumberToObject(root, "case", p->case_number);
+  ro_json_add_vehicle_(root, p);
   cJSON_AddStringToObject(root, "objective_kind", ro_objective_name(p->objective.kind));
   cJSON_AddStringToObject(root, "objective_output", p->objective.output);
   cJSON_AddNumberToObject(root, "verify_rtol", p->verify_rtol);

@@ -77,6 +77,7 @@ char *ro_design_json(const ro_problem *p, const ro_design_result *r)
   cJSON_AddStringToObject(root, "problem", p->name);
   cJSON_AddStringToObject(root, "file", p->path);
   if (p->case_number) cJSON_AddNumberToObject(root, "case", p->case_number);
+  ro_json_add_vehicle_(root, p);
   cJSON_AddStringToObject(root, "method", r->method[0] ? r->method : "collocation");
   if (r->hint[0]) cJSON_AddStringToObject(root, "hint", r->hint);
   else cJSON_AddNullToObject(root, "hint");

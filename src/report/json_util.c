@@ -19,3 +19,13 @@ void ro_json_add_coeffs_(cJSON *o, const char *key, const double *A, ro_int n)
     ro_json_add_num_(c, name, A[i]);
   }
 }
+
+void ro_json_add_vehicle_(cJSON *o, const ro_problem *p)
+{
+  cJSON *v = cJSON_AddObjectToObject(o, "vehicle");
+  if (!v) return;
+  cJSON_AddStringToObject(v, "model", p->model);
+  if (p->vehicle_file[0]) cJSON_AddStringToObject(v, "file", p->vehicle_file);
+  else cJSON_AddNullToObject(v, "file");
+  ro_json_add_num_(v, "speed", p->v);
+}

@@ -5,6 +5,7 @@
 #include <cjson/cJSON.h>
 
 #include "railopt/common.h"
+#include "railopt/problem.h"
 
 /* o[key] = v, or null when v is not finite (JSON has no NaN). */
 void ro_json_add_num_(cJSON *o, const char *key, double v);
@@ -12,5 +13,9 @@ void ro_json_add_num_(cJSON *o, const char *key, double v);
 /* o[key] = {"A3": A[0], ..., "A<n+2>": A[n-1]} (the seed's eq. 4 coefficients), each by
  * ro_json_add_num_. */
 void ro_json_add_coeffs_(cJSON *o, const char *key, const double *A, ro_int n);
+
+/* o["vehicle"] = {"model": p->model, "file": p->vehicle_file or null, "speed": p->v}:
+ * which vehicle produced a result (the problem's, or `--vehicle FILE`'s). */
+void ro_json_add_vehicle_(cJSON *o, const ro_problem *p);
 
 #endif

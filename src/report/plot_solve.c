@@ -118,7 +118,7 @@ static ro_status simulate(const plot_ctx *c, const ro_plot_options *opt, ro_plot
   const char *figdir = pr->dir;
   const ro_problem *p = &c->p;
   ro_model *m = NULL;
-  ro_status st = ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v, &m, err);
+  ro_status st = ro_problem_model(p, &m, err);
   for (int j = 0; st == RO_OK && j < NCURVE; j++) {
     ro_route r = p->route;
     r.curve = c->curve[j];
