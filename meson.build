@@ -46,7 +46,11 @@ gsl_dep = dependency('gsl')
 ro_deps = [m_dep, ipopt_dep, inih_dep, cjson_dep, klu_dep, cxsparse_dep,
            sundials_dep, gsl_dep]
 
-inc = include_directories('include', 'src')
+# include/ (the public headers, and the generated railopt/version.h in the build tree)
+# is all a client of the library sees; src/ holds the private *_impl.h headers.
+public_inc = include_directories('include')
+internal_inc = include_directories('include', 'src')
+subdir('include/railopt')
 
 # ---- the library: one subdir per pipeline stage ----
 ro_sources = []
@@ -61,16 +65,35 @@ subdir('src/verify')
 subdir('src/pipeline')
 subdir('src/report')
 
-librailopt = library('railopt', ro_sources,
-  include_directories: inc,
+# Every source is compiled once, into a static archive that is not installed: the
+# tests that need internals (private headers, file-local structs) link it.  The shared
+# librailopt is linked from the same objects and exports only the public API: the
+# sources are compiled with hidden visibility and src/util/export.h, included first,
+# gives the declarations of include/railopt/ default visibility (docs/architecture.md,
+# "Public surface"; checked by the test `exports`).
+ro_internal = static_library('railopt_internal', ro_sources, version_h,
+  include_directories: internal_inc,
+  dependencies: ro_deps,
+  c_args: ['-fvisibility=hidden',
+           '-include', meson.project_source_root() / 'src' / 'util' / 'export.h'],
+  pic: true,
+  install: false)
+
+librailopt = shared_library('railopt',
+  objects: ro_internal.extract_all_objects(recursive: false),
   dependencies: ro_deps,
   version: meson.project_version(),
   install: true)
 
+# Clients of the public API (the CLI, the benchmarks, most tests): include/ only.
 railopt_dep = declare_dependency(link_with: librailopt,
-  include_directories: inc, dependencies: ro_deps)
+  include_directories: public_inc, sources: version_h)
+# Tests of internals: the static archive and src/.
+railopt_internal_dep = declare_dependency(link_with: ro_internal,
+  include_directories: internal_inc, dependencies: ro_deps, sources: version_h)
 
-install_subdir('include/railopt', install_dir: get_option('includedir'))
+install_subdir('include/railopt', install_dir: get_option('includedir'),
+  exclude_files: ['version.h.in', 'meson.build'])
 
 pkg = import('pkgconfig')
 pkg.generate(librailopt,

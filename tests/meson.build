@@ -1,53 +1,67 @@
-# CUnit test programs.  Each entry: [name, [sources], suite].  Long cases go in
+# CUnit test programs.  Each entry: [name, [sources], suite, library].  Long cases go in
 # suite 'slow' (kept out of .ci/run only when a faster test covers the same code).
+# library 'public': the test is a client of the public API (include/ only, the shared
+# librailopt, as a program using the installed package); 'internal': it tests private
+# pieces (src/*_impl.h) and links the static archive of the same objects
+# (docs/architecture.md, "Public surface").
 test_env = environment()
 test_env.set('RAILOPT_SOURCE_ROOT', meson.project_source_root())
 
 ro_tests = []
 
 # --- util -----------------------------------------------------------------
-ro_tests += [['util', ['test_util.c'], 'fast']]
+ro_tests += [['util', ['test_util.c'], 'fast', 'public']]
 
 # --- geometry (issue 2) ---------------------------------------------------
-ro_tests += [['geometry', ['test_geometry.c'], 'fast']]
-ro_tests += [['bc', ['test_bc.c'], 'fast']]
+ro_tests += [['geometry', ['test_geometry.c'], 'fast', 'public']]
+ro_tests += [['bc', ['test_bc.c'], 'fast', 'public']]
 
 
 # --- problem files and CLI (issue 2) ---------------------------------------
 # test_cli runs the built railopt binary, found through RAILOPT_CLI.
 test_env.set('RAILOPT_CLI', railopt_exe.full_path())
-ro_tests += [['problem', ['test_problem.c', 'pkit.c'], 'fast']]
-ro_tests += [['fileio', ['test_fileio.c', 'pkit.c'], 'fast']]
-ro_tests += [['cli', ['test_cli.c', 'pkit.c'], 'fast']]
+ro_tests += [['problem', ['test_problem.c', 'pkit.c'], 'fast', 'public']]
+ro_tests += [['fileio', ['test_fileio.c', 'pkit.c'], 'fast', 'public']]
+ro_tests += [['cli', ['test_cli.c', 'pkit.c'], 'fast', 'public']]
 
 
 # --- model (issue 3) ------------------------------------------------------
-ro_tests += [['wagon2', ['test_wagon2.c'], 'fast']]
-ro_tests += [['vehicle', ['test_vehicle.c'], 'fast']]
+ro_tests += [['wagon2', ['test_wagon2.c'], 'fast', 'internal']]
+ro_tests += [['vehicle', ['test_vehicle.c'], 'fast', 'internal']]
 
 
 # --- simulation (issue 3) -------------------------------------------------
-ro_tests += [['sim', ['test_sim.c'], 'fast']]
-ro_tests += [['simulate_cli', ['test_simulate_cli.c', 'pkit.c'], 'fast']]
+ro_tests += [['sim', ['test_sim.c'], 'fast', 'public']]
+ro_tests += [['simulate_cli', ['test_simulate_cli.c', 'pkit.c'], 'fast', 'public']]
 
 
 # --- transcription and NLP (issue 4) ----------------------------------------
-ro_tests += [['colloc', ['test_colloc.c'], 'fast']]
-ro_tests += [['design', ['test_design.c'], 'fast']]
-ro_tests += [['hessian', ['test_hessian.c'], 'fast']]
-ro_tests += [['solve_cli', ['test_solve_cli.c', 'pkit.c'], 'fast']]
-ro_tests += [['validate_cli', ['test_validate_cli.c', 'pkit.c'], 'fast']]
+ro_tests += [['colloc', ['test_colloc.c'], 'fast', 'internal']]
+ro_tests += [['design', ['test_design.c'], 'fast', 'public']]
+ro_tests += [['hessian', ['test_hessian.c'], 'fast', 'public']]
+ro_tests += [['solve_cli', ['test_solve_cli.c', 'pkit.c'], 'fast', 'public']]
+ro_tests += [['validate_cli', ['test_validate_cli.c', 'pkit.c'], 'fast', 'public']]
 
 
 # --- shooting, comparison, sweep (issue 5) ---------------------------------
-ro_tests += [['shoot', ['test_shoot.c', 'pkit.c'], 'fast']]
-ro_tests += [['sweep', ['test_sweep.c', 'pkit.c'], 'fast']]
+ro_tests += [['shoot', ['test_shoot.c', 'pkit.c'], 'fast', 'public']]
+ro_tests += [['sweep', ['test_sweep.c', 'pkit.c'], 'fast', 'public']]
 
 
+test_deps = {
+  'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
+  'internal': [railopt_internal_dep, cunit_dep],
+}
 foreach t : ro_tests
   exe = executable('test_' + t[0], t[1] + ['testkit.c'],
-    include_directories: inc,
-    dependencies: [railopt_dep, cunit_dep])
+    dependencies: test_deps[t[3]])
   test(t[0], exe, suite: t[2], env: test_env, timeout: 600,
     workdir: meson.project_source_root())
 endforeach
+
+
+# --- public surface: the shared library exports exactly what include/ declares -------
+test('exports', find_program(meson.project_source_root() / 'tools' / 'check-exports'),
+  args: [librailopt, meson.project_source_root() / 'include',
+         meson.project_build_root() / 'include'],
+  suite: 'fast', workdir: meson.project_source_root())

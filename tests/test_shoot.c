@@ -19,6 +19,7 @@
 #include "railopt/model.h"
 #include "railopt/pipeline.h"
 #include "railopt/problem.h"
+#include "railopt/report.h"
 #include "railopt/shoot.h"
 #include "railopt/sim.h"
 #include "railopt/sim_sens.h"
@@ -273,7 +274,7 @@ static void test_nelder_mead_decreases(void)
   ro_design_options dopt = {0, 0, 1};
   ro_design_result c;
   CU_ASSERT_FATAL(ro_design_solve(&p, &dopt, NULL, NULL, &c, &err) == RO_OK);
-  char *js = ro_design_json(&p, &r), *jc = ro_design_json(&p, &c);
+  char *js = ro_design_json(&p, &r, NULL), *jc = ro_design_json(&p, &c, NULL);
   cJSON *a = cJSON_Parse(js), *b = cJSON_Parse(jc);
   CU_ASSERT_FATAL(a && b);
   CU_ASSERT(same_keys(a, b) && same_keys(b, a));

@@ -24,6 +24,8 @@
 
 #include "railopt/alloc.h"
 #include "railopt/geometry.h"
+#include "railopt/classify.h"
+#include "railopt/report.h"
 #include "railopt/sweep.h"
 
 /* ------------------------------------------------------------------ classifier */

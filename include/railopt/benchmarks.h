@@ -63,6 +63,30 @@ ro_status ro_benchmark_solve(const char *name, ro_scheme sch, double h,
                              const ro_solver_settings *set, int check, ro_benchmark_run *out,
                              ro_error *err);
 
+/** Errors at or below this magnitude are at the rounding floor: no observed order. */
+#define RO_ORDER_FLOOR 1e-13
+
+/** Observed order of convergence between the errors (or differences) e_coarse on mesh
+ *  h and e_fine on mesh h/2: log2(|e_coarse| / |e_fine|); NaN when either is at most
+ *  RO_ORDER_FLOOR in magnitude or not finite. */
+double ro_observed_order(double e_coarse, double e_fine);
+
+/** One mesh of a study (ro_benchmark_study). */
+typedef struct ro_benchmark_level {
+  double h;                /**< mesh width */
+  ro_benchmark_run run;    /**< the solve on it */
+  double order;            /**< observed order against the level before,
+                                ro_observed_order(e(2h), e(h)); NaN on the first level */
+} ro_benchmark_level;
+
+/** Mesh study of validation problem `name` with scheme sch: solves on the widths h,
+ *  h/2, ..., h/2^(nlev-1) (h <= 0: the problem's h_default; 1 <= nlev <= 16), each as
+ *  ro_benchmark_solve() with the default solver settings and the derivative check when
+ *  check is 1, into lev[nlev].  Returns at the first RO_ERR_* of a solve (the levels
+ *  before it are filled). */
+ro_status ro_benchmark_study(const char *name, ro_scheme sch, double h, int nlev, int check,
+                             ro_benchmark_level *lev, ro_error *err);
+
 #ifdef __cplusplus
 }
 #endif

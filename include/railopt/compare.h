@@ -15,6 +15,8 @@
  *   verify_rtol x J_s the simulation's;
  * - coefficients (with the mesh check): max_i |A_c,i - A_s,i| <= 2 max_i |A_i(h) -
  *   A_i(h/2)|, the difference to a collocation solve on the mesh halved.
+ *
+ * The comparison as JSON: ro_compare_json (report.h).
  */
 #ifndef RAILOPT_COMPARE_H
 #define RAILOPT_COMPARE_H
@@ -104,13 +106,6 @@ typedef struct ro_compare_result {
  *  tells whether the optima agree); RO_ERR_* with a message otherwise. */
 ro_status ro_compare_run(const ro_problem *p, const ro_compare_options *opt,
                          ro_compare_result *res, ro_error *err);
-
-/** The comparison as one JSON object (owned by the caller, ro_free); NULL on failure.
- *  Keys: "curves" (name, qf1, max_abs_ab, max_abs_jerk, max_abs_u, min_wheel_load,
- *  wall_s, iterations, simulations, converged, coefficients, ...),
- *  "ratio_opt_parabola", "ratio_opt_standard", "difference", "agreement", "agree",
- *  "verdict". */
-char *ro_compare_json(const ro_problem *p, const ro_compare_result *r);
 
 #ifdef __cplusplus
 }

@@ -8,7 +8,8 @@
  * transcribes by collocation, solves with Ipopt, and verifies the optimum independently:
  * residuals recomputed from the raw OCP, boundary conditions evaluated, and QF1
  * re-simulated by CVODES at a tight tolerance.  A failed solve still returns its last
- * iterate, marked not converged.
+ * iterate, marked not converged.  Its outputs are written by the report stage
+ * (report.h: ro_design_write, ro_design_json).
  */
 #ifndef RAILOPT_PIPELINE_H
 #define RAILOPT_PIPELINE_H
@@ -104,7 +105,9 @@ typedef struct ro_mesh_level {
   double objective_sim;        /**< CVODES objective of the level's optimum */
   double A[RO_MAX_COEF];       /**< coefficients */
   double order;                /**< observed order log2(|J(h)-J(h/2)| / |J(h/2)-J(h/4)|),
-                                    at the finest three levels (NaN before) */
+                                    at the finest three levels (NaN before, and when a
+                                    difference is at the rounding floor:
+                                    ro_observed_order, benchmarks.h) */
   ro_int nvar;                 /**< NLP size */
   double wall_s;               /**< wall time, s */
 } ro_mesh_level;
@@ -128,16 +131,6 @@ ro_status ro_design_mesh_study(const ro_problem *p, int nlev, ro_mesh_level *lev
 /** Objective value of a simulation that matches the objective spec (QF1 of a_b or a_t,
  *  mean square of a_b, max |a_b| or |a_t|); NaN if the simulation has none. */
 double ro_sim_objective(const ro_sim_result *r, const ro_objective_spec *obj);
-
-/** Write the solve outputs into dir (created): summary.json, solution.csv (collocation
- *  points: s, states, outputs, geometry), simulation.csv (CVODES re-simulation) and
- *  history.csv (Ipopt iterations), each atomically. */
-ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_result *r,
-                          ro_error *err);
-
-/** The JSON summary of a solve as a NUL-terminated string (owned by the caller,
- *  ro_free); NULL on failure. */
-char *ro_design_json(const ro_problem *p, const ro_design_result *r);
 
 #ifdef __cplusplus
 }

@@ -109,6 +109,19 @@ ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err);
  *  RO_L0_FLAG_RTOL relative to the rule (0 when either is absent). */
 int ro_problem_l0_flagged(const ro_problem *p);
 
+/** A curve by name, of degree n (n < 3: 9): "standard" (the standard curve of degree
+ *  n), "parabola" (the 3rd-degree parabola written with n - 2 coefficients), or a family
+ *  without coefficients ("bloss", "cosine", "sine", "helmert", "viennese").
+ *  RO_ERR_INPUT for any other name, naming the allowed ones. */
+ro_status ro_curve_by_name(const char *name, int n, ro_curve *c, ro_error *err);
+
+/** Polynomial coefficients from a coefficients file (`railopt simulate --coefficients`):
+ *  one `A<i> = value` line each, no [section], i = 3 ... n with n the degree of c; the
+ *  absent ones are 0.  On success c becomes the polynomial of degree n with those
+ *  coefficients; a bad line is RO_ERR_INPUT `file:line: key: what is wrong (allowed
+ *  ...)`, an unreadable file RO_ERR_IO. */
+ro_status ro_curve_read_coefficients(const char *path, ro_curve *c, ro_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -2,18 +2,52 @@
  * @file report.h
  * @brief Last stage of the pipeline: results as files for people and scripts.
  *
- * Everything is written atomically (fileio.h): a reader never sees half a file, and a
- * failed write leaves the previous file in place.
+ * The report stage (src/report/) knows the result structs of the stages before it
+ * (ro_sim_result, ro_design_result, ro_compare_result, the sweep's records and sets)
+ * and nothing of how they were computed: it calls no function of src/pipeline/, which
+ * calls it.  Everything is written atomically (fileio.h): a reader never sees half a
+ * file, and a failed write leaves the previous file in place.  Figures by gnuplot:
+ * plot.h; the curvature types of the sweep report: classify.h.
  */
 #ifndef RAILOPT_REPORT_H
 #define RAILOPT_REPORT_H
 
+#include <stdio.h>
+
 #include "railopt/common.h"
+#include "railopt/compare.h"
+#include "railopt/pipeline.h"
+#include "railopt/problem.h"
 #include "railopt/sim.h"
+#include "railopt/sweep.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* ---------------------------------------------------------------------------------
+ * Problems and routes (`railopt geometry`)
+ * ------------------------------------------------------------------------------- */
+
+/** Largest number of rows ro_route_write_csv() writes (guards against a tiny ds). */
+#define RO_ROUTE_CSV_MAX_ROWS 10000000.0
+
+/** Write the geometry of route r as CSV to fp: the header
+ *  `s,piece,k,dk,ddk,psi,y,h,dh,phi,dphi,ddphi` (SI units; piece 0 straight, 1
+ *  transition, 2 arc), then rows at s = 0, ds, 2 ds, ..., Lc; at every junction two rows
+ *  at the same s, the limit from the left, then from the right.  RO_ERR_INPUT when ds is
+ *  not in (0, 100] m or gives more than RO_ROUTE_CSV_MAX_ROWS rows. */
+ro_status ro_route_write_csv(FILE *fp, const ro_route *r, double ds, ro_error *err);
+
+/** Write a summary of problem p to fp, one `name  value` line per item: the route and
+ *  its length rule, the arc, the vehicle, a_unb, the curve and its coefficients, the
+ *  boundary conditions, k(l0) R and the peak cant rate v max |dh/ds| over the transition
+ *  (sampled at 2000 intervals), the objective, the output folder. */
+void ro_problem_write_summary(FILE *fp, const ro_problem *p);
+
+/* ---------------------------------------------------------------------------------
+ * Simulations, solves, comparisons
+ * ------------------------------------------------------------------------------- */
 
 /** Write a simulation's trajectory as CSV: s, the states (x_names[nx]), the model
  *  outputs (y_names, at least ny names), jerk, then the geometry at s (k, dk, ddk, psi,
@@ -21,6 +55,70 @@ extern "C" {
 ro_status ro_sim_write_csv(const char *path, const char *const *x_names,
                            const char *const *y_names, const ro_sim_result *r,
                            ro_error *err);
+
+/** The summary of simulation r of problem p with the curve named `curve` (e.g.
+ *  "parabola") as one JSON object (owned by the caller, ro_free; NULL on failure): the
+ *  keys status ("completed" or "failed"), message, problem, curve, speed, rtol, qf1,
+ *  qf1_at, ms_ab (null for a failed run), max_abs_ab, max_abs_jerk, max_abs_u,
+ *  min_wheel_load, max_yq, s_fail (null for a completed run), steps, rhs, jacobians,
+ *  wall_s, trajectory (the path of its CSV, as given). */
+char *ro_sim_json(const ro_problem *p, const char *curve, const ro_sim_result *r,
+                  const char *trajectory);
+
+/** Write the solve outputs into dir (created): summary.json, solution.csv (collocation
+ *  points: s, states, outputs, geometry), simulation.csv (CVODES re-simulation) and
+ *  history.csv (Ipopt iterations), each atomically. */
+ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_result *r,
+                          ro_error *err);
+
+/** The JSON summary of a solve as a NUL-terminated string (owned by the caller,
+ *  ro_free); NULL on failure.  polish: a shooting result from the solve's optimum
+ *  (ro_shoot_polish, shoot.h), whose own summary goes under the key "polish"; NULL for
+ *  none. */
+char *ro_design_json(const ro_problem *p, const ro_design_result *r,
+                     const ro_design_result *polish);
+
+/** The comparison as one JSON object (owned by the caller, ro_free); NULL on failure.
+ *  Keys: "curves" (name, qf1, max_abs_ab, max_abs_jerk, max_abs_u, min_wheel_load,
+ *  wall_s, iterations, simulations, converged, coefficients, ...),
+ *  "ratio_opt_parabola", "ratio_opt_standard", "difference", "agreement", "agree",
+ *  "verdict". */
+char *ro_compare_json(const ro_problem *p, const ro_compare_result *r);
+
+/* ---------------------------------------------------------------------------------
+ * The files of a sweep (sweep.h; docs/study.md, docs/cluster.md)
+ * ------------------------------------------------------------------------------- */
+
+/** A record with every number NaN, status "not_run", iterations -1. */
+void ro_sweep_case_init(ro_sweep_case *c);
+
+/** Write a record as JSON to path, atomically (fileio.h; the folder must exist). */
+ro_status ro_sweep_case_write(const char *path, const ro_sweep_case *c, ro_error *err);
+
+/** Read a record written by ro_sweep_case_write().  RO_ERR_IO if unreadable,
+ *  RO_ERR_INPUT if it is not a record ("path: what is wrong"). */
+ro_status ro_sweep_case_read(const char *path, ro_sweep_case *c, ro_error *err);
+
+/** Write dir/shard.json: the whole case list `all` of the folder `problems`, the shard
+ *  k of n and the ids of the cases it selects (ro_shard_contains). */
+ro_status ro_shard_write(const char *dir, const char *problems, const ro_case_list *all,
+                         int k, int n, ro_error *err);
+
+/** Read the records of the sweep folders dirs[ndirs] (each with shard.json and
+ *  cases/<id>/record.json).  complete = 0: the cases selected by the folders' shards;
+ *  complete = 1: every case of the split (all shards); a case without a record is
+ *  given status "missing".  RO_ERR_INPUT when a case appears in two folders or the
+ *  folders come from different splits or case lists. */
+ro_status ro_sweep_collect(const char *const *dirs, int ndirs, int complete,
+                           ro_sweep_set *set, ro_error *err);
+
+/** Free a set (NULL allowed) and zero it. */
+void ro_sweep_set_clear(ro_sweep_set *set);
+
+/** Write the report of a set into out_dir (created): report.md, table1.csv,
+ *  table2.csv, table3.csv, qf1.csv and sweep.json, each atomically.  Deterministic:
+ *  the same records give byte-identical files. */
+ro_status ro_sweep_report_write(const char *out_dir, const ro_sweep_set *set, ro_error *err);
 
 #ifdef __cplusplus
 }

@@ -16,8 +16,11 @@
  * computed from the records alone, by the same code for a sweep and for ro_sweep_merge()
  * of the shards' folders, so a merged report is identical to an unsharded one.
  *
- * The curvature classifier ro_curve_classify() assigns the seed's five curvature types
- * (Table 2) by a rule on the normalised curvature f(x) = R k documented in docs/study.md.
+ * This header holds the sweep's data (case lists, shards, records, sets of records) and
+ * its runs (ro_sweep_run, ro_sweep_merge).  The files are read and written by the report
+ * stage, report.h: a record (ro_sweep_case_write, ro_sweep_case_read), shard.json
+ * (ro_shard_write), the records of sweep folders (ro_sweep_collect) and the report
+ * (ro_sweep_report_write); the curvature types it classifies: classify.h.
  */
 #ifndef RAILOPT_SWEEP_H
 #define RAILOPT_SWEEP_H
@@ -28,59 +31,6 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* ---------------------------------------------------------------------------------
- * Curvature types (docs/study.md, "Classification of the curvature")
- * ------------------------------------------------------------------------------- */
-
-/** The seed's five curvature types (Table 2). */
-typedef enum ro_curv_type {
-  RO_CURV_NONE = 0,        /**< not classifiable: f(1) = R k(l0) not positive or not finite */
-  RO_CURV_STANDARD = 1,    /**< 1: the shape of the standard curve */
-  RO_CURV_INFLECTION = 2,  /**< 2: inflection in the middle (an S between line and standard) */
-  RO_CURV_LINEAR = 3,      /**< 3: linear, as the 3rd-degree parabola */
-  RO_CURV_CONVEX = 4,      /**< 4: convex on [0, l0] (below the line f = x) */
-  RO_CURV_CONCAVE = 5      /**< 5: concave on [0, l0] (above the line f = x) */
-} ro_curv_type;
-
-/** Grid intervals on [0, 1] on which the classifier samples f. */
-#define RO_CLASS_GRID 2000
-/** Type 3 when max |g - x| <= RO_CLASS_T_LINE * D (D: the standard curve's max |f - x|). */
-#define RO_CLASS_T_LINE 0.2
-/** Types 4 / 5 when the smaller one-sided deviation (above or below the line) is at most
- *  RO_CLASS_T_SIDE times the larger one. */
-#define RO_CLASS_T_SIDE 0.25
-/** Type 1 (else 2) when max |g - g_std| <= RO_CLASS_T_STD * D. */
-#define RO_CLASS_T_STD 0.35
-/** A lobe (sign-constant piece) counts in the sign-change counts when its integral of
- *  |.| is at least this share of the integral over [0, 1]. */
-#define RO_CLASS_LOBE 0.05
-
-/** Result of the classification and the features it used (docs/study.md). g = f / f(1)
- *  is the shape scaled to end at 1; D = max |f_std - x| of the reference standard curve. */
-typedef struct ro_curv_class {
-  ro_curv_type type;      /**< the type */
-  int ref_degree;         /**< degree of the reference standard curve (the curve's own
-                               odd degree >= 5, else 9) */
-  double f1;              /**< f(1) = R k(l0) (1 for a curve meeting k(l0) = 1/R) */
-  double dev_line;        /**< max |g - x| / D */
-  double dev_std;         /**< max |g - g_std| / D */
-  double alpha;           /**< least-squares blend: g - x ~ alpha (g_std - x); 1 standard, 0 line */
-  double above;           /**< max (g - x) / D, >= 0 */
-  double below;           /**< max (x - g) / D, >= 0 */
-  int changes_e;          /**< significant sign changes of g - x on (0, 1) */
-  int changes_ddf;        /**< significant sign changes of g'' on (0, 1) */
-  double x_inflection;    /**< the significant sign change of g'' closest to x = 1/2 (NaN: none) */
-} ro_curv_class;
-
-/** Short name of a type ("standard-like", "inflection", "linear", "convex", "concave",
- *  "none"); never NULL. */
-const char *ro_curv_type_name(ro_curv_type t);
-
-/** Classify the curvature of a transition curve (any family) by the rule of
- *  docs/study.md: f is sampled on RO_CLASS_GRID intervals with ro_curve_shape().
- *  RO_ERR_INPUT for an invalid curve; a curve with f(1) <= 0 gets RO_CURV_NONE. */
-ro_status ro_curve_classify(const ro_curve *c, ro_curv_class *out, ro_error *err);
 
 /* ---------------------------------------------------------------------------------
  * Case lists and shards
@@ -164,16 +114,6 @@ typedef struct ro_sweep_case {
   double ratio_printed_std;    /**< printed ratio optimum / standard */
 } ro_sweep_case;
 
-/** A record with every number NaN, status "not_run", iterations -1. */
-void ro_sweep_case_init(ro_sweep_case *c);
-
-/** Write a record as JSON to path, atomically (fileio.h; the folder must exist). */
-ro_status ro_sweep_case_write(const char *path, const ro_sweep_case *c, ro_error *err);
-
-/** Read a record written by ro_sweep_case_write().  RO_ERR_IO if unreadable,
- *  RO_ERR_INPUT if it is not a record ("path: what is wrong"). */
-ro_status ro_sweep_case_read(const char *path, ro_sweep_case *c, ro_error *err);
-
 /* ---------------------------------------------------------------------------------
  * Running a sweep
  * ------------------------------------------------------------------------------- */
@@ -241,7 +181,7 @@ ro_status ro_sweep_run(const char *problems_dir, const char *out_dir,
 void ro_sweep_request_stop(void);
 
 /* ---------------------------------------------------------------------------------
- * Collecting, merging, reporting
+ * Sets of records and merging (reading and writing them: report.h)
  * ------------------------------------------------------------------------------- */
 
 /** The records of one report, sorted by id. */
@@ -250,22 +190,6 @@ typedef struct ro_sweep_set {
   ro_sweep_case *c;        /**< [n], owned */
   ro_int nshards_missing;  /**< shards of the split named by shard.json files but absent */
 } ro_sweep_set;
-
-/** Read the records of the sweep folders dirs[ndirs] (each with shard.json and
- *  cases/<id>/record.json).  complete = 0: the cases selected by the folders' shards;
- *  complete = 1: every case of the split (all shards); a case without a record is
- *  given status "missing".  RO_ERR_INPUT when a case appears in two folders or the
- *  folders come from different splits or case lists. */
-ro_status ro_sweep_collect(const char *const *dirs, int ndirs, int complete,
-                           ro_sweep_set *set, ro_error *err);
-
-/** Free a set (NULL allowed) and zero it. */
-void ro_sweep_set_clear(ro_sweep_set *set);
-
-/** Write the report of a set into out_dir (created): report.md, table1.csv,
- *  table2.csv, table3.csv, qf1.csv and sweep.json, each atomically.  Deterministic:
- *  the same records give byte-identical files. */
-ro_status ro_sweep_report_write(const char *out_dir, const ro_sweep_set *set, ro_error *err);
 
 /** Merge sweep folders into out_dir: copy every record to out_dir/cases/<id>/record.json,
  *  write out_dir/shard.json (the whole case list as one shard) and the report of the

@@ -6,4 +6,5 @@ ro_sources += files(
   'pattern.c',
   'registry.c',
   'solve.c',
+  'study.c',
 )

@@ -3,13 +3,9 @@
 #include "cli.h"
 
 #include <cjson/cJSON.h>
-#include <dirent.h>
-#include <math.h>
-#include <stdlib.h>
-#include <string.h>
 
-#include "railopt/alloc.h"
 #include "railopt/problem.h"
+#include "railopt/sweep.h"
 
 static const char usage[] =
     "usage: railopt cases DIR [--json]\n"
@@ -21,52 +17,6 @@ static const char usage[] =
     "  --json   one JSON array instead, one object per file with the keys case, file,\n"
     "           name, degree, R, H, v, a_unb, l0_rule, l0_printed, l0_diff, flagged\n"
     "Exit status: 0 ok, 2 a bad problem file or usage, 3 input/output error.\n";
-
-/* The names of the .ini files in dir, sorted; *n of them, owned by the caller (free_names). */
-static ro_status list_ini(const char *dir, char ***names, int *n, ro_error *err);
-
-static void free_names(char **names, int n)
-{
-  for (int i = 0; names && i < n; i++) ro_free(names[i]);
-  ro_free(names);
-}
-
-static int by_name(const void *a, const void *b)
-{
-  return strcmp(*(char *const *)a, *(char *const *)b);
-}
-
-static int is_ini(const char *name)
-{
-  size_t n = strlen(name);
-  return name[0] != '.' && n > 4 && strcmp(name + n - 4, ".ini") == 0;
-}
-
-static ro_status list_ini(const char *dir, char ***names, int *n, ro_error *err)
-{
-  *names = NULL;
-  *n = 0;
-  DIR *d = opendir(dir);
-  if (!d) return ro_error_set(err, RO_ERR_IO, "%s: cannot open folder", dir);
-  int cap = 0;
-  ro_status st = RO_OK;
-  for (struct dirent *e; st == RO_OK && (e = readdir(d));) {
-    if (!is_ini(e->d_name)) continue;
-    if (*n == cap) {
-      cap = cap ? 2 * cap : 32;
-      char **nn = ro_realloc(*names, (size_t)cap * sizeof *nn);
-      if (!nn) { st = RO_ERR_NOMEM; break; }
-      *names = nn;
-    }
-    if (!((*names)[*n] = ro_strdup(e->d_name))) st = RO_ERR_NOMEM;
-    else (*n)++;
-  }
-  closedir(d);
-  if (st != RO_OK) return ro_error_set(err, st, "%s: out of memory", dir);
-  if (*n == 0) return ro_error_set(err, RO_ERR_INPUT, "%s: no .ini problem files", dir);
-  qsort(*names, (size_t)*n, sizeof **names, by_name);
-  return RO_OK;
-}
 
 static int degree_of(const ro_problem *p) { return p->route.curve.degree; }
 
@@ -113,8 +63,10 @@ static cJSON *json_row(const ro_problem *p, const char *file)
 }
 
 /* Load every file; the rows go to `arr` (JSON) or to `fp` (text). */
-static int run(const char *dir, char **names, int n, int json)
+static int run(const char *dir, const ro_case_list *list, int json)
 {
+  char *const *names = list->file;
+  int n = (int)list->n;
   cJSON *arr = json ? cJSON_CreateArray() : NULL;
   int flagged = 0, rc = CLI_EXIT_OK;
   if (json && !arr) return CLI_EXIT_ERROR;
@@ -150,12 +102,11 @@ int cli_cmd_cases(int argc, char **argv)
   const cli_spec spec = {"cases", usage, opts, 1, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
-  char **names;
-  int n;
+  ro_case_list list;
   ro_error err;
-  if (list_ini(pos[0], &names, &n, &err) != RO_OK) return cli_fail(&err);
-  rc = run(pos[0], names, n, json);
-  free_names(names, n);
+  if (ro_case_list_read(pos[0], &list, &err) != RO_OK) return cli_fail(&err);
+  rc = run(pos[0], &list, json);
+  ro_case_list_clear(&list);
   if (rc == CLI_EXIT_OK && (fflush(stdout) != 0 || ferror(stdout))) {
     fprintf(stderr, "railopt cases: standard output: write failed\n");
     rc = CLI_EXIT_ERROR;

@@ -11,6 +11,7 @@
 #include "railopt/alloc.h"
 #include "railopt/compare.h"
 #include "railopt/problem.h"
+#include "railopt/report.h"
 
 static const char usage[] =
     "usage: railopt compare FILE [--method gradient|nelder-mead] [--no-mesh-check] [--json]\n"

@@ -12,6 +12,7 @@
 #include "railopt/alloc.h"
 #include "railopt/pipeline.h"
 #include "railopt/problem.h"
+#include "railopt/report.h"
 #include "railopt/shoot.h"
 
 static const char usage[] =
@@ -115,7 +116,7 @@ static int report(const ro_problem *p, ro_design_result *r, const char *out, int
   const char *dir = out ? out : p->output_dir;
   ro_status wst = ro_design_write(dir, p, r, &err);
   if (json) {
-    char *txt = ro_design_json(p, r);
+    char *txt = ro_design_json(p, r, NULL);
     if (txt) printf("%s\n", txt);
     ro_free(txt);
   } else {

@@ -3,11 +3,7 @@
  * route, the trajectory as CSV and a summary. */
 #include "cli.h"
 
-#include <cjson/cJSON.h>
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
@@ -36,45 +32,6 @@ static const char usage[] =
     "Exit status: 0 completed, 1 simulation failed (wheel lift, non-finite values),\n"
     "2 bad input or usage, 3 input/output error.\n";
 
-/* Coefficients A3..An from `A<i> = value` lines (no section). */
-static ro_status read_coefficients(const char *path, ro_curve *c, ro_error *err)
-{
-  ro_ini *ini = NULL;
-  ro_status st = ro_ini_load(path, &ini, err);
-  if (st != RO_OK) return st;
-  ro_curve q = *c;
-  q.family = RO_FAM_POLY;
-  q.ncoef = q.degree - 2;
-  memset(q.A, 0, sizeof q.A);
-  for (ro_int k = 0; k < ini->n && st == RO_OK; k++) {
-    const ro_ini_entry *e = &ini->e[k];
-    char *end;
-    long i = (e->key[0] == 'A') ? strtol(e->key + 1, &end, 10) : 0;
-    if (e->section[0] || i < 3 || i > q.degree || *end)
-      st = ro_ini_error(ini, e, err, "not a coefficient of degree %d (allowed A3 ... A%d, "
-                        "no [section])", q.degree, q.degree);
-    else if (ro_parse_double(e->value, &q.A[i - 3]) || !isfinite(q.A[i - 3]))
-      st = ro_ini_error(ini, e, err, "'%s' is not a number", e->value);
-  }
-  ro_ini_free(ini);
-  if (st == RO_OK) *c = q;
-  return st;
-}
-
-/* The curve named on the command line, of the problem's degree. */
-static int choose_curve(const char *name, ro_curve *c)
-{
-  ro_error err;
-  int n = c->degree >= 3 ? c->degree : 9;
-  if (strcmp(name, "standard") == 0) return ro_curve_standard(n, c, &err) == RO_OK;
-  if (strcmp(name, "parabola") == 0) return ro_curve_parabola(n, c, &err) == RO_OK;
-  int f = ro_family_from_name(name);
-  if (f < 0 || f == RO_FAM_POLY) return 0;
-  memset(c, 0, sizeof *c);
-  c->family = (ro_family)f, c->degree = n, c->h_cg = RO_HCG_DEFAULT;
-  return 1;
-}
-
 static void print_text(const ro_problem *p, const char *curve, const ro_sim_result *r,
                        const char *csv)
 {
@@ -91,42 +48,13 @@ static void print_text(const ro_problem *p, const char *curve, const ro_sim_resu
   printf("trajectory  %s\n", csv);
 }
 
-static void add_num(cJSON *o, const char *key, double v)
-{
-  if (isfinite(v)) cJSON_AddNumberToObject(o, key, v);
-  else cJSON_AddNullToObject(o, key);
-}
-
 static int print_json(const ro_problem *p, const char *curve, const ro_sim_result *r,
                       const char *csv)
 {
-  cJSON *o = cJSON_CreateObject();
-  if (!o) return 0;
-  cJSON_AddStringToObject(o, "status", r->ok ? "completed" : "failed");
-  cJSON_AddStringToObject(o, "message", r->message);
-  cJSON_AddStringToObject(o, "problem", p->name);
-  cJSON_AddStringToObject(o, "curve", curve);
-  add_num(o, "speed", p->v);
-  add_num(o, "rtol", p->sim.rtol);
-  add_num(o, "qf1", r->ok ? r->qf1 : NAN);
-  add_num(o, "qf1_at", r->ok ? r->qf1_at : NAN);
-  add_num(o, "ms_ab", r->ok ? r->ms_ab : NAN);
-  add_num(o, "max_abs_ab", r->max_abs_ab);
-  add_num(o, "max_abs_jerk", r->max_abs_jerk);
-  add_num(o, "max_abs_u", r->max_abs_u);
-  add_num(o, "min_wheel_load", r->min_wheel_load);
-  add_num(o, "max_yq", r->max_yq);
-  add_num(o, "s_fail", r->ok ? NAN : r->s_fail);
-  cJSON_AddNumberToObject(o, "steps", (double)r->steps);
-  cJSON_AddNumberToObject(o, "rhs", (double)r->nrhs);
-  cJSON_AddNumberToObject(o, "jacobians", (double)r->njac);
-  add_num(o, "wall_s", r->wall_s);
-  cJSON_AddStringToObject(o, "trajectory", csv);
-  char *s = cJSON_Print(o);
-  if (s) printf("%s\n", s);
-  free(s);
-  cJSON_Delete(o);
-  return s != NULL;
+  char *txt = ro_sim_json(p, curve, r, csv);
+  if (txt) printf("%s\n", txt);
+  ro_free(txt);
+  return txt != NULL;
 }
 
 /* Run and write; returns an exit code. */
@@ -168,10 +96,9 @@ int cli_cmd_simulate(int argc, char **argv)
   ro_error err;
   if (!p) return CLI_EXIT_ERROR;
   if ((rc = cli_load_problem(pos[0], veh, p)) != CLI_GO) ;
-  else if (curve && !choose_curve(curve, &p->route.curve))
-    rc = cli_usage_error("simulate", "--curve %s: unknown curve (allowed standard, parabola,"
-                         " bloss, cosine, sine, helmert, viennese)", curve);
-  else if (coef && read_coefficients(coef, &p->route.curve, &err) != RO_OK)
+  else if (curve && ro_curve_by_name(curve, p->route.curve.degree, &p->route.curve, &err) != RO_OK)
+    rc = cli_usage_error("simulate", "--curve %s", err.msg);
+  else if (coef && ro_curve_read_coefficients(coef, &p->route.curve, &err) != RO_OK)
     rc = cli_fail(&err);
   if (rc == CLI_GO)
     rc = simulate(p, curve ? curve : coef ? "coefficients" : "initial",

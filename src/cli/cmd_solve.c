@@ -7,11 +7,11 @@
 #include <stdio.h>
 #include <string.h>
 
-#include <cjson/cJSON.h>
 
 #include "railopt/alloc.h"
 #include "railopt/pipeline.h"
 #include "railopt/problem.h"
+#include "railopt/report.h"
 #include "railopt/shoot.h"
 #include "railopt/solver.h"
 
@@ -164,28 +164,6 @@ static void print_polish(const ro_design_result *c, const ro_design_result *r, c
   printf("outputs     %s/polish/{summary.json,simulation.csv,history.csv}\n", dir);
 }
 
-/* The JSON summary of the solve with the polish's summary under "polish" (NULL: none). */
-static char *json_with_polish(const ro_problem *p, const ro_design_result *r,
-                              const ro_design_result *pol)
-{
-  char *a = ro_design_json(p, r), *b = pol ? ro_design_json(p, pol) : NULL;
-  if (!pol || !a || !b) {
-    ro_free(b);
-    return a;
-  }
-  cJSON *ja = cJSON_Parse(a), *jb = cJSON_Parse(b);
-  ro_free(a), ro_free(b);
-  char *out = NULL;
-  if (ja && jb && cJSON_AddItemToObject(ja, "polish", jb)) {
-    jb = NULL;
-    char *t = cJSON_Print(ja);
-    out = t ? ro_strdup(t) : NULL;
-    cJSON_free(t);
-  }
-  cJSON_Delete(ja), cJSON_Delete(jb);
-  return out;
-}
-
 /* Shooting from the collocation optimum r; its outputs in dir/polish. */
 static int run_polish(const ro_problem *p, const ro_design_result *r, const char *dir,
                       int quiet, ro_design_result *pol)
@@ -241,7 +219,7 @@ int cli_cmd_solve(int argc, char **argv)
     polished = prc == CLI_EXIT_OK;
   }
   if (json) {
-    char *txt = json_with_polish(&p, &r, polished ? &pol : NULL);
+    char *txt = ro_design_json(&p, &r, polished ? &pol : NULL);
     if (txt) printf("%s\n", txt);
     ro_free(txt);
   } else {

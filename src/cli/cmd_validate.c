@@ -38,13 +38,6 @@ typedef struct vplan {
   int check, json;
 } vplan;
 
-/* Observed order between two errors, NAN when either is at the rounding floor. */
-static double order(double e_coarse, double e_fine)
-{
-  if (fabs(e_coarse) <= 1e-13 || fabs(e_fine) <= 1e-13) return NAN;
-  return log2(fabs(e_coarse / e_fine));
-}
-
 static int known_name(const char *name)
 {
   const char *const *n = ro_benchmark_names();
@@ -110,22 +103,19 @@ static cJSON *json_row(const char *name, const ro_benchmark *b, int s, double h,
 static int run_scheme(const vplan *v, const char *name, const ro_benchmark *b, int s,
                       cJSON *arr)
 {
+  ro_benchmark_level lev[6];
+  ro_error err;
+  if (ro_benchmark_study(name, (ro_scheme)s, v->h, v->levels, v->check, lev, &err) != RO_OK) {
+    cli_fail(&err);
+    return -1;
+  }
   int all = 1;
-  double prev = NAN, h0 = v->h > 0 ? v->h : b->h_default;
   for (int m = 0; m < v->levels; m++) {
-    double h = h0 / (double)(1 << m);
-    ro_benchmark_run r;
-    ro_error err;
-    if (ro_benchmark_solve(name, (ro_scheme)s, h, NULL, v->check, &r, &err) != RO_OK) {
-      cli_fail(&err);
-      return -1;
-    }
-    double ord = m ? order(prev, r.error) : NAN;
-    prev = r.error;
-    all &= r.status == RO_SOLVE_CONVERGED && (!r.deriv_checked || ro_deriv_check_passed(&r.deriv));
-    if (!v->json) text_row(name, b, s, h, &r, ord);
+    const ro_benchmark_run *r = &lev[m].run;
+    all &= r->status == RO_SOLVE_CONVERGED && (!r->deriv_checked || ro_deriv_check_passed(&r->deriv));
+    if (!v->json) text_row(name, b, s, lev[m].h, r, lev[m].order);
     else {
-      cJSON *row = json_row(name, b, s, h, &r, ord);
+      cJSON *row = json_row(name, b, s, lev[m].h, r, lev[m].order);
       if (!row || !cJSON_AddItemToArray(arr, row)) return -1;
     }
   }

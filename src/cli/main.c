@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "railopt/version.h"
 
 const cli_command cli_commands[] = {
 #define CLI_COMMAND(name, summary) {#name, summary, cli_cmd_##name},
@@ -33,7 +34,7 @@ int main(int argc, char **argv)
     return CLI_EXIT_OK;
   }
   if (strcmp(cmd, "--version") == 0) {
-    printf("railopt %s\n", RAILOPT_VERSION);
+    printf("railopt %s\n", ro_version());
     return CLI_EXIT_OK;
   }
   for (const cli_command *c = cli_commands; c->name; c++)

@@ -1,4 +1,5 @@
-# The command-line tool: a client of the public API; no logic of its own.
+# The command-line tool: a client of the public API (include/ only, linked with the
+# shared librailopt); no logic of its own.
 # Subcommands come from commands.def: CLI_COMMAND(name, ...) lives in cmd_<name>.c.
 fs = import('fs')
 cli_sources = files('main.c', 'cli.c')
@@ -9,7 +10,6 @@ foreach line : fs.read('commands.def').split('\n')
 endforeach
 
 railopt_exe = executable('railopt', cli_sources,
-  include_directories: inc,
-  c_args: ['-DRAILOPT_VERSION="' + meson.project_version() + '"'],
-  dependencies: [railopt_dep],
+  dependencies: [railopt_dep, cjson_dep, m_dep],
+  implicit_include_directories: false,
   install: true)

@@ -9,10 +9,8 @@ ro_sources += files(
   'shoot_polish.c',
   'compare.c',
   'case_list.c',
-  'classify.c',
   'merge.c',
   'sweep.c',
   'sweep_case.c',
   'sweep_ref.c',
-  'worker.c',
 )

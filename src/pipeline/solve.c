@@ -3,6 +3,7 @@
  * independent verification. */
 #include "railopt/pipeline.h"
 #include "railopt/alloc.h"
+#include "railopt/benchmarks.h"
 #include "railopt/design.h"
 #include "railopt/model.h"
 
@@ -320,8 +321,8 @@ ro_status ro_design_mesh_study(const ro_problem *p, int nlev, ro_mesh_level *lev
     L->nvar = r.sizes.nvar, L->wall_s = r.t_total;
     L->order = NAN;
     if (k >= 2)
-      L->order = log2(fabs(lev[k - 2].objective - lev[k - 1].objective) /
-                      fabs(lev[k - 1].objective - L->objective));
+      L->order = ro_observed_order(lev[k - 2].objective - lev[k - 1].objective,
+                                   lev[k - 1].objective - L->objective);
     ro_design_result_clear(&r);
     if (st != RO_OK) return st;
   }

@@ -5,6 +5,7 @@
  * the report from the records read back. */
 #include "railopt/sweep.h"
 #include "railopt/alloc.h"
+#include "railopt/report.h"
 #include "pipeline/sweep_impl.h"
 
 #include <math.h>
@@ -46,7 +47,7 @@ typedef struct job {
 
 /* A worker slot: the job and step it runs. */
 typedef struct slot {
-  ro_worker_ w;
+  ro_proc_ w;
   ro_int job;
   int step;
   double t0;         /* start of the step, s */
@@ -174,7 +175,7 @@ static ro_status start_step(sweep *w, slot *sl, ro_int ji, int step, ro_error *e
   char **argv = step == RO_STEP_SOLVE ? solve : step == RO_STEP_SEED ? seed : sim;
   sl->job = ji, sl->step = step;
   sl->t0 = now(), sl->t_int = 0.0;
-  return ro_worker_start_(&sl->w, exe, argv, out, step != RO_STEP_SOLVE, log, err);
+  return ro_proc_start_(&sl->w, exe, argv, out, step != RO_STEP_SOLVE, log, err);
 }
 
 /* First needed step of j at or after `from` (RO_NSTEP: none). */
@@ -254,7 +255,7 @@ static int pump(sweep *w)
     slot *sl = &w->slots[k];
     int code;
     enforce_limit(w, sl);
-    if (sl->w.pid > 0 && ro_worker_poll_(&sl->w, &code)) step_done(w, sl, code), reaped = 1;
+    if (sl->w.pid > 0 && ro_proc_poll_(&sl->w, &code)) step_done(w, sl, code), reaped = 1;
     while (sl->w.pid <= 0 && w->next < w->njob && !stop_requested) start_job(w, sl);
     busy |= sl->w.pid > 0;
   }
@@ -309,7 +310,7 @@ ro_status ro_sweep_run(const char *problems_dir, const char *out_dir,
   ro_status st = ro_sweep_ref_read_(problems_dir, &(ro_sweep_case){.case_number = 0}, err);
   if (st == RO_OK) st = ro_case_list_read(problems_dir, &all, err);
   if (st == RO_OK) st = ro_mkdir_p(out_dir, err);
-  if (st == RO_OK) st = ro_shard_write_(out_dir, problems_dir, &all, s->shard_k, s->shard_n, err);
+  if (st == RO_OK) st = ro_shard_write(out_dir, problems_dir, &all, s->shard_k, s->shard_n, err);
   if (st == RO_OK) st = make_jobs(&w, problems_dir, &all, err);
   if (st == RO_OK && !(w.slots = ro_calloc((size_t)s->jobs, sizeof(slot))))
     st = ro_error_set(err, RO_ERR_NOMEM, "sweep: out of memory");

@@ -1,52 +1,12 @@
-/* Private pieces of the sweep (sweep.h): worker processes, the steps of a case, the
- * seed's printed reference values, shard metadata and JSON files. */
+/* Private pieces of the sweep (sweep.h): the steps of a case, the seed's printed
+ * reference values, counting outcomes.  Worker processes and JSON files:
+ * util/util_impl.h; the sweep's files (records, shard.json, the report): report.h. */
 #ifndef RAILOPT_SWEEP_IMPL_H
 #define RAILOPT_SWEEP_IMPL_H
 
-#include <cjson/cJSON.h>
-#include <stddef.h>
-#include <sys/types.h>
-
-#include "railopt/fileio.h"
 #include "railopt/problem.h"
 #include "railopt/sweep.h"
-
-/* Copy src into dst[n], truncated if needed, always NUL-terminated. */
-static inline void ro_strlcpy_(char *dst, size_t n, const char *src)
-{
-  size_t k = 0;
-  for (; k + 1 < n && src[k]; k++) dst[k] = src[k];
-  if (n) dst[k] = '\0';
-}
-
-/* ---- JSON files (src/report/json_file.c) ---- */
-
-/* Parse the JSON file at path into *out (cJSON_Delete).  RO_ERR_IO if unreadable,
- * RO_ERR_INPUT if it is not JSON. */
-ro_status ro_json_read_(const char *path, cJSON **out, ro_error *err);
-
-/* Write a JSON tree to path atomically (pretty-printed, final newline). */
-ro_status ro_json_write_(const char *path, const cJSON *o, ro_error *err);
-
-/* ---- worker processes (worker.c) ---- */
-
-/* One worker process: the railopt binary running one step of a case. */
-typedef struct ro_worker_ {
-  pid_t pid;        /* 0 when idle */
-  ro_afile *out;    /* its standard output when that is a result file (committed when the
-                       worker exits normally, removed when it is killed); else NULL */
-} ro_worker_;
-
-/* Start exe with argv (NULL-terminated; argv[0] is exe): standard input /dev/null,
- * standard output to out_path (atomically when out_atomic, else truncated; NULL:
- * /dev/null), standard error to err_path (truncated).  posix_spawn: fork + exec. */
-ro_status ro_worker_start_(ro_worker_ *w, const char *exe, char *const *argv,
-                           const char *out_path, int out_atomic, const char *err_path,
-                           ro_error *err);
-
-/* Poll a running worker without blocking: 1 when it has exited (then *code is its
- * exit status 0..255, or -N when killed by signal N, and w is idle again), else 0. */
-int ro_worker_poll_(ro_worker_ *w, int *code);
+#include "util/util_impl.h"
 
 /* ---- the seed's printed reference values (sweep_ref.c) ---- */
 
@@ -77,11 +37,7 @@ void ro_sweep_case_from_problem_(const ro_problem *p, const char *file, ro_sweep
 void ro_sweep_case_compose_(const char *dir, const int *code, int std_from_initial,
                             ro_sweep_case *c);
 
-/* ---- shard metadata, shard.json (merge.c) ---- */
-
-/* Write dir/shard.json: the whole case list, the shard k of n and the cases it selects. */
-ro_status ro_shard_write_(const char *dir, const char *problems, const ro_case_list *all,
-                          int k, int n, ro_error *err);
+/* ---- merging (merge.c) ---- */
 
 /* Count the outcomes of a set into *info (wall_s 0). */
 void ro_sweep_info_count_(const ro_sweep_set *set, ro_sweep_info *info);

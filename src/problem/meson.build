@@ -1,6 +1,7 @@
 # Sources of the problem stage: problem files (docs/problem-file.md).
 ro_sources += files(
   'problem.c',
+  'read_coefficients.c',
   'read_boundary.c',
   'read_curve.c',
   'read_meta.c',

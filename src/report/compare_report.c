@@ -1,6 +1,6 @@
-/* The comparison of one problem's curves as JSON (compare.h; docs/shooting.md section 6,
+/* The comparison of one problem's curves as JSON (report.h; docs/shooting.md section 6,
  * docs/cli.md "compare"). */
-#include "railopt/compare.h"
+#include "railopt/report.h"
 #include "report/json_util.h"
 #include "railopt/alloc.h"
 

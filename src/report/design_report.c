@@ -1,10 +1,9 @@
-/* Report of a solve: JSON summary and CSV files, written atomically (pipeline.h;
+/* Report of a solve: JSON summary and CSV files, written atomically (report.h;
  * docs/solve.md, "Outputs"). */
-#include "railopt/pipeline.h"
+#include "railopt/report.h"
 #include "report/json_util.h"
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
-#include "railopt/report.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -70,7 +69,8 @@ static void json_nlp(cJSON *root, const ro_problem *p, const ro_design_result *r
   cJSON_AddStringToObject(n, "hessian_used", r->hessian_used);
 }
 
-char *ro_design_json(const ro_problem *p, const ro_design_result *r)
+/* The summary of one result as a JSON tree; NULL when out of memory. */
+static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
 {
   cJSON *root = cJSON_CreateObject();
   if (!root) return NULL;
@@ -110,7 +110,16 @@ char *ro_design_json(const ro_problem *p, const ro_design_result *r)
   json_nlp(root, p, r);
   json_verification(root, r);
   json_times(root, r);
-  char *txt = cJSON_Print(root);
+  return root;
+}
+
+char *ro_design_json(const ro_problem *p, const ro_design_result *r,
+                     const ro_design_result *polish)
+{
+  cJSON *root = design_tree(p, r), *pol = polish ? design_tree(p, polish) : NULL;
+  int ok = root && (!polish || (pol && cJSON_AddItemToObject(root, "polish", pol)));
+  if (!ok) cJSON_Delete(pol);
+  char *txt = ok ? cJSON_Print(root) : NULL;
   cJSON_Delete(root);
   if (!txt) return NULL;
   char *out = ro_strdup(txt); /* hand back memory of railopt's allocator */
@@ -175,7 +184,7 @@ ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_
 {
   ro_status st = ro_mkdir_p(dir, err);
   if (st != RO_OK) return st;
-  char *json = ro_design_json(p, r);
+  char *json = ro_design_json(p, r, NULL);
   if (!json) return ro_error_set(err, RO_ERR_NOMEM, "report: out of memory");
   st = write_text(dir, "summary.json", json, err);
   ro_free(json);

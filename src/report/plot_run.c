@@ -2,7 +2,7 @@
  * choice, one block per figure and format), finding gnuplot, running it in the figure
  * folder and renaming the images it finished. */
 #include "report/plot_impl.h"
-#include "pipeline/sweep_impl.h"
+#include "util/util_impl.h"
 #include "railopt/fileio.h"
 
 #include <errno.h>
@@ -84,12 +84,12 @@ static int find_gnuplot(const char *name, char *out, size_t len)
 }
 
 /* Wait for the gnuplot worker (killed after GNUPLOT_TIMEOUT s). */
-static int wait_worker(ro_worker_ *w)
+static int wait_worker(ro_proc_ *w)
 {
   struct timespec t0, t;
   clock_gettime(CLOCK_MONOTONIC, &t0);
   int code;
-  while (!ro_worker_poll_(w, &code)) {
+  while (!ro_proc_poll_(w, &code)) {
     nanosleep(&(struct timespec){0, 20000000L}, NULL);
     clock_gettime(CLOCK_MONOTONIC, &t);
     if ((double)(t.tv_sec - t0.tv_sec) > GNUPLOT_TIMEOUT) kill(w->pid, SIGKILL);
@@ -143,8 +143,8 @@ ro_status ro_plot_run_(const ro_plot_options *opt, ro_plot_result *res, ro_error
   snprintf(out, sizeof out, "%s/gnuplot.out", res->dir);
   snprintf(log, sizeof log, "%s/gnuplot.log", res->dir);
   char *argv[] = {exe, "-e", cmd, NULL};
-  ro_worker_ w;
-  ro_status st = ro_worker_start_(&w, exe, argv, out, 0, log, err);
+  ro_proc_ w;
+  ro_status st = ro_proc_start_(&w, exe, argv, out, 0, log, err);
   if (st != RO_OK) return st;
   int code = wait_worker(&w);
   read_terminal(res);

@@ -8,7 +8,7 @@
 #include "railopt/model.h"
 #include "railopt/problem.h"
 #include "railopt/sim.h"
-#include "pipeline/sweep_impl.h"
+#include "util/util_impl.h"
 #include "report/plot_impl.h"
 
 #include <math.h>

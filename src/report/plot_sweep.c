@@ -4,8 +4,9 @@
 #include "railopt/plot.h"
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
-#include "railopt/sweep.h"
-#include "pipeline/sweep_impl.h"
+#include "railopt/classify.h"
+#include "railopt/report.h"
+#include "util/util_impl.h"
 #include "report/plot_impl.h"
 
 #include <math.h>

@@ -1,12 +1,12 @@
 /* The record of one case of a sweep as JSON, written atomically and read back exactly
- * (sweep.h; docs/study.md, "Files").  Numbers are printed by libcjson with enough digits
+ * (report.h; docs/study.md, "Files").  Numbers are printed by libcjson with enough digits
  * for an exact round trip, so a report built from read-back records equals one built
  * from the originals.  NaN is written as null. */
-#include "railopt/sweep.h"
+#include "railopt/report.h"
 #include "report/json_util.h"
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
-#include "pipeline/sweep_impl.h"
+#include "util/util_impl.h"
 #include "report/sweep_report_impl.h"
 
 #include <cjson/cJSON.h>

@@ -1,11 +1,11 @@
-/* The report of a sweep folder (sweep.h, ro_sweep_report_write): report.md, the tables
+/* The report of a sweep folder (report.h, ro_sweep_report_write): report.md, the tables
  * as CSV, sweep.json (records and derived values), all written atomically; and
  * timings.csv, the one file that depends on the run (wall times). */
-#include "railopt/sweep.h"
+#include "railopt/report.h"
 #include "report/json_util.h"
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
-#include "pipeline/sweep_impl.h"
+#include "util/util_impl.h"
 #include "report/sweep_report_impl.h"
 
 #include <math.h>

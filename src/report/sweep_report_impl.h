@@ -1,4 +1,4 @@
-/* Private pieces of the sweep report (sweep.h, ro_sweep_report_write): the derived
+/* Private pieces of the sweep report (report.h, ro_sweep_report_write): the derived
  * quantities of each record and number formatting shared by report.md and the CSVs. */
 #ifndef RAILOPT_SWEEP_REPORT_IMPL_H
 #define RAILOPT_SWEEP_REPORT_IMPL_H
@@ -6,6 +6,7 @@
 #include <cjson/cJSON.h>
 #include <stdio.h>
 
+#include "railopt/classify.h"
 #include "railopt/sweep.h"
 
 /* One row of the report: a record and what the report derives from it. */

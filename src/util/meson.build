@@ -4,5 +4,8 @@ ro_sources += files(
   'csc.c',
   'fileio.c',
   'ini.c',
+  'json_file.c',
+  'process.c',
   'status.c',
+  'version.c',
 )

@@ -1,6 +1,6 @@
-/* JSON files for the sweep: read a whole file and parse it, or write a tree atomically
- * (pipeline/sweep_impl.h). */
-#include "pipeline/sweep_impl.h"
+/* JSON files: read a whole file and parse it, or write a tree atomically
+ * (util_impl.h). */
+#include "util/util_impl.h"
 #include "railopt/alloc.h"
 
 #include <errno.h>

@@ -1,8 +1,8 @@
-/* Worker processes of a sweep: the railopt binary started by posix_spawn (fork + exec)
- * with its standard streams redirected to files, polled without blocking
- * (pipeline/sweep_impl.h).  Only the worker's own pid is ever waited for, so a
- * program embedding the library keeps its other children. */
-#include "pipeline/sweep_impl.h"
+/* Child processes (util_impl.h): a program started by posix_spawn (fork + exec) with its
+ * standard streams redirected to files, polled without blocking; the sweep's workers
+ * and gnuplot.  Only the child's own pid is ever waited for, so a program embedding the
+ * library keeps its other children. */
+#include "util/util_impl.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -28,7 +28,7 @@ static int redirect(posix_spawn_file_actions_t *fa, int out_fd, const char *out_
   return rc;
 }
 
-ro_status ro_worker_start_(ro_worker_ *w, const char *exe, char *const *argv,
+ro_status ro_proc_start_(ro_proc_ *w, const char *exe, char *const *argv,
                            const char *out_path, int out_atomic, const char *err_path,
                            ro_error *err)
 {
@@ -37,7 +37,7 @@ ro_status ro_worker_start_(ro_worker_ *w, const char *exe, char *const *argv,
   if (out_atomic && out_path) {
     ro_status st = ro_afile_open(out_path, &w->out, err);
     if (st != RO_OK) return st;
-    fcntl(fileno(w->out->fp), F_SETFD, FD_CLOEXEC);  /* only this worker gets it (dup2) */
+    fcntl(fileno(w->out->fp), F_SETFD, FD_CLOEXEC);  /* only this child gets it (dup2) */
   }
   posix_spawn_file_actions_t fa;
   int rc = posix_spawn_file_actions_init(&fa);
@@ -49,12 +49,12 @@ ro_status ro_worker_start_(ro_worker_ *w, const char *exe, char *const *argv,
   if (rc) {
     ro_afile_abort(w->out);
     w->out = NULL, w->pid = 0;
-    return ro_error_set(err, RO_ERR_IO, "%s: cannot start a worker: %s", exe, strerror(rc));
+    return ro_error_set(err, RO_ERR_IO, "%s: cannot start: %s", exe, strerror(rc));
   }
   return RO_OK;
 }
 
-int ro_worker_poll_(ro_worker_ *w, int *code)
+int ro_proc_poll_(ro_proc_ *w, int *code)
 {
   if (w->pid <= 0) return 0;
   int ws;

@@ -1,6 +1,6 @@
-/* The seed's five curvature types from the normalised curvature f(x) = R k (sweep.h;
+/* The seed's five curvature types from the normalised curvature f(x) = R k (classify.h;
  * the rule and its thresholds: docs/study.md, "Classification of the curvature"). */
-#include "railopt/sweep.h"
+#include "railopt/classify.h"
 #include "railopt/alloc.h"
 
 #include <math.h>
