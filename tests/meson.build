@@ -32,6 +32,7 @@ ro_tests += [['vehicle', ['test_vehicle.c'], 'fast', 'internal']]
 
 # --- simulation (issue 3) -------------------------------------------------
 ro_tests += [['sim', ['test_sim.c'], 'fast', 'public']]
+ro_tests += [['sim_generic', ['test_sim_generic.c'], 'fast', 'public']]
 ro_tests += [['simulate_cli', ['test_simulate_cli.c', 'pkit.c'], 'fast', 'public']]
 
 
@@ -65,3 +66,9 @@ test('exports', find_program(meson.project_source_root() / 'tools' / 'check-expo
   args: [librailopt, meson.project_source_root() / 'include',
          meson.project_build_root() / 'include'],
   suite: 'fast', workdir: meson.project_source_root())
+
+# --- layers: the folders of src/ call each other one way only ----------------------
+test('layers', find_program(meson.project_source_root() / 'tools' / 'check-layers'),
+  args: [meson.project_build_root() / 'librailopt_internal.a.p',
+         meson.project_source_root() / 'src'],
+  depends: ro_internal, suite: 'fast', workdir: meson.project_source_root())

@@ -97,8 +97,8 @@ static void test_bc_every_iterate(void)
   ss.ds_out = 0.25;
   CU_ASSERT_EQUAL_FATAL(ro_sim_run(m, &route, &ss, &sim, &err), RO_OK);
   CU_ASSERT_EQUAL_FATAL(ro_design_ocp_create(&route, m, bc, &ocp, &err), RO_OK);
-  for (ro_int k = 0; k < ocp->ny; k++) ocp->y_scale[k] = k == m->out_ab ? 0.05 : 1.0;
-  CU_ASSERT_EQUAL_FATAL(ro_colloc_create(ocp, &case2.mesh, RO_OBJ_MEAN_ABS, m->out_ab, &col, &err), RO_OK);
+  for (ro_int k = 0; k < ocp->ny; k++) ocp->y_scale[k] = k == ro_model_output_index(m, "a_b") ? 0.05 : 1.0;
+  CU_ASSERT_EQUAL_FATAL(ro_colloc_create(ocp, &case2.mesh, RO_OBJ_MEAN_ABS, ro_model_output_index(m, "a_b"), &col, &err), RO_OK);
   ro_nlp nlp = *ro_colloc_nlp(col);
   W = (watch){ro_colloc_nlp(col), ocp, route, 0.0, 0};
   nlp.eval_f = watched_f;
@@ -161,6 +161,41 @@ static void test_case2_coarse(void)
   CU_ASSERT(fabs(q[0] - qs[0]) <= 3.0 * e_pred);
 }
 
+/* An objective on an output other than a_b: mean |a_p| (passenger-felt, docs/model.md
+ * section 9).  Its CVODES check is a number (the verification integrates the objective's
+ * output, ro_design_sim_settings), equal to the simulation's figure for a_p and not to
+ * QF1, and it agrees with the collocation's within the discretisation error predicted
+ * from h = 2 and 1 m, as QF1 does in test_case2_coarse. */
+static void test_objective_a_p(void)
+{
+  double q[2] = {NAN, NAN}, qs[2] = {NAN, NAN};
+  for (int k = 0; k < 2; k++) {
+    CU_ASSERT_EQUAL_FATAL(load_case2(RO_SCHEME_TRAPEZOIDAL, k == 0 ? 2.0 : 1.0), 0);
+    snprintf(case2.objective.output, sizeof case2.objective.output, "a_p");
+    ro_design_result r;
+    ro_error err;
+    ro_status st = ro_design_solve(&case2, NULL, NULL, NULL, &r, &err);
+    CU_ASSERT_EQUAL(st, RO_OK);
+    const ro_sim_mean *ap = st == RO_OK ? ro_sim_find_mean(&r.sim_opt, "a_p") : NULL;
+    CU_ASSERT_PTR_NOT_NULL(ap);
+    if (ap) {
+      CU_ASSERT(r.converged && r.sim_opt.ok);
+      CU_ASSERT(isfinite(r.objective_sim) && r.objective_sim > 0);
+      CU_ASSERT_EQUAL(r.objective_sim, ap->mean_abs);
+      CU_ASSERT(fabs(r.objective_sim - r.sim_opt.qf1) > 1e-3 * r.sim_opt.qf1);
+      CU_ASSERT(isfinite(r.objective_init_sim));
+      q[k] = r.objective, qs[k] = r.objective_sim;
+      printf("\n    h = %g: mean |a_p| collocation %.8f, CVODES %.8f (QF1 %.8f), start %.8f ",
+             case2.mesh.h_max, q[k], qs[k], r.sim_opt.qf1, r.objective_init_sim);
+    }
+    ro_design_result_clear(&r);
+  }
+  double e_pred = fabs(q[0] - q[1]) * 4.0 / 3.0;
+  printf("\n    predicted error at h = 2: %.2e, observed |colloc - CVODES| %.2e ", e_pred,
+         fabs(q[0] - qs[0]));
+  CU_ASSERT(fabs(q[0] - qs[0]) <= 3.0 * e_pred);
+}
+
 static double max_of(const ro_colloc_traj *t, const char *name)
 {
   double m = -HUGE_VAL;
@@ -214,6 +249,7 @@ int main(void)
       {"k(l0) = 1/R to rounding at every evaluated point", test_bc_every_iterate},
       {"case 2 coarse: converged, below standard and parabola, vs CVODES", test_case2_coarse},
       {"path bound on dh/ds, active", test_ramp_bound},
+      {"objective on a_p: verified by CVODES", test_objective_a_p},
       CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"design", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

@@ -85,10 +85,11 @@ static void test_qf1_trapezoid(void)
   ro_sim_result res;
   CU_ASSERT_FATAL(run(m, &r, 1e-10, RO_LINSOL_DENSE, 0.01, &res));
   const ro_traj *t = &res.traj;
+  const ro_int ia = ro_model_output_index(m, "a_b");
   double sum = 0, sumsq = 0;
   for (ro_int k = 1; k < t->n; k++) {
     double h = t->s[k] - t->s[k - 1];
-    double a0 = t->y[(k - 1) * t->ny + m->out_ab], a1 = t->y[k * t->ny + m->out_ab];
+    double a0 = t->y[(k - 1) * t->ny + ia], a1 = t->y[k * t->ny + ia];
     if (h <= 0) continue;  /* the two one-sided rows of a breakpoint */
     if (a0 * a1 >= 0) sum += 0.5 * h * (fabs(a0) + fabs(a1));
     else sum += 0.5 * h * (a0 * a0 + a1 * a1) / (fabs(a0) + fabs(a1));  /* linear zero */
@@ -113,11 +114,12 @@ static void test_jerk(void)
   ro_sim_result res;
   CU_ASSERT_FATAL(run(m, &r, 1e-10, RO_LINSOL_DENSE, 0.01, &res));
   const ro_traj *t = &res.traj;
+  const ro_int ia = ro_model_output_index(m, "a_b");
   double worst = 0, jmax = 0;
   for (ro_int k = 1; k + 1 < t->n; k++) {
     double hm = t->s[k] - t->s[k - 1], hp = t->s[k + 1] - t->s[k];
     if (fabs(hm - 0.01) > 1e-9 || fabs(hp - 0.01) > 1e-9) continue;
-    double d = (t->y[(k + 1) * t->ny + m->out_ab] - t->y[(k - 1) * t->ny + m->out_ab]) /
+    double d = (t->y[(k + 1) * t->ny + ia] - t->y[(k - 1) * t->ny + ia]) /
                (hm + hp) * V2;
     worst = fmax(worst, fabs(d - t->jerk[k]));
     jmax = fmax(jmax, fabs(t->jerk[k]));
@@ -164,6 +166,7 @@ static void test_breakpoint_rows(void)
   ro_sim_result res;
   CU_ASSERT_FATAL(run(m, &r, 1e-8, RO_LINSOL_DENSE, 1.0, &res));
   const ro_traj *t = &res.traj;
+  const ro_int ia = ro_model_output_index(m, "a_b");
   int k = pair_at(t, r.Ls), q = pair_at(t, r.Ls - m->offsets[1]);
   CU_ASSERT_FATAL(k >= 0 && q >= 0);
   CU_ASSERT_EQUAL(t->geom[k].piece, 0);
@@ -174,8 +177,8 @@ static void test_breakpoint_rows(void)
     CU_ASSERT_EQUAL(t->x[k * t->nx + i], t->x[(k + 1) * t->nx + i]);
     CU_ASSERT_EQUAL(t->x[q * t->nx + i], t->x[(q + 1) * t->nx + i]);
   }
-  CU_ASSERT_EQUAL(t->y[q * t->ny + m->out_ab], 0.0);       /* still at rest */
-  CU_ASSERT(fabs(t->y[(q + 1) * t->ny + m->out_ab]) > 1e-3);  /* the jump */
+  CU_ASSERT_EQUAL(t->y[q * t->ny + ia], 0.0);       /* still at rest */
+  CU_ASSERT(fabs(t->y[(q + 1) * t->ny + ia]) > 1e-3);  /* the jump */
   ro_sim_result_clear(&res);
   ro_model_free(m);
 }

@@ -209,10 +209,15 @@ static void test_zero_equilibrium(void)
   double x[NX] = {0}, g[NG] = {0}, f[NX], y[64];
   CU_ASSERT_EQUAL(m->eval(m->data, 0.0, x, g, f, y, NULL, NULL, NULL, NULL), 0);
   for (int i = 0; i < NX; i++) CU_ASSERT_EQUAL(f[i], 0.0);  /* exactly zero */
-  CU_ASSERT_EQUAL(y[m->out_ab], 0.0);
+  CU_ASSERT_EQUAL(y[ro_model_output_index(m, "a_b")], 0.0);
   /* static wheel load (m_b/4 + m_w/2) g on every wheel */
-  for (int w = 0; w < 4; w++)
-    CU_ASSERT_DOUBLE_EQUAL(y[m->out_wheel_load[w]], (16000.0 / 4 + 1400.0 / 2) * RO_G, 1e-8);
+  int nload = 0;
+  for (ro_int i = 0; i < m->ny; i++)
+    if (m->output_kind[i] == RO_OUT_WHEEL_LOAD) {
+      CU_ASSERT_DOUBLE_EQUAL(y[i], (16000.0 / 4 + 1400.0 / 2) * RO_G, 1e-8);
+      nload++;
+    }
+  CU_ASSERT_EQUAL(nload, 4);
   ro_model_free(m);
 }
 
@@ -381,14 +386,16 @@ static void test_balance_speed(void)
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
   CU_ASSERT_EQUAL_FATAL(steady_on_arc(m, k, phi, x, y), 0);
   double e = p.a * p.a * k / 2;   /* the wheelsets' centre line in F(s) */
-  double ubar = 0.5 * (y[m->out_u[0]] + y[m->out_u[1]]);
+  ro_int iu1 = ro_model_output_index(m, "u_1"), iu2 = ro_model_output_index(m, "u_2");
+  ro_int iab = ro_model_output_index(m, "a_b");
+  double ubar = 0.5 * (y[iu1] + y[iu2]);
   double centred = p.H_b * sin(phi) + e + ubar * cos(phi);
   printf("\n    v %.4f m/s: y_b %.6f m, H_b sin(phi_t) %.6f m, + e + u cos(phi_t) %.6f m,"
          " phi_b - phi_t %.3e rad, a_b %.2e, a_p %.4f m/s^2, u_1 %.5f u_2 %.5f m\n",
-         v, x[0], p.H_b * sin(phi), centred, x[1] - phi, y[m->out_ab],
-         y[ro_model_output_index(m, "a_p")], y[m->out_u[0]], y[m->out_u[1]]);
+         v, x[0], p.H_b * sin(phi), centred, x[1] - phi, y[iab],
+         y[ro_model_output_index(m, "a_p")], y[iu1], y[iu2]);
   /* steady: no lateral acceleration relative to F(s) */
-  CU_ASSERT(fabs(y[m->out_ab]) < 1e-10);
+  CU_ASSERT(fabs(y[iab]) < 1e-10);
   /* centred in the track plane up to the horizontal deflection of the F(s)-aligned
    * lateral springs carrying m_b v^2 k, and the body's roll relative to the track */
   double defl = p.m_b * v * v * k / (4 * p.ky) + (p.H_b - p.H_p) * fabs(x[1] - phi);
@@ -409,9 +416,9 @@ static void test_steady_curving(void)
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
   CU_ASSERT_EQUAL_FATAL(steady_on_arc(m, k, 0.0, x, y), 0);
   double uref = -p.r0 * p.b0 * k / p.lambda;
-  printf("\n    u_1 %.6e u_2 %.6e m, -r0 b0 k/lambda %.6e m\n", y[m->out_u[0]],
-         y[m->out_u[1]], uref);
-  for (int j = 0; j < 2; j++) CU_ASSERT(fabs(y[m->out_u[j]] / uref - 1) < 1e-3);
+  const ro_int iu[2] = {ro_model_output_index(m, "u_1"), ro_model_output_index(m, "u_2")};
+  printf("\n    u_1 %.6e u_2 %.6e m, -r0 b0 k/lambda %.6e m\n", y[iu[0]], y[iu[1]], uref);
+  for (int j = 0; j < 2; j++) CU_ASSERT(fabs(y[iu[j]] / uref - 1) < 1e-3);
   ro_model_free(m);
 }
 
@@ -478,8 +485,22 @@ static void test_params(void)
   CU_ASSERT_EQUAL(ro_model_create("wagon2", tk_path("problems/vehicles/wagon2.ini"), 20, &m,
                                   &err), RO_OK);
   CU_ASSERT_EQUAL(ro_model_state_index(m, "dpsi_2"), 13);
-  CU_ASSERT_EQUAL(ro_model_output_index(m, "a_b"), m->out_ab);
+  CU_ASSERT_EQUAL(ro_model_output_index(m, "a_b"), 0);
   CU_ASSERT_EQUAL(ro_model_output_index(m, "nothing"), -1);
+  /* the output kinds (model.h): 4 wheel loads N_*, 4 Y/Q, u_1 u_2, flange_1 flange_2 */
+  static const struct { const char *prefix; int kind, count; } kinds[] = {
+      {"N_", RO_OUT_WHEEL_LOAD, 4}, {"YQ_", RO_OUT_YQ, 4}, {"u_", RO_OUT_SHIFT, 2},
+      {"flange_", RO_OUT_FLANGE, 2}};
+  for (int q = 0; m && q < 4; q++) {
+    int n = 0, named = 0;
+    for (ro_int i = 0; i < m->ny; i++)
+      if (m->output_kind[i] == kinds[q].kind) {
+        n++;
+        named += strncmp(m->output_names[i], kinds[q].prefix, strlen(kinds[q].prefix)) == 0;
+      }
+    CU_ASSERT_EQUAL(n, kinds[q].count);
+    CU_ASSERT_EQUAL(named, kinds[q].count);
+  }
   ro_model_free(m);
 }
 

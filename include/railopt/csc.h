@@ -39,6 +39,13 @@ ro_csc *ro_csc_from_mask(ro_int m, ro_int n, const unsigned char *mask);
 /** Pattern with every entry of an m x n block. */
 ro_csc *ro_csc_dense_pattern(ro_int m, ro_int n);
 
+/** The pattern of a square n x n matrix P (rows sorted) with every diagonal entry added
+ *  where it is missing, rows still sorted; nzmax = P->p[n] + n, p[n] the entries used.
+ *  For KLU, which needs a structurally nonsingular matrix, and for SUNDIALS, which forms
+ *  I - gamma J in place.  Values (zeroed) only if with_values.  NULL if P is not square
+ *  or on failure; owned by the caller (ro_csc_free). */
+ro_csc *ro_csc_add_diag(const ro_csc *P, int with_values);
+
 /** True if entry (r, c) is in the pattern (binary search in column c). */
 int ro_csc_has(const ro_csc *A, ro_int r, ro_int c);
 

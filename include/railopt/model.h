@@ -88,14 +88,6 @@ typedef struct ro_model {
   const ro_csc *pat_fg;             /**< nx x ng pattern of df/dg */
   const ro_csc *pat_yx;             /**< ny x nx pattern of dy/dx */
   const ro_csc *pat_yg;             /**< ny x ng pattern of dy/dg */
-  ro_int out_ab;                    /**< index of a_b, the QF1 acceleration (MODEL.md 9) */
-  ro_int out_at;                    /**< index of a_t, a_b in the rolled track plane */
-  ro_int nwheel;                    /**< number of wheels */
-  const ro_int *out_wheel_load;     /**< [nwheel] output indices of the normal loads N, N */
-  const ro_int *out_yq;             /**< [nwheel] output indices of Y/Q */
-  ro_int naxle;                     /**< number of wheelsets */
-  const ro_int *out_u;              /**< [naxle] output indices of the lateral displacement u_j, m */
-  const ro_int *out_flange;         /**< [naxle] output indices of flange proximity |u_j| - delta_f, m */
   const unsigned char *output_kind; /**< [ny] ro_output_kind of each output */
   const ro_csc *pat_hess;           /**< nv x nv lower-triangle pattern (nv = nx + ng, states
                                          first) of the Hessian of every weighted sum of f and

@@ -128,9 +128,12 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
 ro_status ro_design_mesh_study(const ro_problem *p, int nlev, ro_mesh_level *lev,
                                ro_error *err);
 
-/** Objective value of a simulation that matches the objective spec (QF1 of a_b or a_t,
- *  mean square of a_b, max |a_b| or |a_t|); NaN if the simulation has none. */
-double ro_sim_objective(const ro_sim_result *r, const ro_objective_spec *obj);
+/** The simulation settings of problem p for model m: its [simulation] settings at rtol
+ *  (0: the problem's own), with the objective's output among the outputs whose mean |y|,
+ *  mean square and max |y| are integrated (mean_out) when it is one of m's outputs, so
+ *  that ro_sim_objective() finds the objective of any model output. */
+ro_sim_settings ro_design_sim_settings(const ro_problem *p, const ro_model *m, double rtol);
+
 
 #ifdef __cplusplus
 }

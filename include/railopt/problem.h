@@ -122,6 +122,33 @@ ro_status ro_curve_by_name(const char *name, int n, ro_curve *c, ro_error *err);
  *  ...)`, an unreadable file RO_ERR_IO. */
 ro_status ro_curve_read_coefficients(const char *path, ro_curve *c, ro_error *err);
 
+/* ---------------------------------------------------------------------------------
+ * Case lists: the problem files of a folder, and their shards (src/problem/case_list.c;
+ * docs/cluster.md, "Shards")
+ * ------------------------------------------------------------------------------- */
+
+/** The problem files of a folder: every `*.ini` whose name does not start with `.`,
+ *  sorted by strcmp (byte order, locale-independent). */
+typedef struct ro_case_list {
+  ro_int n;      /**< number of files */
+  char **file;   /**< [n] file names (no folder), owned */
+} ro_case_list;
+
+/** List the problem files of dir into *out (owned: ro_case_list_clear).  RO_ERR_IO if
+ *  the folder cannot be read, RO_ERR_INPUT if it holds no `*.ini`. */
+ro_status ro_case_list_read(const char *dir, ro_case_list *out, ro_error *err);
+
+/** Free a list (NULL allowed) and zero it. */
+void ro_case_list_clear(ro_case_list *l);
+
+/** 1 if case `index` (0-based, in the sorted list) belongs to shard k of n: the split is
+ *  round robin, index mod n == k - 1 (1 <= k <= n), so the shards of a sorted list are
+ *  disjoint, cover it, and differ in size by at most one. */
+int ro_shard_contains(int k, int n, ro_int index);
+
+/** Parse "K/N" (1 <= K <= N <= 100000).  RO_ERR_INPUT with "what is wrong (allowed ...)". */
+ro_status ro_shard_parse(const char *text, int *k, int *n, ro_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -58,7 +58,9 @@ ro_status ro_sim_write_csv(const char *path, const char *const *x_names,
 
 /** The summary of simulation r of problem p with the curve named `curve` (e.g.
  *  "parabola") as one JSON object (owned by the caller, ro_free; NULL on failure): the
- *  keys status ("completed" or "failed"), message, problem, curve, speed, rtol, qf1,
+ *  keys status ("completed" or "failed"), message, problem, curve, speed, rtol,
+ *  objective_kind, objective_output, objective (ro_sim_objective: null for a failed run
+ *  or an output that was not integrated), qf1,
  *  qf1_at, ms_ab (null for a failed run), max_abs_ab, max_abs_jerk, max_abs_u,
  *  min_wheel_load, max_yq, s_fail (null for a completed run), steps, rhs, jacobians,
  *  wall_s, trajectory (the path of its CSV, as given). */

@@ -4,10 +4,15 @@
  *
  * Verification stage of the pipeline.  The route is integrated in s from 0 to Lc with
  * BDF and Newton iterations using the model's hand-coded Jacobian, restarting at every
- * breakpoint of every body.  QF1 = (1/Lc) int |a_b| ds is computed accurately: the
- * zero crossings of a_b are located by CVODES's root finding and the signed integral
- * of a_b over each sign-constant piece is integrated as a CVODES quadrature with error
- * control (docs/simulation.md).
+ * breakpoint of every body, from the rest state x = 0 (model.h).  The mean |y| =
+ * (1/Lc) int |y| ds of chosen outputs y is computed accurately: the zero crossings of y
+ * are located by CVODES's root finding and the signed integral of y over each
+ * sign-constant piece is integrated as a CVODES quadrature with error control
+ * (docs/simulation.md).  These outputs are the ones named "a_b" and "a_t" when the model
+ * has them (QF1 = mean |a_b|, MODEL.md 9) and those the settings name (mean_out), e.g.
+ * the output of an objective.  The model's other outputs are reached through its output
+ * kinds (model.h): wheel loads (the run stops at wheel lift), Y/Q ratios and lateral
+ * shifts, whose extremes are reported.  Nothing else about the model is assumed.
  */
 #ifndef RAILOPT_SIM_H
 #define RAILOPT_SIM_H
@@ -15,6 +20,7 @@
 #include "railopt/common.h"
 #include "railopt/geometry.h"
 #include "railopt/model.h"
+#include "railopt/transcription.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -30,6 +36,13 @@ typedef enum ro_linsol { RO_LINSOL_DENSE = 0, RO_LINSOL_KLU = 1 } ro_linsol;
 /** Default output spacing of the trajectory, m. */
 #define RO_SIM_DS_OUT_DEFAULT 0.25
 
+/** Most outputs the settings may name in mean_out, besides a_b and a_t. */
+#define RO_SIM_MAX_MEAN_OUT 4
+/** Most outputs whose mean |y| one simulation integrates: a_b, a_t, mean_out. */
+#define RO_SIM_MAX_MEAN (2 + RO_SIM_MAX_MEAN_OUT)
+/** Longest output name in the settings and results, with the NUL. */
+#define RO_SIM_NAME_LEN 32
+
 /** Simulation settings; ro_sim_settings_default() gives the defaults. */
 typedef struct ro_sim_settings {
   double rtol;        /**< relative tolerance (default 1e-8) */
@@ -42,9 +55,14 @@ typedef struct ro_sim_settings {
   int max_order;      /**< largest BDF order 1..5 (0 or default: RO_SIM_MAX_ORDER_DEFAULT = 4:
                            BDF5 mis-damps the model's lightly damped kinematic mode,
                            docs/simulation.md section 5) */
+  char mean_out[RO_SIM_MAX_MEAN_OUT][RO_SIM_NAME_LEN]; /**< model outputs whose mean |y|,
+                           mean square and max |y| are integrated (ro_sim_mean) besides
+                           the outputs named "a_b" and "a_t", which always are when the
+                           model has them; "" ends the list (default: all "").  A name
+                           the model lacks is RO_ERR_INPUT; repeats are ignored */
 } ro_sim_settings;
 
-/** Defaults: rtol 1e-8, dense linear solver, ds_out 0.25 m, BDF order <= 4. */
+/** Defaults: rtol 1e-8, dense linear solver, ds_out 0.25 m, BDF order <= 4, no mean_out. */
 ro_sim_settings ro_sim_settings_default(void);
 
 /** A trajectory along s: n samples of states, outputs and geometry. */
@@ -62,7 +80,20 @@ typedef struct ro_traj {
 /** Free the arrays of a trajectory (NULL allowed) and zero it. */
 void ro_traj_clear(ro_traj *t);
 
-/** Outcome and figures of one simulation. */
+/** The figures of one output whose mean |y| was integrated (ro_sim_settings). */
+typedef struct ro_sim_mean {
+  char name[RO_SIM_NAME_LEN]; /**< the output's name, e.g. "a_b" */
+  ro_int index;            /**< its index among the model's outputs */
+  double mean_abs;         /**< (1/Lc) int |y| ds in y's unit (0 until the run completes) */
+  double mean_square;      /**< (1/Lc) int y^2 ds in y's unit squared (likewise) */
+  double max_abs;          /**< max |y| over the returned points and the extrema of y
+                                (located by root finding where dy/ds is available) */
+  ro_int n_zero;           /**< zero crossings of y located */
+} ro_sim_mean;
+
+/** Outcome and figures of one simulation.  The figures of a_b and a_t are NaN for a
+ *  model without such an output; the extremes by kind are NaN when the model has no
+ *  output of that kind; qf1, qf1_at and ms_ab are 0 unless the run completed. */
 typedef struct ro_sim_result {
   int ok;                  /**< 1 if the route was completed */
   char message[256];       /**< failure message (names s and the cause), "" if ok */
@@ -73,10 +104,14 @@ typedef struct ro_sim_result {
   double max_abs_ab;       /**< max |a_b|, m/s^2 */
   double max_abs_at;       /**< max |a_t|, m/s^2 */
   double max_abs_jerk;     /**< max |d a_b/dt| at the output points, m/s^3 */
-  double max_abs_u;        /**< max |u_j| over wheelsets, m */
-  double min_wheel_load;   /**< min N over wheels, N */
-  double max_yq;           /**< max Y/Q over wheels, - */
+  double max_abs_u;        /**< max |y| over the outputs of kind RO_OUT_SHIFT (wagon2:
+                                the wheelsets' u_j), m */
+  double min_wheel_load;   /**< min over the outputs of kind RO_OUT_WHEEL_LOAD, N */
+  double max_yq;           /**< max over the outputs of kind RO_OUT_YQ, - */
   ro_int n_zero_ab;        /**< zero crossings of a_b located */
+  ro_int nmean;            /**< outputs whose mean |y| was integrated */
+  ro_sim_mean mean[RO_SIM_MAX_MEAN]; /**< [nmean]: a_b and a_t when the model has them,
+                                then the settings' mean_out, each once */
   long steps;              /**< CVODES steps */
   long nrhs;               /**< right-hand-side evaluations */
   long njac;               /**< Jacobian evaluations */
@@ -88,11 +123,24 @@ typedef struct ro_sim_result {
 /** Free what a result owns (NULL allowed). */
 void ro_sim_result_clear(ro_sim_result *r);
 
-/** Simulate model m along route r from the straight-track equilibrium x = 0 at s = 0.
- *  A failed integration (wheel lift, non-finite state, CVODES error) returns RO_OK with
- *  res->ok = 0 and a message naming s; RO_ERR_* only for bad input or no memory. */
+/** Simulate model m along route r from its rest state x = 0 at s = 0 (model.h; the
+ *  straight Ls must be at least the model's front offset, so that every position starts
+ *  on straight track).  A failed integration (wheel lift, non-finite state, CVODES error)
+ *  returns RO_OK with res->ok = 0 and a message naming s; RO_ERR_* only for bad input
+ *  (settings, an unknown mean_out name) or no memory.  Allocates its work space, sized
+ *  from the model, at setup; nothing in the CVODES callbacks. */
 ro_status ro_sim_run(const ro_model *m, const ro_route *r, const ro_sim_settings *set,
                      ro_sim_result *res, ro_error *err);
+
+/** The figures of output `name` in r (NULL if it was not integrated). */
+const ro_sim_mean *ro_sim_find_mean(const ro_sim_result *r, const char *name);
+
+/** Objective value of a simulation that matches the objective spec: mean_abs,
+ *  mean_square or max_abs of its output among the integrated outputs (ro_sim_find_mean;
+ *  QF1 for mean_abs of a_b); NaN if the simulation has no such figure (the output was
+ *  not integrated, or the kind is "integral").  The settings of a problem that integrate
+ *  its objective's output: ro_design_sim_settings (pipeline.h). */
+double ro_sim_objective(const ro_sim_result *r, const ro_objective_spec *obj);
 
 #ifdef __cplusplus
 }

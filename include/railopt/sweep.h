@@ -16,7 +16,8 @@
  * computed from the records alone, by the same code for a sweep and for ro_sweep_merge()
  * of the shards' folders, so a merged report is identical to an unsharded one.
  *
- * This header holds the sweep's data (case lists, shards, records, sets of records) and
+ * The case list of a folder and its shards are problem.h's (ro_case_list_read,
+ * ro_shard_contains).  This header holds the sweep's records and sets of records and
  * its runs (ro_sweep_run, ro_sweep_merge).  The files are read and written by the report
  * stage, report.h: a record (ro_sweep_case_write, ro_sweep_case_read), shard.json
  * (ro_shard_write), the records of sweep folders (ro_sweep_collect) and the report
@@ -27,36 +28,11 @@
 
 #include "railopt/common.h"
 #include "railopt/geometry.h"
+#include "railopt/problem.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* ---------------------------------------------------------------------------------
- * Case lists and shards
- * ------------------------------------------------------------------------------- */
-
-/** The problem files of a folder: every `*.ini` whose name does not start with `.`,
- *  sorted by strcmp (byte order, locale-independent). */
-typedef struct ro_case_list {
-  ro_int n;      /**< number of files */
-  char **file;   /**< [n] file names (no folder), owned */
-} ro_case_list;
-
-/** List the problem files of dir into *out (owned: ro_case_list_clear).  RO_ERR_IO if
- *  the folder cannot be read, RO_ERR_INPUT if it holds no `*.ini`. */
-ro_status ro_case_list_read(const char *dir, ro_case_list *out, ro_error *err);
-
-/** Free a list (NULL allowed) and zero it. */
-void ro_case_list_clear(ro_case_list *l);
-
-/** 1 if case `index` (0-based, in the sorted list) belongs to shard k of n: the split is
- *  round robin, index mod n == k - 1 (1 <= k <= n), so the shards of a sorted list are
- *  disjoint, cover it, and differ in size by at most one. */
-int ro_shard_contains(int k, int n, ro_int index);
-
-/** Parse "K/N" (1 <= K <= N <= 100000).  RO_ERR_INPUT with "what is wrong (allowed ...)". */
-ro_status ro_shard_parse(const char *text, int *k, int *n, ro_error *err);
 
 /* ---------------------------------------------------------------------------------
  * The record of one case

@@ -5,7 +5,7 @@
 #include <cjson/cJSON.h>
 
 #include "railopt/problem.h"
-#include "railopt/sweep.h"
+#include "railopt/problem.h"
 
 static const char usage[] =
     "usage: railopt cases DIR [--json]\n"

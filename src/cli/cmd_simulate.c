@@ -3,11 +3,13 @@
  * route, the trajectory as CSV and a summary. */
 #include "cli.h"
 
+#include <math.h>
 #include <stdio.h>
 
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
 #include "railopt/model.h"
+#include "railopt/pipeline.h"
 #include "railopt/problem.h"
 #include "railopt/report.h"
 #include "railopt/sim.h"
@@ -39,6 +41,8 @@ static void print_text(const ro_problem *p, const char *curve, const ro_sim_resu
          p->sim.rtol);
   printf("status      %s\n", r->ok ? "completed" : r->message);
   printf("QF1         %.10g m/s^2   (track-plane a_t: %.10g m/s^2)\n", r->qf1, r->qf1_at);
+  printf("objective   %s of %s = %.10g\n", ro_objective_name(p->objective.kind),
+         p->objective.output, r->ok ? ro_sim_objective(r, &p->objective) : NAN);
   printf("max |a_b|   %.6g m/s^2, max |jerk| %.6g m/s^3, mean square a_b %.6g m^2/s^4\n",
          r->max_abs_ab, r->max_abs_jerk, r->ms_ab);
   printf("max |u_j|   %.6g m\nmin N       %.6g N\nmax Y/Q     %.6g\n", r->max_abs_u,
@@ -66,7 +70,8 @@ static int simulate(const ro_problem *p, const char *curve, const char *dir, int
   char csv[RO_PATH_LEN + 64];
   if (ro_problem_model(p, &m, &err) != RO_OK)
     return cli_fail(&err);
-  ro_status st = ro_sim_run(m, &p->route, &p->sim, &r, &err);
+  ro_sim_settings set = ro_design_sim_settings(p, m, 0.0);
+  ro_status st = ro_sim_run(m, &p->route, &set, &r, &err);
   snprintf(csv, sizeof csv, "%s/simulation_%s.csv", dir, curve);
   if (st == RO_OK && r.traj.n > 0) st = ro_mkdir_p(dir, &err);
   if (st == RO_OK && r.traj.n > 0)

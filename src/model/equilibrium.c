@@ -10,48 +10,31 @@
 
 /* Work space of one solve. */
 typedef struct newton_ws {
-  ro_int n, nz;
-  ro_int *Ap, *Ai;     /* pattern of df/dx plus the diagonal */
-  double *Ax, *fx, *f, *ft, *xt, *dx;
+  ro_int n;
+  ro_csc *J;           /* pattern of df/dx plus the diagonal, with values */
+  double *fx, *f, *ft, *xt, *dx;
 } newton_ws;
 
 static void ws_free(newton_ws *w)
 {
-  ro_free(w->Ap), ro_free(w->Ai), ro_free(w->Ax), ro_free(w->fx);
+  ro_csc_free(w->J), ro_free(w->fx);
   ro_free(w->f), ro_free(w->ft), ro_free(w->xt), ro_free(w->dx);
 }
 
-/* Pattern of df/dx with every diagonal entry added (KLU needs a structurally
- * nonsingular matrix; a missing diagonal is an explicit zero). */
+/* Pattern of df/dx with every diagonal entry added (ro_csc_add_diag: KLU needs a
+ * structurally nonsingular matrix; a missing diagonal is an explicit zero). */
 static ro_status ws_alloc(const ro_model *m, newton_ws *w)
 {
   ro_int n = m->nx;
-  const ro_csc *P = m->pat_fx;
   memset(w, 0, sizeof *w);
   w->n = n;
-  w->Ap = ro_calloc((size_t)n + 1, sizeof *w->Ap);
-  w->Ai = ro_calloc((size_t)(P->p[n] + n), sizeof *w->Ai);
-  w->Ax = ro_calloc((size_t)(P->p[n] + n), sizeof *w->Ax);
+  w->J = ro_csc_add_diag(m->pat_fx, 1);
   w->fx = ro_calloc((size_t)n * n, sizeof *w->fx);
   w->f = ro_calloc((size_t)n, sizeof *w->f);
   w->ft = ro_calloc((size_t)n, sizeof *w->ft);
   w->xt = ro_calloc((size_t)n, sizeof *w->xt);
   w->dx = ro_calloc((size_t)n, sizeof *w->dx);
-  if (!w->Ap || !w->Ai || !w->Ax || !w->fx || !w->f || !w->ft || !w->xt || !w->dx)
-    return RO_ERR_NOMEM;
-  ro_int nz = 0;
-  for (ro_int c = 0; c < n; c++) {
-    w->Ap[c] = nz;
-    int diag = 0;
-    for (ro_int k = P->p[c]; k < P->p[c + 1]; k++) {
-      if (!diag && P->i[k] > c) w->Ai[nz++] = c, diag = 1;
-      if (P->i[k] == c) diag = 1;
-      w->Ai[nz++] = P->i[k];
-    }
-    if (!diag) w->Ai[nz++] = c;
-  }
-  w->Ap[n] = nz;
-  w->nz = nz;
+  if (!w->J || !w->fx || !w->f || !w->ft || !w->xt || !w->dx) return RO_ERR_NOMEM;
   return RO_OK;
 }
 
@@ -89,16 +72,17 @@ static double line_search(const ro_model *m, double s, const double *g, newton_w
 static ro_status newton(const ro_model *m, double s, const double *g, double *x, double tol,
                         int maxit, newton_ws *w, klu_common *cm, ro_error *err)
 {
-  klu_symbolic *sym = klu_analyze(w->n, w->Ap, w->Ai, cm);
+  ro_csc *J = w->J;
+  klu_symbolic *sym = klu_analyze(w->n, J->p, J->i, cm);
   klu_numeric *num = NULL;
   ro_status st = sym ? RO_ERR_NUMERIC : RO_ERR_NOMEM;
   double nrm;
   residual(m, s, x, g, w->f, w->fx, &nrm);
   for (int it = 0; sym && it < maxit && isfinite(nrm); it++) {
     for (ro_int c = 0; c < w->n; c++)
-      for (ro_int k = w->Ap[c]; k < w->Ap[c + 1]; k++) w->Ax[k] = w->fx[w->Ai[k] + w->n * c];
+      for (ro_int k = J->p[c]; k < J->p[c + 1]; k++) J->x[k] = w->fx[J->i[k] + w->n * c];
     if (num) klu_free_numeric(&num, cm);
-    num = klu_factor(w->Ap, w->Ai, w->Ax, sym, cm);
+    num = klu_factor(J->p, J->i, J->x, sym, cm);
     if (!num) break;
     for (ro_int i = 0; i < w->n; i++) w->dx[i] = -w->f[i];
     klu_solve(sym, num, w->n, 1, w->dx, cm);

@@ -51,11 +51,6 @@ static const unsigned char output_kind[NY] = {
     RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER,
     RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER, RO_OUT_OTHER};
 
-static const ro_int out_wheel_load[4] = {O_N, O_N + 1, O_N + 2, O_N + 3};
-static const ro_int out_yq[4] = {O_YQ, O_YQ + 1, O_YQ + 2, O_YQ + 3};
-static const ro_int out_u[2] = {O_U1, O_U2};
-static const ro_int out_flange[2] = {O_FL1, O_FL2};
-
 /* The model's data. */
 typedef struct w2_model {
   ro_wagon2_params p;
@@ -408,9 +403,6 @@ static void fill_table(ro_model *t, w2_model *m)
   t->output_kind = output_kind;
   t->state_scale = state_scale;
   t->pat_fx = m->pat[0], t->pat_fg = m->pat[1], t->pat_yx = m->pat[2], t->pat_yg = m->pat[3];
-  t->out_ab = O_AB, t->out_at = O_AT;
-  t->nwheel = 4, t->out_wheel_load = out_wheel_load, t->out_yq = out_yq;
-  t->naxle = 2, t->out_u = out_u, t->out_flange = out_flange;
   t->eval = w2_eval;
   t->hess = w2_hess;
   t->pat_hess = m->el->pat_hess;

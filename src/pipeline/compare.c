@@ -36,8 +36,7 @@ static ro_status fixed_curve(const ro_problem *p, const ro_model *m, int standar
   int n = p->route.curve.degree;
   ro_status st = standard ? ro_curve_standard(n, &r.curve, err) : ro_curve_parabola(n, &r.curve, err);
   if (st != RO_OK) return st;
-  ro_sim_settings s = p->sim;
-  s.rtol = p->verify_rtol;
+  ro_sim_settings s = ro_design_sim_settings(p, m, p->verify_rtol);
   ro_sim_result sr;
   st = ro_sim_run(m, &r, &s, &sr, err);
   if (st != RO_OK) return st;

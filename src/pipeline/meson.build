@@ -1,6 +1,7 @@
 # Whole solves from a problem file (pipeline.h, shoot.h, compare.h) and sweeps over
 # folders of them (sweep.h).
 ro_sources += files(
+  'sim_objective.c',
   'solve.c',
   'shoot.c',
   'shoot_eval.c',
@@ -8,7 +9,6 @@ ro_sources += files(
   'shoot_nm.c',
   'shoot_polish.c',
   'compare.c',
-  'case_list.c',
   'merge.c',
   'sweep.c',
   'sweep_case.c',

@@ -95,7 +95,7 @@ static ro_status setup(shoot_ctx *c, ro_design_result *res, ro_int *out, ro_erro
 /* The starting curve by the plain simulation (reported as the initial objective). */
 static ro_status initial_sim(shoot_ctx *c, ro_design_result *res, ro_error *err)
 {
-  ro_sim_settings s = c->p->sim;
+  ro_sim_settings s = ro_design_sim_settings(c->p, c->model, 0.0);
   s.ds_out = 0.0;
   ro_status st = ro_sim_run(c->model, &c->route, &s, &res->sim_init, err);
   if (st != RO_OK) return st;
@@ -187,8 +187,7 @@ static ro_status verify(shoot_ctx *c, ro_design_result *res, ro_error *err)
   res->objective = ro_shoot_eval(c, c->wfinal, 0) ? NAN : c->last.value;
   ro_route r = c->route;
   memcpy(r.curve.A, res->A, sizeof(double) * (size_t)c->nA);
-  ro_sim_settings s = p->sim;
-  s.rtol = p->verify_rtol;
+  ro_sim_settings s = ro_design_sim_settings(p, c->model, p->verify_rtol);
   ro_status st = ro_sim_run(c->model, &r, &s, &res->sim_opt, err);
   if (st == RO_OK) st = keep_names(c->model, &res->traj, err);
   if (st != RO_OK) return st;

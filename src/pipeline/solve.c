@@ -63,7 +63,7 @@ static ro_status setup(solve_ctx *c, ro_design_result *res, ro_error *err)
 /* CVODES run of the starting curve, densely sampled for the interpolation. */
 static ro_status guess_sim(solve_ctx *c, ro_design_result *res, ro_error *err)
 {
-  ro_sim_settings s = c->p->sim;
+  ro_sim_settings s = ro_design_sim_settings(c->p, c->model, 0.0);
   s.ds_out = fmin(s.ds_out > 0 ? s.ds_out : 0.1, 0.25 * c->p->mesh.h_min);
   ro_status st = ro_sim_run(c->model, &c->route, &s, &res->sim_init, err);
   if (st != RO_OK) return st;
@@ -208,8 +208,7 @@ static ro_status verify(solve_ctx *c, ro_design_result *res, ro_error *err)
   res->objective = res->check.objective;
   ro_route r;
   ro_design_route(c->ocp, res->z, &r);
-  ro_sim_settings s = p->sim;
-  s.rtol = p->verify_rtol;
+  ro_sim_settings s = ro_design_sim_settings(p, c->model, p->verify_rtol);
   st = ro_sim_run(c->model, &r, &s, &res->sim_opt, err);
   if (st != RO_OK) return st;
   res->objective_sim = res->sim_opt.ok ? ro_sim_objective(&res->sim_opt, &p->objective) : NAN;
@@ -274,17 +273,6 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
   if (getrusage(RUSAGE_SELF, &ru) == 0) res->peak_rss_kb = ru.ru_maxrss;
   ctx_free(&c);
   return st;
-}
-
-double ro_sim_objective(const ro_sim_result *r, const ro_objective_spec *obj)
-{
-  int at = strcmp(obj->output, "a_t") == 0, ab = strcmp(obj->output, "a_b") == 0;
-  switch (obj->kind) {
-  case RO_OBJ_MEAN_ABS: return ab ? r->qf1 : at ? r->qf1_at : NAN;
-  case RO_OBJ_MEAN_SQUARE: return ab ? r->ms_ab : NAN;
-  case RO_OBJ_MAX_ABS: return ab ? r->max_abs_ab : at ? r->max_abs_at : NAN;
-  default: return NAN;
-  }
 }
 
 void ro_design_result_clear(ro_design_result *r)

@@ -1,5 +1,6 @@
 # Sources of the problem stage: problem files (docs/problem-file.md).
 ro_sources += files(
+  'case_list.c',
   'problem.c',
   'read_coefficients.c',
   'read_boundary.c',

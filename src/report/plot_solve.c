@@ -99,7 +99,7 @@ static ro_status write_geometry(const plot_ctx *c, const char *figdir, ro_error 
 /* sim_<curve>.csv: s, y_b (mm), a_b, roll_acc_b of one simulation. */
 static ro_status write_sim(const ro_model *m, const ro_sim_result *r, const char *path, ro_error *err)
 {
-  ro_int iy = ro_model_state_index(m, "y_b"), ia = m->out_ab;
+  ro_int iy = ro_model_state_index(m, "y_b"), ia = ro_model_output_index(m, "a_b");
   ro_int ir = ro_model_output_index(m, "roll_acc_b");
   ro_afile *f;
   ro_status st = ro_afile_open(path, &f, err);
@@ -108,7 +108,7 @@ static ro_status write_sim(const ro_model *m, const ro_sim_result *r, const char
   const ro_traj *t = &r->traj;
   for (ro_int i = 0; i < t->n; i++)
     fprintf(f->fp, "%.10g,%.10g,%.10g,%.10g\n", t->s[i], iy >= 0 ? 1000.0 * t->x[i * t->nx + iy] : NAN,
-            t->y[i * t->ny + ia], ir >= 0 ? t->y[i * t->ny + ir] : NAN);
+            ia >= 0 ? t->y[i * t->ny + ia] : NAN, ir >= 0 ? t->y[i * t->ny + ir] : NAN);
   return ro_afile_commit(f, err);
 }
 

@@ -31,6 +31,9 @@ char *ro_sim_json(const ro_problem *p, const char *curve, const ro_sim_result *r
   cJSON_AddStringToObject(o, "curve", curve);
   ro_json_add_num_(o, "speed", p->v);
   ro_json_add_num_(o, "rtol", p->sim.rtol);
+  cJSON_AddStringToObject(o, "objective_kind", ro_objective_name(p->objective.kind));
+  cJSON_AddStringToObject(o, "objective_output", p->objective.output);
+  ro_json_add_num_(o, "objective", r->ok ? ro_sim_objective(r, &p->objective) : NAN);
   json_figures(o, r);
   cJSON_AddNumberToObject(o, "steps", (double)r->steps);
   cJSON_AddNumberToObject(o, "rhs", (double)r->nrhs);

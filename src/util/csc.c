@@ -69,6 +69,26 @@ int ro_csc_has(const ro_csc *A, ro_int r, ro_int c)
   return 0;
 }
 
+ro_csc *ro_csc_add_diag(const ro_csc *P, int with_values)
+{
+  if (P->m != P->n) return NULL;
+  ro_int n = P->n, nz = 0;
+  ro_csc *A = ro_csc_alloc(n, n, P->p[n] + n, with_values);
+  if (!A) return NULL;
+  for (ro_int c = 0; c < n; c++) {
+    int diag = 0;  /* the diagonal entry is in place (rows stay sorted) */
+    A->p[c] = nz;
+    for (ro_int k = P->p[c]; k < P->p[c + 1]; k++) {
+      if (!diag && P->i[k] > c) A->i[nz++] = c, diag = 1;
+      if (P->i[k] == c) diag = 1;
+      A->i[nz++] = P->i[k];
+    }
+    if (!diag) A->i[nz++] = c;
+  }
+  A->p[n] = nz;
+  return A;
+}
+
 /* Triplets -> CSC: CXSparse compresses (cs_compress, summing duplicates with cs_dupl);
  * triplet k is then located in the result by a search in its column. */
 ro_csc *ro_csc_compress(ro_int m, ro_int n, ro_int nz, const ro_int *ti, const ro_int *tj,

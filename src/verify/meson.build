@@ -1,6 +1,8 @@
 # Sources of the verify stage (owner: see docs/architecture.md).
 ro_sources += files(
   'sim.c',
+  'sim_common.c',
+  'sim_objective.c',
   'sim_cb.c',
   'sim_sens.c',
   'sim_sens_cb.c',

@@ -1,26 +1,25 @@
 /* Simulation of a vehicle model along a route by CVODES: BDF + Newton with the model's
- * Jacobian, restarts at every breakpoint, QF1 by root finding and quadratures
- * (sim.h; docs/simulation.md). */
+ * Jacobian, restarts at every breakpoint, the mean |y| of chosen outputs by root finding
+ * and quadratures (sim.h; docs/simulation.md). */
 #include "sim_impl.h"
 #include "railopt/alloc.h"
 
 #include <cvodes/cvodes.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
-#include <time.h>
 
-#define MAX_BP 64   /* breakpoints of one route (junctions x positions) */
-#define SIM_MAX_SAME_ROOT 10 /* root returns at one s before the run is stopped */
+/* Quadratures: int y ds and int y^2 ds of every mean output k, at 2k and 2k + 1. */
+enum { SQ_MAX = 2 * RO_SIM_MAX_MEAN };
 
 ro_sim_settings ro_sim_settings_default(void)
 {
   ro_sim_settings s;
+  memset(&s, 0, sizeof s);
   s.rtol = RO_SIM_RTOL_DEFAULT;
   s.atol = 0.0;
   s.linsol = RO_LINSOL_DENSE;
@@ -44,139 +43,98 @@ void ro_sim_result_clear(ro_sim_result *r)
   ro_traj_clear(&r->traj);
 }
 
+const ro_sim_mean *ro_sim_find_mean(const ro_sim_result *r, const char *name)
+{
+  for (ro_int k = 0; k < r->nmean; k++)
+    if (strcmp(r->mean[k].name, name) == 0) return &r->mean[k];
+  return NULL;
+}
+
 /* State of one run. */
 typedef struct sim_run {
   sim_ctx c;
   const ro_sim_settings *set;
   ro_sim_result *res;
+  sim_outcome out;         /* res's ok, s_fail, message */
   SUNContext sun;
   N_Vector x, q, atol;
   SUNMatrix A;
   SUNLinearSolver LS;
   void *cv;
   int *rfound;
-  double s_end, qstart[SQ_N], abs_ab, abs_at, ms;
+  int nq;                  /* quadratures: 2 nmean */
+  double s_end;
+  double qstart[RO_SIM_MAX_MEAN]; /* int y ds at the start of the open piece of y_k */
+  double abs_acc[RO_SIM_MAX_MEAN], sq_acc[RO_SIM_MAX_MEAN];
   ro_int cap;              /* trajectory capacity */
   double next_out;         /* next output point */
 } sim_run;
 
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-static void cv_error(int code, const char *module, const char *fn, char *msg, void *data)
-{
-  sim_ctx *c = data;
-  (void)module;
-  snprintf(c->cv_msg, sizeof c->cv_msg, "%s (flag %d): %s", fn, code, msg);
-}
-
 static int fail(sim_run *R, double s, const char *fmt, const char *what)
 {
-  R->res->ok = 0;
-  R->res->s_fail = s;
-  snprintf(R->res->message, sizeof R->res->message, fmt, s, what);
-  return 1;
+  return ro_sim_fail_(&R->out, s, fmt, what);
 }
 
 /* ---- setup ---------------------------------------------------------------------- */
 
-static ro_status check_inputs(const ro_model *m, const ro_route *r, const ro_sim_settings *set,
-                              ro_error *err)
+/* Add output i to the mean outputs once; returns its slot. */
+static void add_mean(sim_roots *R, ro_sim_result *res, const ro_model *m, ro_int i)
 {
-  ro_status st = ro_route_check(r, err);
-  if (st != RO_OK) return st;
-  if (!(set->rtol >= 1e-14 && set->rtol <= 1e-2))
-    return ro_error_set(err, RO_ERR_INPUT, "simulation: rtol = %g (allowed [1e-14, 1e-2])",
-                        set->rtol);
-  if (!(set->atol >= 0) || !(set->ds_out >= 0) || set->max_steps < 1 || !(set->s_end >= 0))
-    return ro_error_set(err, RO_ERR_INPUT,
-                        "simulation: atol, ds_out, s_end must be >= 0 and max_steps >= 1");
-  if (set->max_order < 0 || set->max_order > 5)
-    return ro_error_set(err, RO_ERR_INPUT, "simulation: max_order = %d (allowed 0..5, "
-                        "0: the default %d)", set->max_order, RO_SIM_MAX_ORDER_DEFAULT);
-  double amax = 0;
-  for (ro_int j = 0; j < m->npos; j++) amax = fmax(amax, m->offsets[j]);
-  if (r->Ls < amax)
-    return ro_error_set(err, RO_ERR_INPUT,
-                        "simulation: straight Ls = %g m is shorter than the vehicle's front "
-                        "offset %g m: x = 0 is not an equilibrium at s = 0 (allowed Ls >= %g)",
-                        r->Ls, amax, amax);
+  for (ro_int k = 0; k < R->nmean; k++)
+    if (R->mean[k] == i) return;
+  ro_sim_mean *e = &res->mean[R->nmean];
+  snprintf(e->name, sizeof e->name, "%s", m->output_names[i]);
+  e->index = i;
+  R->mean[R->nmean++] = i;
+}
+
+/* The mean outputs: a_b and a_t when the model has them, then the settings' mean_out. */
+static ro_status setup_means(sim_run *R, ro_error *err)
+{
+  const ro_model *m = R->c.m;
+  sim_roots *rt = &R->c.roots;
+  static const char *const always[] = {"a_b", "a_t"};
+  for (int k = 0; k < 2; k++) {
+    ro_int i = ro_model_output_index(m, always[k]);
+    if (i >= 0) add_mean(rt, R->res, m, i);
+  }
+  for (int k = 0; k < RO_SIM_MAX_MEAN_OUT && R->set->mean_out[k][0]; k++) {
+    ro_int i = ro_model_output_index(m, R->set->mean_out[k]);
+    if (i < 0)
+      return ro_error_set(err, RO_ERR_INPUT, "simulation: mean_out: model %s has no output "
+                          "'%s'", m->name, R->set->mean_out[k]);
+    add_mean(rt, R->res, m, i);
+  }
+  R->res->nmean = rt->nmean;
+  R->nq = 2 * (int)rt->nmean;
   return RO_OK;
 }
 
-/* True if output r depends on a sample whose s-derivative is not available. */
-static int needs_third(const ro_model *m, ro_int r)
+/* Extremum function for output i when its s-derivative is available. */
+static void add_ext(sim_ctx *c, ro_int i)
 {
-  for (ro_int j = 0; j < m->npos; j++)
-    if (ro_csc_has(m->pat_yg, r, j * RO_GS_N + RO_GS_DDK) ||
-        ro_csc_has(m->pat_yg, r, j * RO_GS_N + RO_GS_DDPHI))
-      return 1;
-  return 0;
+  if (!ro_sim_needs_third_(c->m, i)) c->roots.ext[c->roots.next++] = i;
 }
 
-static void setup_roots(sim_ctx *c)
+static ro_status setup_roots(sim_ctx *c)
 {
-  const ro_model *m = c->m;
+  const sim_kinds *K = &c->kinds;
   sim_roots *R = &c->roots;
-  R->lift0 = 2;
-  R->n = 2 + m->nwheel;
-  R->dab = needs_third(m, m->out_ab) ? -1 : R->n++;
-  R->dout0 = R->n, R->ndout = 0;
-  for (ro_int j = 0; j < m->naxle; j++)
-    if (!needs_third(m, m->out_u[j])) R->outs[R->ndout++] = m->out_u[j];
-  for (ro_int w = 0; w < m->nwheel; w++) {
-    if (!needs_third(m, m->out_wheel_load[w])) R->outs[R->ndout++] = m->out_wheel_load[w];
-    if (!needs_third(m, m->out_yq[w])) R->outs[R->ndout++] = m->out_yq[w];
-  }
-  R->n += R->ndout;
-}
-
-/* KLU pattern: df/dx plus every diagonal entry (CVODES forms I - gamma J in place). */
-static ro_status klu_pattern(sim_ctx *c)
-{
-  const ro_csc *P = c->m->pat_fx;
-  ro_int n = c->m->nx, nz = 0;
-  c->csc_p = ro_calloc((size_t)n + 1, sizeof *c->csc_p);
-  c->csc_i = ro_calloc((size_t)(P->p[n] + n), sizeof *c->csc_i);
-  if (!c->csc_p || !c->csc_i) return RO_ERR_NOMEM;
-  for (ro_int col = 0; col < n; col++) {
-    int diag = 0;
-    c->csc_p[col] = nz;
-    for (ro_int k = P->p[col]; k < P->p[col + 1]; k++) {
-      if (!diag && P->i[k] > col) c->csc_i[nz++] = col, diag = 1;
-      if (P->i[k] == col) diag = 1;
-      c->csc_i[nz++] = P->i[k];
-    }
-    if (!diag) c->csc_i[nz++] = col;
-  }
-  c->csc_p[n] = nz;
-  c->nnz = nz;
+  const int kinds[] = {RO_OUT_SHIFT, RO_OUT_WHEEL_LOAD, RO_OUT_YQ};
+  ro_int nload = K->first[RO_OUT_WHEEL_LOAD + 1] - K->first[RO_OUT_WHEEL_LOAD], cap = R->nmean;
+  for (int q = 0; q < 3; q++) cap += K->first[kinds[q] + 1] - K->first[kinds[q]];
+  R->ext = ro_calloc((size_t)cap + 1, sizeof *R->ext);
+  if (!R->ext) return RO_ERR_NOMEM;
+  R->lift0 = (int)R->nmean;
+  R->ext0 = R->lift0 + (int)nload;
+  R->next = 0;
+  for (ro_int k = 0; k < R->nmean; k++) add_ext(c, R->mean[k]);
+  for (int q = 0; q < 3; q++)
+    for (ro_int j = K->first[kinds[q]]; j < K->first[kinds[q] + 1]; j++) add_ext(c, K->idx[j]);
+  R->n = R->ext0 + R->next;
+  R->ab = ro_model_output_index(c->m, "a_b");
+  R->ab_dyds = R->ab >= 0 && !ro_sim_needs_third_(c->m, R->ab);
   return RO_OK;
-}
-
-static ro_status ctx_alloc(sim_ctx *c)
-{
-  const ro_model *m = c->m;
-  c->g = ro_calloc((size_t)m->ng, sizeof(double));
-  c->dg = ro_calloc((size_t)m->ng, sizeof(double));
-  c->f = ro_calloc((size_t)m->nx, sizeof(double));
-  c->y = ro_calloc((size_t)m->ny, sizeof(double));
-  c->fx = ro_calloc((size_t)m->nx * m->nx, sizeof(double));
-  c->yx = ro_calloc((size_t)m->ny * m->nx, sizeof(double));
-  c->yg = ro_calloc((size_t)m->ny * m->ng, sizeof(double));
-  if (!c->g || !c->dg || !c->f || !c->y || !c->fx || !c->yx || !c->yg) return RO_ERR_NOMEM;
-  setup_roots(c);
-  return klu_pattern(c);
-}
-
-static void ctx_free(sim_ctx *c)
-{
-  ro_free(c->g), ro_free(c->dg), ro_free(c->f), ro_free(c->y), ro_free(c->fx);
-  ro_free(c->yx), ro_free(c->yg), ro_free(c->csc_p), ro_free(c->csc_i);
 }
 
 static ro_status traj_alloc(sim_run *R, ro_int nbp)
@@ -194,18 +152,31 @@ static ro_status traj_alloc(sim_run *R, ro_int nbp)
   return (t->s && t->x && t->y && t->jerk && t->geom) ? RO_OK : RO_ERR_NOMEM;
 }
 
+/* Work space sized from the model: arrays, outputs by kind, roots, KLU pattern. */
+static ro_status setup(sim_run *R, ro_int nbp)
+{
+  ro_status st = ro_sim_ctx_alloc_(&R->c);
+  if (st == RO_OK) st = setup_roots(&R->c);
+  if (st == RO_OK && R->set->linsol == RO_LINSOL_KLU &&
+      !(R->c.klu = ro_csc_add_diag(R->c.m->pat_fx, 0)))
+    st = RO_ERR_NOMEM;
+  if (st == RO_OK) st = traj_alloc(R, nbp);
+  return st;
+}
+
 /* Tolerances: atol_i = (atol or rtol) * state_scale_i; quadratures relative to Lc. */
 static int cv_tolerances(sim_run *R)
 {
   const ro_model *m = R->c.m;
   double fa = R->set->atol > 0 ? R->set->atol : R->set->rtol, *a = N_VGetArrayPointer(R->atol);
   for (ro_int i = 0; i < m->nx; i++) a[i] = fa * m->state_scale[i];
-  double aq[SQ_N] = {1e-3, 1e-3, 1e-5};  /* m/s^2 x m, (m/s^2)^2 x m per metre of route */
-  N_Vector qa = N_VNew_Serial(SQ_N, R->sun);
+  N_Vector qa = N_VNew_Serial(R->nq > 0 ? R->nq : 1, R->sun);
   if (!qa) return -1;
-  for (int k = 0; k < SQ_N; k++) NV_Ith_S(qa, k) = fa * aq[k] * R->s_end;
+  /* per metre of route: 1e-3 in y's unit for int y ds, 1e-5 in its square for int y^2 ds
+   * (chosen for accelerations in m/s^2, docs/simulation.md section 4) */
+  for (int k = 0; k < R->nq; k++) NV_Ith_S(qa, k) = fa * (k % 2 ? 1e-5 : 1e-3) * R->s_end;
   int rc = CVodeSVtolerances(R->cv, R->set->rtol, R->atol);
-  rc = rc ? rc : CVodeQuadSVtolerances(R->cv, R->set->rtol, qa);
+  rc = rc || R->nq == 0 ? rc : CVodeQuadSVtolerances(R->cv, R->set->rtol, qa);
   N_VDestroy(qa);
   return rc;
 }
@@ -214,7 +185,7 @@ static int cv_linsol(sim_run *R)
 {
   ro_int n = R->c.m->nx;
   if (R->set->linsol == RO_LINSOL_KLU) {
-    R->A = SUNSparseMatrix(n, n, R->c.nnz, CSC_MAT, R->sun);
+    R->A = SUNSparseMatrix(n, n, R->c.klu->p[n], CSC_MAT, R->sun);
     R->LS = R->A ? SUNLinSol_KLU(R->x, R->A, R->sun) : NULL;
   } else {
     R->A = SUNDenseMatrix(n, n, R->sun);
@@ -227,27 +198,35 @@ static int cv_linsol(sim_run *R)
                                                                     : ro_sim_jac_dense);
 }
 
+/* Quadratures are initialised only when there is an output to integrate. */
+static int cv_quad(sim_run *R)
+{
+  if (R->nq == 0) return 0;
+  int rc = CVodeQuadInit(R->cv, ro_sim_quad, R->q);
+  rc = rc ? rc : CVodeSetQuadErrCon(R->cv, SUNTRUE);
+  return rc;
+}
+
 static int cv_setup(sim_run *R)
 {
   ro_int n = R->c.m->nx;
   if (SUNContext_Create(NULL, &R->sun)) return -1;
   R->x = N_VNew_Serial(n, R->sun);
   R->atol = N_VNew_Serial(n, R->sun);
-  R->q = N_VNew_Serial(SQ_N, R->sun);
+  R->q = N_VNew_Serial(R->nq > 0 ? R->nq : 1, R->sun);
   R->cv = CVodeCreate(CV_BDF, R->sun);
-  R->rfound = ro_calloc((size_t)R->c.roots.n, sizeof(int));
+  R->rfound = ro_calloc((size_t)R->c.roots.n + 1, sizeof(int));
   if (!R->x || !R->atol || !R->q || !R->cv || !R->rfound) return -1;
-  N_VConst(0.0, R->x);
+  N_VConst(0.0, R->x);  /* the rest state (model.h) */
   N_VConst(0.0, R->q);
   int rc = CVodeInit(R->cv, ro_sim_rhs, 0.0, R->x);
   rc = rc ? rc : CVodeSetUserData(R->cv, &R->c);
-  rc = rc ? rc : CVodeSetErrHandlerFn(R->cv, cv_error, &R->c);
-  rc = rc ? rc : CVodeQuadInit(R->cv, ro_sim_quad, R->q);
-  rc = rc ? rc : CVodeSetQuadErrCon(R->cv, SUNTRUE);
+  rc = rc ? rc : CVodeSetErrHandlerFn(R->cv, ro_sim_cv_error_, &R->c);
+  rc = rc ? rc : cv_quad(R);
   rc = rc ? rc : cv_tolerances(R);
   rc = rc ? rc : cv_linsol(R);
   rc = rc ? rc : CVodeSetMaxNumSteps(R->cv, R->set->max_steps);
-  rc = rc ? rc : CVodeRootInit(R->cv, R->c.roots.n, ro_sim_root);
+  rc = rc ? rc : (R->c.roots.n ? CVodeRootInit(R->cv, R->c.roots.n, ro_sim_root) : 0);
   rc = rc ? rc : CVodeSetNoInactiveRootWarn(R->cv);
   rc = rc ? rc : CVodeSetMaxOrd(R->cv, R->set->max_order ? R->set->max_order
                                                           : RO_SIM_MAX_ORDER_DEFAULT);
@@ -281,47 +260,61 @@ static void record(sim_run *R, double s, double jerk)
   t->n++;
 }
 
+/* Extremes of the outputs by kind at the current point; 1 at wheel lift. */
+static int extremes(sim_run *R, double s)
+{
+  const sim_ctx *c = &R->c;
+  const sim_kinds *K = &c->kinds;
+  ro_sim_result *res = R->res;
+  for (ro_int k = 0; k < c->roots.nmean; k++)
+    res->mean[k].max_abs = fmax(res->mean[k].max_abs, fabs(c->y[c->roots.mean[k]]));
+  for (ro_int j = K->first[RO_OUT_SHIFT]; j < K->first[RO_OUT_SHIFT + 1]; j++)
+    res->max_abs_u = fmax(res->max_abs_u, fabs(c->y[K->idx[j]]));
+  for (ro_int j = K->first[RO_OUT_YQ]; j < K->first[RO_OUT_YQ + 1]; j++)
+    res->max_yq = fmax(res->max_yq, c->y[K->idx[j]]);
+  for (ro_int j = K->first[RO_OUT_WHEEL_LOAD]; j < K->first[RO_OUT_WHEEL_LOAD + 1]; j++) {
+    double N = c->y[K->idx[j]];
+    res->min_wheel_load = fmin(res->min_wheel_load, N);
+    if (N <= 0)
+      return fail(R, s, "wheel lift at s = %.4f m: normal load %s fell to 0 N",
+                  c->m->output_names[K->idx[j]]);
+  }
+  return 0;
+}
+
 /* Outputs at (s, x) with the given side: extrema, lift check, optional record. */
 static int visit(sim_run *R, double s, int side, int rec)
 {
   sim_ctx *c = &R->c;
-  const ro_model *m = c->m;
-  ro_sim_result *res = R->res;
   if (ro_sim_outputs(c, s, N_VGetArrayPointer(R->x), side))
     return fail(R, s, "non-finite model value at s = %.4f m%s", ": integration stopped");
-  double jerk = c->roots.dab >= 0 ? m->speed * ro_sim_dyds(c, m->out_ab) : NAN;
-  res->max_abs_ab = fmax(res->max_abs_ab, fabs(c->y[m->out_ab]));
-  res->max_abs_at = fmax(res->max_abs_at, fabs(c->y[m->out_at]));
-  if (isfinite(jerk)) res->max_abs_jerk = fmax(res->max_abs_jerk, fabs(jerk));
-  for (ro_int j = 0; j < m->naxle; j++)
-    res->max_abs_u = fmax(res->max_abs_u, fabs(c->y[m->out_u[j]]));
-  for (ro_int w = 0; w < m->nwheel; w++) {
-    double N = c->y[m->out_wheel_load[w]];
-    res->min_wheel_load = fmin(res->min_wheel_load, N);
-    res->max_yq = fmax(res->max_yq, c->y[m->out_yq[w]]);
-    if (N <= 0)
-      return fail(R, s, "wheel lift at s = %.4f m: normal load %s fell to 0 N",
-                  m->output_names[m->out_wheel_load[w]]);
-  }
+  double jerk = c->roots.ab_dyds ? c->m->speed * ro_sim_dyds(c, c->roots.ab) : NAN;
+  if (isfinite(jerk)) R->res->max_abs_jerk = fmax(R->res->max_abs_jerk, fabs(jerk));
+  if (extremes(R, s)) return 1;
   if (rec) record(R, s, jerk);
   return 0;
 }
 
-/* Close the sign-constant pieces of a_b and a_t that end at the returned point. */
-static void close_pieces(sim_run *R, int ab, int at)
+/* Close the sign-constant pieces of the mean outputs flagged in close[k] that end at the
+ * returned point: |piece| = |int y ds over it| (docs/simulation.md section 4). */
+static void close_pieces(sim_run *R, const int *close)
 {
+  if (R->nq == 0) return;
   double t;
   CVodeGetQuad(R->cv, &t, R->q);
   const double *q = N_VGetArrayPointer(R->q);
-  if (ab) R->abs_ab += fabs(q[SQ_AB] - R->qstart[SQ_AB]), R->qstart[SQ_AB] = q[SQ_AB];
-  if (at) R->abs_at += fabs(q[SQ_AT] - R->qstart[SQ_AT]), R->qstart[SQ_AT] = q[SQ_AT];
+  for (ro_int k = 0; k < R->c.roots.nmean; k++) {
+    if (close && !close[k]) continue;
+    R->abs_acc[k] += fabs(q[2 * k] - R->qstart[k]);
+    R->qstart[k] = q[2 * k];
+  }
 }
 
 static int on_root(sim_run *R, double s)
 {
   CVodeGetRootInfo(R->cv, R->rfound);
-  close_pieces(R, R->rfound[0] != 0, R->rfound[1] != 0);
-  if (R->rfound[0]) R->res->n_zero_ab++;
+  close_pieces(R, R->rfound);  /* the first nmean functions are the mean outputs */
+  for (ro_int k = 0; k < R->c.roots.nmean; k++) R->res->mean[k].n_zero += R->rfound[k] != 0;
   return visit(R, s, ro_sim_side(&R->c, s), 0);
 }
 
@@ -335,40 +328,32 @@ static void add_stats(sim_run *R)
 
 /* ---- integration ------------------------------------------------------------------ */
 
-static int cv_failed(sim_run *R, double s, int flag)
+/* End of a segment: every piece closed, the squares added, the quadratures restarted. */
+static void segment_end(sim_run *R)
 {
-  if (R->c.bad_eval)
-    return fail(R, R->c.bad_s, "non-finite model value at s = %.4f m%s",
-                ": state or output not finite, integration stopped");
-  char *name = CVodeGetReturnFlagName(flag);  /* malloc'ed by SUNDIALS */
-  fail(R, s, "CVODES failed at s = %.4f m: %.200s",
-       R->c.cv_msg[0] ? R->c.cv_msg : (name ? name : "unknown flag"));
-  free(name);
-  return 1;
+  close_pieces(R, NULL);
+  const double *q = N_VGetArrayPointer(R->q);
+  for (ro_int k = 0; k < R->c.roots.nmean; k++) R->sq_acc[k] += q[2 * k + 1], R->qstart[k] = 0;
+  N_VConst(0.0, R->q);
 }
 
 static int segment(sim_run *R, double lo, double hi, int first)
 {
   sim_ctx *c = &R->c;
   c->lo = lo, c->hi = hi;
-  if (!first && (CVodeReInit(R->cv, lo, R->x) || CVodeQuadReInit(R->cv, R->q)))
-    return cv_failed(R, lo, 0);
-  if (CVodeSetStopTime(R->cv, hi)) return cv_failed(R, lo, 0);
+  if (!first && (CVodeReInit(R->cv, lo, R->x) || (R->nq && CVodeQuadReInit(R->cv, R->q))))
+    return ro_sim_cv_failed_(&R->out, c, lo, 0);
+  if (CVodeSetStopTime(R->cv, hi)) return ro_sim_cv_failed_(&R->out, c, lo, 0);
   if (visit(R, lo, 1, 1)) return 1;
-  double s = lo, s_root = -HUGE_VAL;
-  int stalled = 0;
+  double s = lo;
+  sim_root_guard guard;
+  ro_sim_guard_init_(&guard);
   while (s < hi) {
     double tout = (R->set->ds_out > 0 && R->next_out < hi) ? R->next_out : hi;
     int flag = CVode(R->cv, tout, R->x, &s, CV_NORMAL);
-    if (flag < 0) return cv_failed(R, s, flag);
+    if (flag < 0) return ro_sim_cv_failed_(&R->out, c, s, flag);
     if (flag == CV_ROOT_RETURN) {
-      /* never loop on a root that CVODES keeps returning at the same point */
-      stalled = s == s_root ? stalled + 1 : 0;
-      s_root = s;
-      if (stalled > SIM_MAX_SAME_ROOT)
-        return fail(R, s, "root finding stalled at s = %.6f m%s",
-                    ": the same root was returned repeatedly");
-      if (on_root(R, s)) return 1;
+      if (ro_sim_guard_stalled_(&guard, &R->out, s) || on_root(R, s)) return 1;
       continue;
     }
     if (tout < hi && s >= tout) {
@@ -376,12 +361,23 @@ static int segment(sim_run *R, double lo, double hi, int first)
       R->next_out += R->set->ds_out;
     }
   }
-  close_pieces(R, 1, 1);
-  R->ms += N_VGetArrayPointer(R->q)[SQ_MS];
-  if (visit(R, hi, -1, 1)) return 1;
-  N_VConst(0.0, R->q);
-  R->qstart[SQ_AB] = R->qstart[SQ_AT] = 0.0;
-  return 0;
+  segment_end(R);
+  return visit(R, hi, -1, 1);
+}
+
+/* The figures of a completed run: the means, then the named fields of a_b and a_t. */
+static void finish(sim_run *R)
+{
+  ro_sim_result *res = R->res;
+  res->ok = 1;
+  res->s_fail = R->s_end;
+  for (ro_int k = 0; k < res->nmean; k++) {
+    res->mean[k].mean_abs = R->abs_acc[k] / R->s_end;
+    res->mean[k].mean_square = R->sq_acc[k] / R->s_end;
+  }
+  const ro_sim_mean *ab = ro_sim_find_mean(res, "a_b"), *at = ro_sim_find_mean(res, "a_t");
+  if (ab) res->qf1 = ab->mean_abs, res->ms_ab = ab->mean_square;
+  if (at) res->qf1_at = at->mean_abs;
 }
 
 static void integrate(sim_run *R, const double *bp, ro_int nbp)
@@ -401,13 +397,10 @@ static void integrate(sim_run *R, const double *bp, ro_int nbp)
     }
     lo = hi;
   }
-  R->res->ok = 1;
-  R->res->s_fail = R->s_end;
-  R->res->qf1 = R->abs_ab / R->s_end;
-  R->res->qf1_at = R->abs_at / R->s_end;
-  R->res->ms_ab = R->ms / R->s_end;
+  finish(R);
 }
 
+/* Extremes start at their neutral values; a kind the model lacks stays NaN. */
 static void result_init(ro_sim_result *res)
 {
   memset(res, 0, sizeof *res);
@@ -415,29 +408,50 @@ static void result_init(ro_sim_result *res)
   res->max_yq = -HUGE_VAL;
 }
 
+/* The named figures of outputs and kinds the model does not have: NaN. */
+static void result_absent(const sim_ctx *c, ro_sim_result *res)
+{
+  const sim_kinds *K = &c->kinds;
+  const ro_sim_mean *ab = ro_sim_find_mean(res, "a_b"), *at = ro_sim_find_mean(res, "a_t");
+  res->max_abs_ab = ab ? ab->max_abs : NAN;
+  res->max_abs_at = at ? at->max_abs : NAN;
+  res->n_zero_ab = ab ? ab->n_zero : 0;
+  if (!ab) res->qf1 = res->ms_ab = NAN;
+  if (!at) res->qf1_at = NAN;
+  if (!c->roots.ab_dyds) res->max_abs_jerk = NAN;
+  if (K->first[RO_OUT_SHIFT] == K->first[RO_OUT_SHIFT + 1]) res->max_abs_u = NAN;
+  if (K->first[RO_OUT_YQ] == K->first[RO_OUT_YQ + 1]) res->max_yq = NAN;
+  if (K->first[RO_OUT_WHEEL_LOAD] == K->first[RO_OUT_WHEEL_LOAD + 1]) res->min_wheel_load = NAN;
+}
+
 ro_status ro_sim_run(const ro_model *m, const ro_route *r, const ro_sim_settings *set,
                      ro_sim_result *res, ro_error *err)
 {
-  double t0 = now(), bp[MAX_BP];
+  double t0 = ro_sim_now_(), bp[RO_SIM_MAX_BP];
   ro_sim_settings dflt = ro_sim_settings_default();
   if (!set) set = &dflt;
   result_init(res);
-  ro_status st = check_inputs(m, r, set, err);
+  ro_status st = ro_sim_check_(m, r, set, 1, err);
   if (st != RO_OK) return st;
   sim_run R;
   memset(&R, 0, sizeof R);
   R.c.m = m, R.c.r = r, R.set = set, R.res = res;
+  R.out = (sim_outcome){&res->ok, &res->s_fail, res->message};
   R.s_end = set->s_end > 0 ? set->s_end : ro_route_length(r);
-  ro_int nbp = ro_route_breakpoints(r, m->offsets, m->npos, 0.0, R.s_end, bp, MAX_BP);
-  if (nbp > MAX_BP) return ro_error_set(err, RO_ERR_INTERNAL, "simulation: %d breakpoints", nbp);
-  st = ctx_alloc(&R.c);
-  if (st == RO_OK) st = traj_alloc(&R, nbp);
-  if (st == RO_OK && cv_setup(&R) != 0) st = RO_ERR_NOMEM;
+  ro_int nbp = ro_route_breakpoints(r, m->offsets, m->npos, 0.0, R.s_end, bp, RO_SIM_MAX_BP);
+  if (nbp > RO_SIM_MAX_BP)
+    return ro_error_set(err, RO_ERR_INTERNAL, "simulation: %d breakpoints", (int)nbp);
+  st = setup_means(&R, err);
+  if (st == RO_OK && (st = setup(&R, nbp)) != RO_OK)
+    ro_error_set(err, st, "simulation: setup failed (%s)", ro_status_str(st));
+  if (st == RO_OK && cv_setup(&R) != 0)
+    st = ro_error_set(err, RO_ERR_NOMEM, "simulation: setup failed (%s)",
+                      ro_status_str(RO_ERR_NOMEM));
   if (st == RO_OK) integrate(&R, bp, nbp);
-  else ro_error_set(err, st, "simulation: setup failed (%s)", ro_status_str(st));
+  if (st == RO_OK) result_absent(&R.c, res);
   cv_free(&R);
-  ctx_free(&R.c);
+  ro_sim_ctx_free_(&R.c);
   if (st != RO_OK) ro_sim_result_clear(res);
-  res->wall_s = now() - t0;
+  res->wall_s = ro_sim_now_() - t0;
   return st;
 }

@@ -2,7 +2,6 @@
  * quadratures and root functions (docs/simulation.md sections 2-4). */
 #include "sim_impl.h"
 
-#include <float.h>
 #include <math.h>
 #include <string.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -45,22 +44,17 @@ void ro_sim_samples(sim_ctx *c, double s, int side)
   rebase(m, c->g, c->dg);
 }
 
-/* Flag a failed or non-finite evaluation for the failure message.  A failure is
- * recoverable (CVODES retries with a smaller step) up to SIM_MAX_BAD times per run:
- * a region where the model stays non-finite would otherwise be approached with ever
- * smaller steps. */
-#define SIM_MAX_BAD 50
-static int checked(sim_ctx *c, double s, int rc)
+int ro_sim_checked_(sim_ctx *c, double s, int rc)
 {
   if (rc == 0) return 0;
   if (!c->bad_eval) c->bad_eval = 1, c->bad_s = s;
-  return (rc < 0 || ++c->nbad > SIM_MAX_BAD) ? -1 : rc;
+  return (rc < 0 || ++c->nbad > RO_SIM_MAX_BAD) ? -1 : rc;
 }
 
-static int finite_state(const double *x, ro_int n)
+int ro_sim_finite_(const double *v, ro_int n)
 {
   for (ro_int i = 0; i < n; i++)
-    if (!isfinite(x[i])) return 0;
+    if (!isfinite(v[i])) return 0;
   return 1;
 }
 
@@ -68,19 +62,19 @@ int ro_sim_rhs(double s, N_Vector x, N_Vector xdot, void *data)
 {
   sim_ctx *c = data;
   const double *xs = N_VGetArrayPointer(x);
-  if (!finite_state(xs, c->m->nx)) return checked(c, s, 1);
+  if (!ro_sim_finite_(xs, c->m->nx)) return ro_sim_checked_(c, s, 1);
   ro_sim_samples(c, s, ro_sim_side(c, s));
   int rc = c->m->eval(c->m->data, s, xs, c->g, N_VGetArrayPointer(xdot), NULL, NULL, NULL,
                       NULL, NULL);
-  return checked(c, s, rc);
+  return ro_sim_checked_(c, s, rc);
 }
 
 static int eval_fx(sim_ctx *c, double s, N_Vector x)
 {
   const double *xs = N_VGetArrayPointer(x);
-  if (!finite_state(xs, c->m->nx)) return checked(c, s, 1);
+  if (!ro_sim_finite_(xs, c->m->nx)) return ro_sim_checked_(c, s, 1);
   ro_sim_samples(c, s, ro_sim_side(c, s));
-  return checked(c, s, c->m->eval(c->m->data, s, xs, c->g, NULL, NULL, c->fx, NULL, NULL,
+  return ro_sim_checked_(c, s, c->m->eval(c->m->data, s, xs, c->g, NULL, NULL, c->fx, NULL, NULL,
                                   NULL));
 }
 
@@ -104,21 +98,21 @@ int ro_sim_jac_klu(double s, N_Vector x, N_Vector fx, SUNMatrix J, void *data,
   int rc = eval_fx(c, s, x);
   if (rc) return rc;
   ro_int n = c->m->nx;
+  const ro_csc *P = c->klu;  /* df/dx plus the diagonal (ro_csc_add_diag) */
   sunindextype *p = SUNSparseMatrix_IndexPointers(J), *ii = SUNSparseMatrix_IndexValues(J);
   double *v = SUNSparseMatrix_Data(J);
-  for (ro_int col = 0; col <= n; col++) p[col] = c->csc_p[col];
-  for (ro_int k = 0; k < c->nnz; k++) ii[k] = c->csc_i[k];
+  for (ro_int col = 0; col <= n; col++) p[col] = P->p[col];
+  for (ro_int k = 0; k < P->p[n]; k++) ii[k] = P->i[k];
   for (ro_int col = 0; col < n; col++)
-    for (ro_int k = c->csc_p[col]; k < c->csc_p[col + 1]; k++)
-      v[k] = c->fx[c->csc_i[k] + n * col];
+    for (ro_int k = P->p[col]; k < P->p[col + 1]; k++) v[k] = c->fx[P->i[k] + n * col];
   return 0;
 }
 
 int ro_sim_outputs(sim_ctx *c, double s, const double *x, int side)
 {
-  if (!finite_state(x, c->m->nx)) return checked(c, s, 1);
+  if (!ro_sim_finite_(x, c->m->nx)) return ro_sim_checked_(c, s, 1);
   ro_sim_samples(c, s, side);
-  return checked(c, s, c->m->eval(c->m->data, s, x, c->g, c->f, c->y, NULL, NULL, c->yx,
+  return ro_sim_checked_(c, s, c->m->eval(c->m->data, s, x, c->g, c->f, c->y, NULL, NULL, c->yx,
                                   c->yg));
 }
 
@@ -137,26 +131,30 @@ int ro_sim_quad(double s, N_Vector x, N_Vector q, void *data)
   sim_ctx *c = data;
   const double *xs = N_VGetArrayPointer(x);
   double *qd = N_VGetArrayPointer(q);
-  if (!finite_state(xs, c->m->nx)) return checked(c, s, 1);
+  if (!ro_sim_finite_(xs, c->m->nx)) return ro_sim_checked_(c, s, 1);
   ro_sim_samples(c, s, ro_sim_side(c, s));
   int rc = c->m->eval(c->m->data, s, xs, c->g, NULL, c->y, NULL, NULL, NULL, NULL);
-  if (rc) return checked(c, s, rc);
-  double ab = c->y[c->m->out_ab];
-  qd[SQ_AB] = ab, qd[SQ_AT] = c->y[c->m->out_at], qd[SQ_MS] = ab * ab;
+  if (rc) return ro_sim_checked_(c, s, rc);
+  for (ro_int k = 0; k < c->roots.nmean; k++) {
+    double y = c->y[c->roots.mean[k]];
+    qd[2 * k] = y, qd[2 * k + 1] = y * y;  /* int y ds, int y^2 ds */
+  }
   return 0;
 }
 
 int ro_sim_root(double s, N_Vector x, double *gout, void *data)
 {
   sim_ctx *c = data;
-  const ro_model *m = c->m;
   const sim_roots *R = &c->roots;
+  const sim_kinds *K = &c->kinds;
   int rc = ro_sim_outputs(c, s, N_VGetArrayPointer(x), ro_sim_side(c, s));
   if (rc) return rc < 0 ? rc : -1;  /* root functions cannot ask for a retry */
-  gout[0] = c->y[m->out_ab];
-  gout[1] = c->y[m->out_at];
-  for (ro_int w = 0; w < m->nwheel; w++) gout[R->lift0 + w] = c->y[m->out_wheel_load[w]];
-  if (R->dab >= 0) gout[R->dab] = ro_sim_dyds(c, m->out_ab);
-  for (int k = 0; k < R->ndout; k++) gout[R->dout0 + k] = ro_sim_dyds(c, R->outs[k]);
+  for (ro_int k = 0; k < R->nmean; k++) gout[k] = c->y[R->mean[k]];
+  for (ro_int j = K->first[RO_OUT_WHEEL_LOAD]; j < K->first[RO_OUT_WHEEL_LOAD + 1]; j++)
+    gout[R->lift0 + j - K->first[RO_OUT_WHEEL_LOAD]] = c->y[K->idx[j]];
+  for (int k = 0; k < R->next; k++) gout[R->ext0 + k] = ro_sim_dyds(c, R->ext[k]);
+  /* an exact zero would stop CVODES ("root found at and very near t", RO_SIM_ROOT_ZERO) */
+  for (int k = 0; k < R->n; k++)
+    if (gout[k] == 0.0) gout[k] = RO_SIM_ROOT_ZERO;
   return 0;
 }

@@ -1,4 +1,5 @@
-/* Private parts of the simulation by CVODES (sim.h; docs/simulation.md). */
+/* Private parts of the simulation by CVODES (sim.h, and sim_sens.h which shares them;
+ * docs/simulation.md). */
 #ifndef RAILOPT_SIM_IMPL_H
 #define RAILOPT_SIM_IMPL_H
 
@@ -15,22 +16,37 @@
  * flagged (an endless loop; docs/shooting.md section 7).  1e-150 times any value above
  * 1e-170 stays a normal number. */
 #define RO_SIM_ROOT_ZERO 1e-150
+/* Root returns at one s before a run is stopped (docs/shooting.md section 7). */
+#define RO_SIM_MAX_SAME_ROOT 10
+/* Failed evaluations per run that CVODES may retry with a smaller step: a region where
+ * the model stays non-finite would otherwise be approached with ever smaller steps. */
+#define RO_SIM_MAX_BAD 50
+/* Breakpoints of one route (junctions x positions). */
+#define RO_SIM_MAX_BP 64
 
-/* Quadratures: int a_b ds, int a_t ds, int a_b^2 ds. */
-enum { SQ_AB = 0, SQ_AT, SQ_MS, SQ_N };
+/* The model's outputs grouped by kind (model.h, ro_output_kind): kind k holds
+ * idx[first[k] .. first[k + 1]).  Allocated at setup, sized from the model. */
+typedef struct sim_kinds {
+  ro_int *idx;                          /* [ny] output indices */
+  ro_int first[RO_OUT_KIND_COUNT + 1];
+} sim_kinds;
 
-/* Root functions, in this order: a_b, a_t, the wheel loads (lift), then the
- * s-derivatives of a_b, of every u_j, of every N and every Y/Q (their extrema). */
+/* Root functions of ro_sim_run, in this order: the nmean outputs whose mean |y| is
+ * integrated (their zeros), the wheel loads (lift), then the s-derivatives of the mean
+ * outputs and of every wheel load, Y/Q and shift output that has one (their extrema). */
 typedef struct sim_roots {
-  int n;          /* number of root functions */
-  int lift0;      /* first wheel-load function */
-  int dab;        /* d a_b/ds, or -1 when the model's a_b depends on k'' or phi_t'' */
-  int dout0;      /* first extremum function of u, N, Y/Q (-1: none) */
-  int ndout;      /* their number */
-  ro_int outs[64];/* output index of each extremum function */
+  int n;                        /* number of root functions */
+  ro_int nmean;                 /* outputs whose mean |y| is integrated */
+  ro_int mean[RO_SIM_MAX_MEAN]; /* their output indices */
+  int lift0;                    /* first wheel-load function */
+  int ext0;                     /* first extremum function */
+  int next;                     /* their number */
+  ro_int *ext;                  /* [next] output index of each extremum function */
+  ro_int ab;                    /* output a_b (-1: none): the jerk */
+  int ab_dyds;                  /* 1 when d a_b/ds is available (no k'' or phi_t'') */
 } sim_roots;
 
-/* Everything the CVODES callbacks need; allocated once by ro_sim_run. */
+/* Everything the CVODES callbacks need; allocated once at setup. */
 typedef struct sim_ctx {
   const ro_model *m;
   const ro_route *r;
@@ -38,14 +54,56 @@ typedef struct sim_ctx {
   double *g, *dg;            /* [ng] samples and their s-derivatives */
   double *f, *y, *fx, *yx, *yg;
   ro_geom geo[RO_MODEL_MAX_POS];
-  sim_roots roots;
-  ro_int *csc_p, *csc_i;     /* KLU: pattern of df/dx plus the diagonal */
-  ro_int nnz;
+  sim_kinds kinds;           /* outputs by kind */
+  sim_roots roots;           /* ro_sim_run only */
+  ro_csc *klu;               /* ro_sim_run with KLU: pattern of df/dx plus the diagonal */
   int bad_eval;              /* a model evaluation failed (non-finite) */
   int nbad;                  /* failed evaluations so far */
   double bad_s;              /* where */
   char cv_msg[256];          /* last CVODES error message */
 } sim_ctx;
+
+/* A run's report of its outcome: the ok, s_fail and message[256] fields of its result. */
+typedef struct sim_outcome {
+  int *ok;
+  double *s_fail;
+  char *msg;
+} sim_outcome;
+
+/* Guard against a root that CVODES keeps returning at one s. */
+typedef struct sim_root_guard {
+  double s;   /* last root returned */
+  int same;   /* returns at s since */
+} sim_root_guard;
+
+/* ---- shared by both integrations (sim_common.c) ---- */
+
+/* Wall clock, s. */
+double ro_sim_now_(void);
+/* Settings and route valid for model m (ds_out only when with_output). */
+ro_status ro_sim_check_(const ro_model *m, const ro_route *r, const ro_sim_settings *set,
+                        int with_output, ro_error *err);
+/* Work arrays of c for c->m (samples, values, Jacobians) and its outputs by kind. */
+ro_status ro_sim_ctx_alloc_(sim_ctx *c);
+/* Free what ro_sim_ctx_alloc_ and the setup allocated (the struct itself is the
+ * caller's). */
+void ro_sim_ctx_free_(sim_ctx *c);
+/* CVODES error handler: keeps the message in ((sim_ctx *)data)->cv_msg. */
+void ro_sim_cv_error_(int code, const char *module, const char *fn, char *msg, void *data);
+/* Record a failure at s: *ok = 0, *s_fail = s, message fmt with (s, what); returns 1. */
+int ro_sim_fail_(const sim_outcome *o, double s, const char *fmt, const char *what);
+/* The failure of a CVODE call (flag): the model's non-finite evaluation if one was
+ * flagged, else CVODES's message; returns 1. */
+int ro_sim_cv_failed_(const sim_outcome *o, const sim_ctx *c, double s, int flag);
+/* Start a segment's guard. */
+void ro_sim_guard_init_(sim_root_guard *g);
+/* Count a root returned at s; 1 (and the failure recorded) when it is the same root
+ * more than RO_SIM_MAX_SAME_ROOT times. */
+int ro_sim_guard_stalled_(sim_root_guard *g, const sim_outcome *o, double s);
+/* True if output r depends on a sample whose s-derivative is not available (k'', phi_t''). */
+int ro_sim_needs_third_(const ro_model *m, ro_int r);
+
+/* ---- model evaluations (sim_cb.c) ---- */
 
 /* Geometry samples of every position at s, side chosen inside the current segment. */
 void ro_sim_samples(sim_ctx *c, double s, int side);
@@ -55,6 +113,11 @@ int ro_sim_side(const sim_ctx *c, double s);
 int ro_sim_outputs(sim_ctx *c, double s, const double *x, int side);
 /* s-derivative of output r after ro_sim_outputs (needs f, yx, yg, dg). */
 double ro_sim_dyds(const sim_ctx *c, ro_int r);
+/* A callback's return code rc at s: 0 stays 0; a failure is flagged for the message and
+ * stays recoverable (rc > 0) up to RO_SIM_MAX_BAD times per run, then fatal (-1). */
+int ro_sim_checked_(sim_ctx *c, double s, int rc);
+/* 1 if v[0..n) are all finite. */
+int ro_sim_finite_(const double *v, ro_int n);
 
 /* CVODES callbacks (sim_cb.c). */
 int ro_sim_rhs(double s, N_Vector x, N_Vector xdot, void *data);

@@ -14,7 +14,7 @@ ro_sim_sens_spec ro_sim_sens_spec_default(const ro_model *m)
 {
   ro_sim_sens_spec s;
   memset(&s, 0, sizeof s);
-  s.out = m ? m->out_ab : 0;
+  s.out = m ? ro_model_output_index(m, "a_b") : -1;  /* -1 (no a_b): to be set */
   s.square = 0;
   s.errcon = 1;
   s.method = RO_SENS_STAGGERED;
@@ -40,40 +40,22 @@ static ro_status check_spec(const ro_model *m, const ro_route *r, const ro_sim_s
 static ro_status check_inputs(const ro_model *m, const ro_route *r, const ro_sim_settings *set,
                               const ro_sim_sens_spec *sp, ro_error *err)
 {
-  ro_status st = ro_route_check(r, err);
-  if (st != RO_OK) return st;
-  if (!(set->rtol >= 1e-14 && set->rtol <= 1e-2))
-    return ro_error_set(err, RO_ERR_INPUT, "simulation: rtol = %g (allowed [1e-14, 1e-2])",
-                        set->rtol);
-  if (!(set->atol >= 0) || set->max_steps < 1 || !(set->s_end >= 0) || set->max_order < 0 ||
-      set->max_order > 5)
-    return ro_error_set(err, RO_ERR_INPUT, "simulation: atol, s_end must be >= 0, "
-                        "max_steps >= 1, max_order 0..5");
-  double amax = 0;
-  for (ro_int j = 0; j < m->npos; j++) amax = fmax(amax, m->offsets[j]);
-  if (r->Ls < amax)
-    return ro_error_set(err, RO_ERR_INPUT, "simulation: straight Ls = %g m is shorter than "
-                        "the vehicle's front offset %g m (allowed Ls >= %g)", r->Ls, amax, amax);
-  return check_spec(m, r, sp, err);
+  ro_status st = ro_sim_check_(m, r, set, 0, err);
+  return st == RO_OK ? check_spec(m, r, sp, err) : st;
 }
 
 static ro_status alloc_arrays(ro_sim_sens *S)
 {
   const ro_model *m = S->c.m;
-  sim_ctx *c = &S->c;
-  size_t nx = (size_t)m->nx, ny = (size_t)m->ny, ng = (size_t)m->ng, np = (size_t)S->np;
-  c->g = ro_calloc(ng, sizeof(double));
-  c->dg = ro_calloc(ng, sizeof(double));
-  c->f = ro_calloc(nx, sizeof(double));
-  c->y = ro_calloc(ny, sizeof(double));
-  c->fx = ro_calloc(nx * nx, sizeof(double));
-  c->yx = ro_calloc(ny * nx, sizeof(double));
-  c->yg = ro_calloc(ny * ng, sizeof(double));
+  size_t nx = (size_t)m->nx, ng = (size_t)m->ng, np = (size_t)S->np;
+  if (ro_sim_ctx_alloc_(&S->c) != RO_OK) return RO_ERR_NOMEM;
+  const sim_kinds *K = &S->c.kinds;
+  S->nroots = (S->spec.square ? 0 : 1) +
+              (int)(K->first[RO_OUT_WHEEL_LOAD + 1] - K->first[RO_OUT_WHEEL_LOAD]);
   S->fg = ro_calloc(nx * ng + ng * (size_t)S->nA + ng * np + nx * np + np + nx * nx + 2 * nx,
                     sizeof(double));
-  S->rfound = ro_calloc((size_t)S->nroots, sizeof(int));
-  if (!c->g || !c->dg || !c->f || !c->y || !c->fx || !c->yx || !c->yg || !S->fg || !S->rfound)
-    return RO_ERR_NOMEM;
+  S->rfound = ro_calloc((size_t)S->nroots + 1, sizeof(int));
+  if (!S->fg || !S->rfound) return RO_ERR_NOMEM;
   S->dgA = S->fg + nx * ng;
   S->G = S->dgA + ng * (size_t)S->nA;
   S->fp = S->G + ng * np;
@@ -82,13 +64,6 @@ static ro_status alloc_arrays(ro_sim_sens *S)
   S->yxo = S->fxs + nx * nx;
   S->cache.x = S->yxo + nx;
   return RO_OK;
-}
-
-static void cv_error(int code, const char *module, const char *fn, char *msg, void *data)
-{
-  sim_ctx *c = data;
-  (void)module;
-  snprintf(c->cv_msg, sizeof c->cv_msg, "%s (flag %d): %s", fn, code, msg);
 }
 
 /* Tolerances: states and sensitivities atol_i = (atol or rtol) * state_scale_i (per unit
@@ -139,7 +114,7 @@ static int cv_setup(ro_sim_sens *S)
   int ism = S->spec.method == RO_SENS_SIMULTANEOUS ? CV_SIMULTANEOUS : CV_STAGGERED;
   int rc = CVodeInit(cv, ro_sim_rhs, 0.0, S->x);
   rc = rc ? rc : CVodeSetUserData(cv, S);  /* S starts with its sim_ctx (sim_sens_impl.h) */
-  rc = rc ? rc : CVodeSetErrHandlerFn(cv, cv_error, &S->c);
+  rc = rc ? rc : CVodeSetErrHandlerFn(cv, ro_sim_cv_error_, &S->c);
   rc = rc ? rc : CVodeQuadInit(cv, ro_sens_quad, S->q);
   rc = rc ? rc : CVodeSetQuadErrCon(cv, SUNTRUE);
   rc = rc ? rc : CVodeSetLinearSolver(cv, S->LS, S->A);
@@ -168,9 +143,8 @@ void ro_sim_sens_free(ro_sim_sens *S)
   if (S->q) N_VDestroy(S->q);
   if (S->qatol) N_VDestroy(S->qatol);
   if (S->sun) SUNContext_Free(&S->sun);
-  sim_ctx *c = &S->c;
-  ro_free(c->g), ro_free(c->dg), ro_free(c->f), ro_free(c->y), ro_free(c->fx);
-  ro_free(c->yx), ro_free(c->yg), ro_free(S->fg), ro_free(S->rfound);
+  ro_sim_ctx_free_(&S->c);
+  ro_free(S->fg), ro_free(S->rfound);
   ro_free(S);
 }
 
@@ -184,11 +158,10 @@ static ro_status init_fields(ro_sim_sens *S, const ro_model *m, const ro_route *
   S->c.m = m, S->c.r = &S->route;
   S->nA = r->curve.ncoef, S->np = spec->np, S->nx = m->nx, S->ng = m->ng;
   memcpy(S->T, spec->T, sizeof(double) * (size_t)(S->nA * S->np));
-  S->nroots = (spec->square ? 0 : 1) + (int)m->nwheel;
   S->root_lift0 = spec->square ? 0 : 1;
   S->s_end = set->s_end > 0 ? set->s_end : ro_route_length(r);
-  S->nbp = ro_route_breakpoints(r, m->offsets, m->npos, 0.0, S->s_end, S->bp, SENS_MAX_BP);
-  if (S->nbp > SENS_MAX_BP)
+  S->nbp = ro_route_breakpoints(r, m->offsets, m->npos, 0.0, S->s_end, S->bp, RO_SIM_MAX_BP);
+  if (S->nbp > RO_SIM_MAX_BP)
     return ro_error_set(err, RO_ERR_INTERNAL, "sensitivities: %d breakpoints", (int)S->nbp);
   return RO_OK;
 }

@@ -7,23 +7,6 @@
 #include <math.h>
 #include <string.h>
 
-/* Failed evaluations allowed per run before a failure becomes fatal (as sim_cb.c). */
-#define SENS_MAX_BAD 50
-
-static int flag_bad(sim_ctx *c, double s, int rc)
-{
-  if (rc == 0) return 0;
-  if (!c->bad_eval) c->bad_eval = 1, c->bad_s = s;
-  return (rc < 0 || ++c->nbad > SENS_MAX_BAD) ? -1 : rc;
-}
-
-static int finite_vec(const double *v, ro_int n)
-{
-  for (ro_int i = 0; i < n; i++)
-    if (!isfinite(v[i])) return 0;
-  return 1;
-}
-
 /* d samples / dA at every position, relative to the body frame by the same linear map
  * as the samples themselves (ro_samples_rebase with the derivatives of position 0's
  * Psi and Y as reference; docs/simulation.md section 3). */
@@ -74,12 +57,12 @@ static int sens_point(ro_sim_sens *S, double s, int side, const double *x)
   size_t nb = sizeof(double) * (size_t)S->nx;
   if (K->valid && K->s == s && K->side == side && memcmp(K->x, x, nb) == 0) return 0;
   K->valid = 0;
-  if (!finite_vec(x, S->nx)) return flag_bad(c, s, 1);
+  if (!ro_sim_finite_(x, S->nx)) return ro_sim_checked_(c, s, 1);
   ro_sim_samples(c, s, side);
   int rc = c->m->eval(c->m->data, s, x, c->g, NULL, c->y, c->fx, S->fg, c->yx, c->yg);
-  if (rc) return flag_bad(c, s, rc);
-  if (!finite_vec(c->fx, S->nx * S->nx) || !finite_vec(S->fg, S->nx * S->ng))
-    return flag_bad(c, s, 1);
+  if (rc) return ro_sim_checked_(c, s, rc);
+  if (!ro_sim_finite_(c->fx, S->nx * S->nx) || !ro_sim_finite_(S->fg, S->nx * S->ng))
+    return ro_sim_checked_(c, s, 1);
   samples_dA(S, s, side);
   chain_p(S);
   memcpy(S->fxs, c->fx, nb * (size_t)S->nx);
@@ -112,12 +95,12 @@ int ro_sens_rhs1(int Ns, double s, N_Vector x, N_Vector xdot, int iS, N_Vector y
 static int output(ro_sim_sens *S, double s, const double *x, double *y)
 {
   sim_ctx *c = &S->c;
-  if (!finite_vec(x, S->nx)) return flag_bad(c, s, 1);
+  if (!ro_sim_finite_(x, S->nx)) return ro_sim_checked_(c, s, 1);
   ro_sim_samples(c, s, ro_sim_side(c, s));
   int rc = c->m->eval(c->m->data, s, x, c->g, NULL, c->y, NULL, NULL, NULL, NULL);
-  if (rc) return flag_bad(c, s, rc);
+  if (rc) return ro_sim_checked_(c, s, rc);
   *y = c->y[S->spec.out];
-  return isfinite(*y) ? 0 : flag_bad(c, s, 1);
+  return isfinite(*y) ? 0 : ro_sim_checked_(c, s, 1);
 }
 
 int ro_sens_quad(double s, N_Vector x, N_Vector q, void *data)
@@ -151,12 +134,13 @@ int ro_sens_quad_sens(int Ns, double s, N_Vector x, N_Vector *yS, N_Vector q,
 int ro_sens_root(double s, N_Vector x, double *gout, void *data)
 {
   ro_sim_sens *S = data;
-  const ro_model *m = S->c.m;
   double y;
   int rc = output(S, s, N_VGetArrayPointer(x), &y);
   if (rc) return rc < 0 ? rc : -1;  /* root functions cannot ask for a retry */
+  const sim_kinds *K = &S->c.kinds;
   if (!S->spec.square) gout[0] = y;
-  for (ro_int w = 0; w < m->nwheel; w++) gout[S->root_lift0 + w] = S->c.y[m->out_wheel_load[w]];
+  for (ro_int j = K->first[RO_OUT_WHEEL_LOAD]; j < K->first[RO_OUT_WHEEL_LOAD + 1]; j++)
+    gout[S->root_lift0 + j - K->first[RO_OUT_WHEEL_LOAD]] = S->c.y[K->idx[j]];
   /* an exact zero would stop CVODES ("root found at and very near t"; sim_cb.c) */
   for (int k = 0; k < S->nroots; k++)
     if (gout[k] == 0.0) gout[k] = RO_SIM_ROOT_ZERO;

@@ -6,8 +6,6 @@
 #include "railopt/sim_sens.h"
 #include "sim_impl.h"
 
-#define SENS_MAX_BP 64  /* breakpoints of one route (junctions x positions) */
-
 /* The model and its Jacobians at one (s, side, x), kept while CVODES calls the
  * sensitivity right-hand side for every parameter at the same point. */
 typedef struct sens_cache {
@@ -37,10 +35,10 @@ struct ro_sim_sens {
   double yo;                 /* the objective's output at the cached point */
   ro_geom dgeom[RO_MAX_COEF];
   sens_cache cache;
-  int nroots;                /* y (|y| only), then the wheel loads */
+  int nroots;                /* y (|y| only), then the wheel loads (c.kinds) */
   int root_lift0;            /* first wheel-load root */
   int *rfound;               /* [nroots] */
-  double bp[SENS_MAX_BP];    /* breakpoints */
+  double bp[RO_SIM_MAX_BP];  /* breakpoints */
   ro_int nbp;
   double s_end;
   /* CVODES */
@@ -52,6 +50,7 @@ struct ro_sim_sens {
   SUNLinearSolver LS;
   double qatolS[RO_MAX_COEF];
   /* run state */
+  sim_outcome out;           /* res's ok, s_fail, message */
   int want_grad;
   double qstart, gstart[RO_MAX_COEF], acc, gacc[RO_MAX_COEF];
   ro_sim_sens_result *res;

@@ -6,37 +6,11 @@
 #include <cvodes/cvodes.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-#define SENS_MAX_SAME_ROOT 10  /* root returns at one s before the run is stopped (sim.c) */
-
-static double now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static int fail(ro_sim_sens *S, double s, const char *fmt, const char *what)
 {
-  S->res->ok = 0;
-  S->res->s_fail = s;
-  snprintf(S->res->message, sizeof S->res->message, fmt, s, what);
-  return 1;
-}
-
-static int cv_failed(ro_sim_sens *S, double s, int flag)
-{
-  if (S->c.bad_eval)
-    return fail(S, S->c.bad_s, "non-finite model value at s = %.4f m%s",
-                ": state or output not finite, integration stopped");
-  char *name = CVodeGetReturnFlagName(flag);  /* malloc'ed by SUNDIALS, failures only */
-  fail(S, s, "CVODES failed at s = %.4f m: %.200s",
-       S->c.cv_msg[0] ? S->c.cv_msg : (name ? name : "unknown flag"));
-  free(name);
-  return 1;
+  return ro_sim_fail_(&S->out, s, fmt, what);
 }
 
 /* Close the piece of the objective that ends at the last returned point: for |y| its
@@ -62,12 +36,12 @@ static void close_piece(ro_sim_sens *S)
 
 static int on_root(ro_sim_sens *S, double s)
 {
-  const ro_model *m = S->c.m;
+  const sim_kinds *K = &S->c.kinds;
   CVodeGetRootInfo(S->cv, S->rfound);
-  for (ro_int w = 0; w < m->nwheel; w++)
-    if (S->rfound[S->root_lift0 + w] < 0)
+  for (ro_int j = K->first[RO_OUT_WHEEL_LOAD]; j < K->first[RO_OUT_WHEEL_LOAD + 1]; j++)
+    if (S->rfound[S->root_lift0 + j - K->first[RO_OUT_WHEEL_LOAD]] < 0)
       return fail(S, s, "wheel lift at s = %.4f m: normal load %s fell to 0 N",
-                  m->output_names[m->out_wheel_load[w]]);
+                  S->c.m->output_names[K->idx[j]]);
   if (!S->spec.square && S->rfound[0]) {
     close_piece(S);
     S->res->n_zero++;
@@ -109,20 +83,14 @@ static void add_stats(ro_sim_sens *S)
 static int segment(ro_sim_sens *S, double lo, double hi, int first)
 {
   if (seg_init(S, lo, hi, first)) return -1;
-  double s = lo, s_root = -HUGE_VAL;
-  int same = 0;
+  double s = lo;
+  sim_root_guard guard;  /* never loop on a root returned again and again at one s */
+  ro_sim_guard_init_(&guard);
   while (s < hi) {
     int flag = CVode(S->cv, hi, S->x, &s, CV_NORMAL);
-    if (flag < 0) return cv_failed(S, s, flag);
+    if (flag < 0) return ro_sim_cv_failed_(&S->out, &S->c, s, flag);
     if (flag != CV_ROOT_RETURN) continue;
-    /* never loop on a root that CVODES keeps returning at one s (as sim.c;
-     * docs/shooting.md section 7) */
-    same = s == s_root ? same + 1 : 0;
-    s_root = s;
-    if (same > SENS_MAX_SAME_ROOT)
-      return fail(S, s, "root finding stalled at s = %.6f m%s",
-                  ": the same root was returned repeatedly");
-    if (on_root(S, s)) return 1;
+    if (ro_sim_guard_stalled_(&guard, &S->out, s) || on_root(S, s)) return 1;
   }
   close_piece(S);
   if (S->want_grad) CVodeGetSens(S->cv, &s, S->yS);
@@ -156,21 +124,22 @@ static void run_init(ro_sim_sens *S, const double *A, int want_grad, ro_sim_sens
   memset(res, 0, sizeof *res);
   memcpy(S->route.curve.A, A, sizeof(double) * (size_t)S->nA);
   S->res = res;
+  S->out = (sim_outcome){&res->ok, &res->s_fail, res->message};
   S->want_grad = want_grad;
   S->acc = 0.0;
   memset(S->gacc, 0, sizeof S->gacc);
   S->c.bad_eval = 0, S->c.nbad = 0, S->c.cv_msg[0] = '\0';
-  N_VConst(0.0, S->x);  /* the straight-track equilibrium (docs/simulation.md section 1) */
+  N_VConst(0.0, S->x);  /* the rest state (model.h; docs/simulation.md section 1) */
   for (ro_int i = 0; i < S->np; i++) N_VConst(0.0, S->yS[i]);  /* x(0) does not depend on p */
 }
 
 ro_status ro_sim_sens_run(ro_sim_sens *S, const double *A, int want_grad,
                           ro_sim_sens_result *res, ro_error *err)
 {
-  double t0 = now();
+  double t0 = ro_sim_now_();
   run_init(S, A, want_grad, res);
   int rc = integrate(S);
-  res->wall_s = now() - t0;
+  res->wall_s = ro_sim_now_() - t0;
   if (rc < 0) {
     res->ok = 0;
     return ro_error_set(err, RO_ERR_SOLVER, "sensitivities: CVODES could not be restarted: %s",

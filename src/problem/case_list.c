@@ -1,6 +1,6 @@
 /* The sorted problem files of a folder and their round-robin split into shards
- * (sweep.h; docs/cluster.md, "Shards"). */
-#include "railopt/sweep.h"
+ * (problem.h; docs/cluster.md, "Shards"). */
+#include "railopt/problem.h"
 #include "railopt/alloc.h"
 
 #include <dirent.h>
