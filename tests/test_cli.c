@@ -238,7 +238,7 @@ static void test_geometry_csv(void)
   CU_ASSERT_EQUAL(run((const char *[]){"geometry", case2, "--ds", "0.5", NULL}, &out, NULL), 0);
   CU_ASSERT_EQUAL(run((const char *[]){"geometry", case2, "--ds=0.5", "-o", csv, NULL}, NULL, NULL), 0);
   char *file = pk_read(csv);
-  CU_ASSERT_TRUE_FATAL(out && file);
+  TK_ASSERT_OR(out && file, done);
   CU_ASSERT_STRING_EQUAL(out, file); /* the same text to stdout and to the file */
   char folder[600];
   snprintf(folder, sizeof folder, "%s/new/folder", dir);
@@ -275,6 +275,7 @@ static void test_geometry_csv(void)
   CU_ASSERT_EQUAL(rows, (int)floor(Lc / 0.5) + 1 - 1 + 1 + 4);
   /* the rule makes the peak cant rate v max|dh/ds| equal f_adm (sampled: slightly below) */
   CU_ASSERT_TRUE(peak <= 0.056 * (1 + 1e-9) && peak > 0.056 * 0.999);
+done:
   free(out);
   free(file);
 }

@@ -64,8 +64,13 @@ static void test_derivatives(void)
     }
 }
 
-/* Observed order log2(e(h)/e(h/2)) must reach the scheme's order less 0.5 on a smooth
- * problem (Betts-Huffman's parameter, hypersensitive's objective). */
+/* Observed orders q1 = log2(e(h)/e(h/2)) and q2 = log2(e(h/2)/e(h/4)) on a smooth
+ * problem (Betts-Huffman's parameter, hypersensitive's objective).  q1 may still be
+ * pre-asymptotic: it must reach the scheme's order less 0.5.  q2, on the finest pair, is
+ * in the asymptotic range: within 0.5 of the order on either side (measured: 1.87 to
+ * 2.00 for trapezoidal, 4.01 to 4.11 for Hermite-Simpson, 4.87 to 5.42 for Radau; the
+ * finest errors, 2e-8 and above, are far from the solver's tolerance, so rounding does
+ * not enter the ratio). */
 static void check_order(const char *name, int use_p, ro_scheme sch, double h, double order,
                         double tol_fine)
 {
@@ -81,6 +86,7 @@ static void check_order(const char *name, int use_p, ro_scheme sch, double h, do
   printf("\n    %s %s: errors %.3e %.3e %.3e, observed order %.2f %.2f ", name,
          ro_scheme_name(sch), e[0], e[1], e[2], q1, q2);
   CU_ASSERT(q1 >= order - 0.5);
+  CU_ASSERT(fabs(q2 - order) <= 0.5);
   CU_ASSERT(e[2] <= tol_fine);
 }
 
@@ -176,8 +182,8 @@ static void test_interrupt(void)
   CU_ASSERT_EQUAL_FATAL(ro_benchmark_create("bryson-denham", &o, &b, &err), RO_OK);
   ro_mesh_settings ms = ro_mesh_settings_default();
   ms.scheme = RO_SCHEME_RADAU3, ms.h_max = ms.h_min = 0.05;
-  ro_colloc *c;
-  CU_ASSERT_EQUAL_FATAL(ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, &err), RO_OK);
+  ro_colloc *c = NULL;
+  TK_ASSERT_OR(ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, &err) == RO_OK, done);
   const ro_nlp *nlp = ro_colloc_nlp(c);
   double *v = calloc((size_t)nlp->n, sizeof(double)), s[2] = {0, 1}, x[4] = {0}, u[2] = {0}, p = 0;
   CU_ASSERT_EQUAL(ro_colloc_guess(c, &p, 2, s, x, u, v, &err), RO_OK);
@@ -189,6 +195,7 @@ static void test_interrupt(void)
   CU_ASSERT_EQUAL(info.nhist, 4);
   ro_solve_info_clear(&info);
   free(v);
+done:
   ro_colloc_free(c);
   ro_ocp_free(o);
 }
@@ -200,9 +207,9 @@ static void test_options(void)
   char cwd[1024], dir[] = "/tmp/railopt_optXXXXXX";
   CU_ASSERT_PTR_NOT_NULL_FATAL(getcwd(cwd, sizeof cwd));
   CU_ASSERT_PTR_NOT_NULL_FATAL(mkdtemp(dir));
-  CU_ASSERT_EQUAL_FATAL(chdir(dir), 0);
+  CU_ASSERT_EQUAL_FATAL(chdir(dir), 0);  /* nothing owned yet */
   FILE *fp = fopen("ipopt.opt", "w");
-  CU_ASSERT_PTR_NOT_NULL_FATAL(fp);
+  TK_ASSERT_OR(fp != NULL, back);  /* back to the working folder first */
   fputs("max_iter 1\n", fp);
   fclose(fp);
   run out;
@@ -213,6 +220,7 @@ static void test_options(void)
   CU_ASSERT_EQUAL(solve_bench("bryson-denham", RO_SCHEME_RADAU3, 0.05, &set, NULL, &out), 0);
   CU_ASSERT_EQUAL(out.status, RO_SOLVE_MAX_ITER);
   remove("ipopt.opt");
+back:
   CU_ASSERT_EQUAL(chdir(cwd), 0);
   rmdir(dir);
   set = ro_solver_settings_default();

@@ -42,7 +42,7 @@ static void test_derivatives(void)
     ro_design_options opt = {1, 1e-9, 1};
     ro_design_result r;
     ro_error err;
-    CU_ASSERT_EQUAL_FATAL(ro_design_solve(&case2, &opt, NULL, NULL, &r, &err), RO_OK);
+    TK_ASSERT_OR(ro_design_solve(&case2, &opt, NULL, NULL, &r, &err) == RO_OK, next);
     printf("\n    %s: Jacobian %d entries, worst %.2e; Hessian %d entries, worst %.2e ",
            ro_scheme_name(sc), r.deriv.jac_checked, r.deriv.jac_worst, r.deriv.hess_checked,
            r.deriv.hess_worst);
@@ -52,7 +52,8 @@ static void test_derivatives(void)
     CU_ASSERT(r.deriv.hess_checked > 1000);
     CU_ASSERT(r.deriv.hess_worst <= 1e-4);
     CU_ASSERT_EQUAL(r.deriv.hess_missing, 0);
-    ro_design_result_clear(&r);
+  next:
+    ro_design_result_clear(&r);  /* also after a failed solve: it may hold an iterate */
   }
 }
 
@@ -89,22 +90,25 @@ static void test_bc_every_iterate(void)
   ro_colloc *col = NULL;
   ro_route route = case2.route;
   ro_sim_result sim;
+  double *v = NULL, z[RO_MAX_COEF];
   memset(&sim, 0, sizeof sim);
-  CU_ASSERT_EQUAL_FATAL(ro_model_create("wagon2", case2.vehicle_file, case2.v, &m, &err), RO_OK);
-  CU_ASSERT_EQUAL_FATAL(ro_curve_standard(9, &route.curve, &err), RO_OK);
-  CU_ASSERT_EQUAL_FATAL(ro_bc_setup(case2.bc, case2.nbc, 9, route.R, route.l0, &bc, &err), RO_OK);
+  TK_ASSERT_OR(ro_model_create("wagon2", case2.vehicle_file, case2.v, &m, &err) == RO_OK, done);
+  TK_ASSERT_OR(ro_curve_standard(9, &route.curve, &err) == RO_OK, done);
+  TK_ASSERT_OR(ro_bc_setup(case2.bc, case2.nbc, 9, route.R, route.l0, &bc, &err) == RO_OK, done);
   ro_sim_settings ss = case2.sim;
   ss.ds_out = 0.25;
-  CU_ASSERT_EQUAL_FATAL(ro_sim_run(m, &route, &ss, &sim, &err), RO_OK);
-  CU_ASSERT_EQUAL_FATAL(ro_design_ocp_create(&route, m, bc, &ocp, &err), RO_OK);
-  for (ro_int k = 0; k < ocp->ny; k++) ocp->y_scale[k] = k == ro_model_output_index(m, "a_b") ? 0.05 : 1.0;
-  CU_ASSERT_EQUAL_FATAL(ro_colloc_create(ocp, &case2.mesh, RO_OBJ_MEAN_ABS, ro_model_output_index(m, "a_b"), &col, &err), RO_OK);
+  TK_ASSERT_OR(ro_sim_run(m, &route, &ss, &sim, &err) == RO_OK, done);
+  TK_ASSERT_OR(ro_design_ocp_create(&route, m, bc, &ocp, &err) == RO_OK, done);
+  const ro_int ab = ro_model_output_index(m, "a_b");
+  for (ro_int k = 0; k < ocp->ny; k++) ocp->y_scale[k] = k == ab ? 0.05 : 1.0;
+  TK_ASSERT_OR(ro_colloc_create(ocp, &case2.mesh, RO_OBJ_MEAN_ABS, ab, &col, &err) == RO_OK, done);
   ro_nlp nlp = *ro_colloc_nlp(col);
   W = (watch){ro_colloc_nlp(col), ocp, route, 0.0, 0};
   nlp.eval_f = watched_f;
-  double *v = malloc(sizeof(double) * (size_t)nlp.n), z[RO_MAX_COEF];
+  v = malloc(sizeof(double) * (size_t)nlp.n);
   ro_bc_project(bc, route.curve.A, z);
-  CU_ASSERT_EQUAL_FATAL(ro_colloc_guess(col, z, sim.traj.n, sim.traj.s, sim.traj.x, NULL, v, &err), RO_OK);
+  TK_ASSERT_OR(v && ro_colloc_guess(col, z, sim.traj.n, sim.traj.s, sim.traj.x, NULL, v, &err) == RO_OK,
+               done);
   ro_solver_settings set = ro_solver_settings_default();
   set.progress = 0;
   ro_solve_info info;
@@ -114,6 +118,7 @@ static void test_bc_every_iterate(void)
   CU_ASSERT(W.n > info.iterations);
   CU_ASSERT(W.worst <= 1e-14);
   ro_solve_info_clear(&info);
+done:
   free(v);
   ro_colloc_free(col);
   ro_ocp_free(ocp);
@@ -128,29 +133,30 @@ static void test_bc_every_iterate(void)
  * e(h) = |Q(h) - Q(h/2)| 2^p / (2^p - 1) with the scheme's order p = 2. */
 static void test_case2_coarse(void)
 {
-  double q[2], qs[2];
+  double q[2] = {NAN, NAN}, qs[2] = {NAN, NAN};
   for (int k = 0; k < 2; k++) {
     CU_ASSERT_EQUAL_FATAL(load_case2(RO_SCHEME_TRAPEZOIDAL, k == 0 ? 2.0 : 1.0), 0);
     ro_design_result r;
     ro_error err;
-    CU_ASSERT_EQUAL_FATAL(ro_design_solve(&case2, NULL, NULL, NULL, &r, &err), RO_OK);
+    ro_model *m = NULL;
+    ro_sim_result sp = {0};
+    TK_ASSERT_OR(ro_design_solve(&case2, NULL, NULL, NULL, &r, &err) == RO_OK, next);
     CU_ASSERT(r.converged);
     CU_ASSERT(r.info.iterations < 60);
     CU_ASSERT(r.sim_opt.ok);
     CU_ASSERT(r.check.defect_max < 1e-8);
     q[k] = r.objective, qs[k] = r.objective_sim;
     ro_route par = case2.route;
-    ro_sim_result sp;
-    CU_ASSERT_EQUAL_FATAL(ro_curve_parabola(9, &par.curve, &err), RO_OK);
-    ro_model *m;
-    CU_ASSERT_EQUAL_FATAL(ro_model_create("wagon2", case2.vehicle_file, case2.v, &m, &err), RO_OK);
+    TK_ASSERT_OR(ro_curve_parabola(9, &par.curve, &err) == RO_OK, next);
+    TK_ASSERT_OR(ro_model_create("wagon2", case2.vehicle_file, case2.v, &m, &err) == RO_OK, next);
     ro_sim_settings ss = case2.sim;
     ss.ds_out = 0;
-    CU_ASSERT_EQUAL_FATAL(ro_sim_run(m, &par, &ss, &sp, &err), RO_OK);
+    TK_ASSERT_OR(ro_sim_run(m, &par, &ss, &sp, &err) == RO_OK, next);
     printf("\n    h = %g: QF1 collocation %.8f, CVODES %.8f, standard %.8f, parabola %.8f ",
            case2.mesh.h_max, q[k], qs[k], r.objective_init_sim, sp.qf1);
     CU_ASSERT(qs[k] < r.objective_init_sim);
     CU_ASSERT(qs[k] < sp.qf1);
+  next:
     ro_sim_result_clear(&sp);
     ro_model_free(m);
     ro_design_result_clear(&r);
@@ -212,17 +218,18 @@ static double max_of(const ro_colloc_traj *t, const char *name)
 static void test_ramp_bound(void)
 {
   CU_ASSERT_EQUAL_FATAL(load_case2(RO_SCHEME_TRAPEZOIDAL, 2.0), 0);
-  ro_design_result free_r, r;
+  ro_design_result free_r, r, bad;
   ro_error err;
-  CU_ASSERT_EQUAL_FATAL(ro_design_solve(&case2, NULL, NULL, NULL, &free_r, &err), RO_OK);
+  memset(&r, 0, sizeof r), memset(&bad, 0, sizeof bad);
+  TK_ASSERT_OR(ro_design_solve(&case2, NULL, NULL, NULL, &free_r, &err) == RO_OK, done);
   double peak = max_of(&free_r.traj, "dh");
-  CU_ASSERT_FATAL(peak > 0);
+  TK_ASSERT_OR(peak > 0, done);
   case2.nbounds = 1;
   snprintf(case2.bounds[0].name, sizeof case2.bounds[0].name, "dh");
   case2.bounds[0].lo = -HUGE_VAL;
   double cap = 0.5 * (case2.route.H / case2.route.l0 + peak);
   case2.bounds[0].hi = cap;
-  CU_ASSERT_EQUAL_FATAL(ro_design_solve(&case2, NULL, NULL, NULL, &r, &err), RO_OK);
+  TK_ASSERT_OR(ro_design_solve(&case2, NULL, NULL, NULL, &r, &err) == RO_OK, done);
   CU_ASSERT(r.converged);
   CU_ASSERT(r.check.bound_viol <= 1e-12);
   double bounded = max_of(&r.traj, "dh");
@@ -234,9 +241,9 @@ static void test_ramp_bound(void)
   /* an unknown quantity is a clear input error */
   snprintf(case2.bounds[0].name, sizeof case2.bounds[0].name, "no_such");
   case2.bounds[0].line = 12;
-  ro_design_result bad;
   CU_ASSERT_EQUAL(ro_design_solve(&case2, NULL, NULL, NULL, &bad, &err), RO_ERR_INPUT);
   CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, ":12: no_such: unknown quantity"));
+done:
   ro_design_result_clear(&bad);
   ro_design_result_clear(&r);
   ro_design_result_clear(&free_r);

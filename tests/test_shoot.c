@@ -78,19 +78,19 @@ static void check_gradient(int square, int ncheck)
   ro_model *m = wagon(V2);
   ro_route r = case2_mix(0.5);
   ro_bc *bc = default_bc(&r);
-  CU_ASSERT_FATAL(m && bc);
+  ro_sim_sens *S = NULL;
+  TK_ASSERT_OR(m && bc, done);
   double z[RO_MAX_COEF], A[RO_MAX_COEF], rtol = 1e-10, h = 1e-5;
   ro_bc_project(bc, r.curve.A, z);
   ro_sim_settings s = ro_sim_settings_default();
   s.rtol = rtol;
   ro_sim_sens_spec sp = ro_sim_sens_spec_default(m);
   sp.np = bc->nfree, sp.T = bc->N, sp.square = square;
-  ro_sim_sens *S = NULL;
   ro_sim_sens_result g;
   ro_error err;
-  CU_ASSERT_FATAL(ro_sim_sens_create(m, &r, &s, &sp, &S, &err) == RO_OK);
+  TK_ASSERT_OR(ro_sim_sens_create(m, &r, &s, &sp, &S, &err) == RO_OK, done);
   ro_bc_coeffs(bc, z, A);
-  CU_ASSERT_FATAL(ro_sim_sens_run(S, A, 1, &g, &err) == RO_OK && g.ok && g.has_grad);
+  TK_ASSERT_OR(ro_sim_sens_run(S, A, 1, &g, &err) == RO_OK && g.ok && g.has_grad, done);
   double gmax = 0;
   for (ro_int k = 0; k < bc->nfree; k++) gmax = fmax(gmax, fabs(g.grad[k]));
   for (ro_int k = 0; k < ncheck && k < bc->nfree; k++) {
@@ -106,6 +106,7 @@ static void check_gradient(int square, int ncheck)
     CU_ASSERT(fabs(d1 - d2) <= 1e-4 * gmax);  /* smooth at this point */
     CU_ASSERT(fabs(g.grad[k] - d1) <= 1e-4 * gmax);
   }
+done:
   ro_sim_sens_free(S);
   ro_bc_free(bc);
   ro_model_free(m);
@@ -122,25 +123,27 @@ static void test_value_consistent(void)
   ro_model *m = wagon(V2);
   ro_route r = case2_mix(0.3);
   ro_bc *bc = default_bc(&r);
-  CU_ASSERT_FATAL(m && bc);
+  ro_sim_sens *S = NULL;
+  ro_sim_result pl = {0};
+  TK_ASSERT_OR(m && bc, done);
   ro_sim_settings s = ro_sim_settings_default();
   s.ds_out = 0;
   ro_sim_sens_spec sp = ro_sim_sens_spec_default(m);
   sp.np = bc->nfree, sp.T = bc->N;
-  ro_sim_sens *S = NULL;
   ro_sim_sens_result a, b;
-  ro_sim_result pl;
   ro_error err;
-  CU_ASSERT_FATAL(ro_sim_sens_create(m, &r, &s, &sp, &S, &err) == RO_OK);
-  CU_ASSERT_FATAL(ro_sim_run(m, &r, &s, &pl, &err) == RO_OK && pl.ok);
-  CU_ASSERT_FATAL(ro_sim_sens_run(S, r.curve.A, 0, &a, &err) == RO_OK && a.ok);
-  CU_ASSERT_FATAL(ro_sim_sens_run(S, r.curve.A, 1, &b, &err) == RO_OK && b.ok);
+  TK_ASSERT_OR(ro_sim_sens_create(m, &r, &s, &sp, &S, &err) == RO_OK, done);
+  TK_ASSERT_OR(ro_sim_run(m, &r, &s, &pl, &err) == RO_OK && pl.ok, done);
+  TK_ASSERT_OR(ro_sim_sens_run(S, r.curve.A, 0, &a, &err) == RO_OK && a.ok, done);
+  TK_ASSERT_OR(ro_sim_sens_run(S, r.curve.A, 1, &b, &err) == RO_OK && b.ok, done);
   printf("\n    QF1 plain %.12f, no gradient %.12f (%ld steps), gradient %.12f (%ld steps)",
          pl.qf1, a.value, a.steps, b.value, b.steps);
   CU_ASSERT(fabs(a.value / pl.qf1 - 1) < 1e-6);
   CU_ASSERT(fabs(b.value / pl.qf1 - 1) < 1e-6);
   CU_ASSERT_EQUAL(a.n_zero, pl.n_zero_ab);
   CU_ASSERT_EQUAL(a.nsegments, pl.nsegments);
+done:
+  ro_sim_result_clear(&pl);
   ro_sim_sens_free(S);
   ro_bc_free(bc);
   ro_model_free(m);
@@ -171,19 +174,20 @@ static void test_sens_failure(void)
   ro_model *m = wagon(70.0);
   ro_route r = case2_mix(0.0);
   ro_bc *bc = default_bc(&r);
-  CU_ASSERT_FATAL(m && bc);
+  ro_sim_sens *S = NULL;
+  TK_ASSERT_OR(m && bc, done);
   ro_sim_sens_spec sp = ro_sim_sens_spec_default(m);
   sp.np = bc->nfree, sp.T = bc->N;
-  ro_sim_sens *S = NULL;
   ro_sim_sens_result a;
   ro_error err;
-  CU_ASSERT_FATAL(ro_sim_sens_create(m, &r, NULL, &sp, &S, &err) == RO_OK);
+  TK_ASSERT_OR(ro_sim_sens_create(m, &r, NULL, &sp, &S, &err) == RO_OK, done);
   CU_ASSERT(ro_sim_sens_run(S, r.curve.A, 1, &a, &err) == RO_OK);
   CU_ASSERT(!a.ok && strstr(a.message, "wheel lift") != NULL);
   printf("\n    %s", a.message);
   sp.np = 0;
   ro_sim_sens *T = NULL;
   CU_ASSERT(ro_sim_sens_create(m, &r, NULL, &sp, &T, &err) == RO_ERR_INPUT && T == NULL);
+done:
   ro_sim_sens_free(S);
   ro_bc_free(bc);
   ro_model_free(m);
@@ -194,7 +198,7 @@ static void test_sens_nomem(void)
   ro_model *m = wagon(V2);
   ro_route r = case2_mix(0.0);
   ro_bc *bc = default_bc(&r);
-  CU_ASSERT_FATAL(m && bc);
+  TK_ASSERT_OR(m && bc, done);
   ro_sim_settings s = ro_sim_settings_default();
   s.s_end = 60.0;
   ro_sim_sens_spec sp = ro_sim_sens_spec_default(m);
@@ -219,6 +223,7 @@ static void test_sens_nomem(void)
     ro_sim_sens_free(S);
   }
   CU_ASSERT(ok && nomem > 3);
+done:
   ro_bc_free(bc);
   ro_model_free(m);
 }
@@ -257,9 +262,12 @@ static void test_nelder_mead_decreases(void)
   CU_ASSERT_FATAL(load_case2(&p));
   ro_shoot_options o = ro_shoot_options_default();
   o.method = RO_SHOOT_NELDER_MEAD, o.rtol = 1e-6, o.max_evals = 60;
-  ro_design_result r;
+  ro_design_result r, c;
   ro_error err;
-  CU_ASSERT_FATAL(ro_shoot_solve(&p, &o, NULL, NULL, &r, &err) == RO_OK);
+  char *js = NULL, *jc = NULL;
+  cJSON *a = NULL, *b = NULL;
+  memset(&c, 0, sizeof c);
+  TK_ASSERT_OR(ro_shoot_solve(&p, &o, NULL, NULL, &r, &err) == RO_OK, done);
   printf("\n    Nelder-Mead, %ld simulations: QF1 %.10f -> %.10f (CVODES, verify_rtol), %d "
          "accepted iterates", r.n_sim, r.objective_init_sim, r.objective_sim, r.info.nhist);
   CU_ASSERT(r.sim_opt.ok);
@@ -272,14 +280,14 @@ static void test_nelder_mead_decreases(void)
   for (int k = 1; k < r.info.nhist; k++) CU_ASSERT(r.info.hist[k].obj < r.info.hist[k - 1].obj);
   /* the same JSON keys as a collocation solve (here only set up: no_solve) */
   ro_design_options dopt = {0, 0, 1};
-  ro_design_result c;
-  CU_ASSERT_FATAL(ro_design_solve(&p, &dopt, NULL, NULL, &c, &err) == RO_OK);
-  char *js = ro_design_json(&p, &r, NULL), *jc = ro_design_json(&p, &c, NULL);
-  cJSON *a = cJSON_Parse(js), *b = cJSON_Parse(jc);
-  CU_ASSERT_FATAL(a && b);
+  TK_ASSERT_OR(ro_design_solve(&p, &dopt, NULL, NULL, &c, &err) == RO_OK, done);
+  js = ro_design_json(&p, &r, NULL), jc = ro_design_json(&p, &c, NULL);
+  a = js ? cJSON_Parse(js) : NULL, b = jc ? cJSON_Parse(jc) : NULL;
+  TK_ASSERT_OR(a && b, done);
   CU_ASSERT(same_keys(a, b) && same_keys(b, a));
   CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(a, "method")->valuestring, "shooting-nelder-mead");
   CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(b, "method")->valuestring, "collocation");
+done:
   cJSON_Delete(a), cJSON_Delete(b);
   ro_free(js), ro_free(jc);
   ro_design_result_clear(&c);
@@ -296,7 +304,7 @@ static void test_gradient_eval_limit(void)
   o.rtol = 1e-6, o.max_evals = 3;
   ro_design_result r;
   ro_error err;
-  CU_ASSERT_FATAL(ro_shoot_solve(&p, &o, NULL, NULL, &r, &err) == RO_OK);
+  TK_ASSERT_OR(ro_shoot_solve(&p, &o, NULL, NULL, &r, &err) == RO_OK, done);
   printf("\n    gradient, limit %ld: %s (%s), %d iterations, %ld simulations (%ld with "
          "sensitivities)", o.max_evals, ro_solve_status_name(r.info.status),
          r.info.ipopt_status_name, r.info.iterations, r.n_sim, r.n_sim_sens);
@@ -305,7 +313,8 @@ static void test_gradient_eval_limit(void)
   /* one iteration's line search past the limit, then the final point and the KKT check */
   CU_ASSERT(r.info.iterations <= o.max_evals && r.n_sim_sens >= 1);
   CU_ASSERT(r.sim_opt.ok && r.objective_sim <= r.objective_init_sim);
-  ro_design_result_clear(&r);
+done:
+  ro_design_result_clear(&r);  /* also after a failed solve: it may hold an iterate */
 }
 
 /* A collapsed simplex is not a minimum: Nelder-Mead reports converged only when a fresh
@@ -321,7 +330,8 @@ static void test_nelder_mead_restart(void)
   o.method = RO_SHOOT_NELDER_MEAD, o.rtol = 1e-6, o.nm_size_tol = 1e-2, o.max_evals = 1000;
   ro_design_result r, t;
   ro_error err;
-  CU_ASSERT_FATAL(ro_shoot_solve(&p, &o, NULL, NULL, &r, &err) == RO_OK);
+  memset(&t, 0, sizeof t);
+  TK_ASSERT_OR(ro_shoot_solve(&p, &o, NULL, NULL, &r, &err) == RO_OK, done);
   int runs = 0;
   sscanf(r.info.ipopt_status_name, "Nelder-Mead: %d", &runs);
   CU_ASSERT(r.converged && runs >= 2);
@@ -329,12 +339,13 @@ static void test_nelder_mead_restart(void)
   q.initial = RO_INIT_COEFFICIENTS;
   memcpy(q.route.curve.A, r.A, sizeof r.A);
   o.max_evals = 80;
-  CU_ASSERT_FATAL(ro_shoot_solve(&q, &o, NULL, NULL, &t, &err) == RO_OK);
+  TK_ASSERT_OR(ro_shoot_solve(&q, &o, NULL, NULL, &t, &err) == RO_OK, done);
   double gain = (r.objective - t.objective) / r.objective;
   printf("\n    Nelder-Mead, %s: %d simplex runs, %ld simulations, J %.10f; a new run from "
          "there gains %.2e relative in %ld simulations", ro_solve_status_name(r.info.status),
          runs, r.n_sim, r.objective, gain, t.n_sim);
   CU_ASSERT(gain <= RO_SHOOT_STALL_FACTOR * o.rtol);
+done:
   ro_design_result_clear(&t);
   ro_design_result_clear(&r);
 }
@@ -389,9 +400,9 @@ static void test_compare_json(void)
   CU_ASSERT_FATAL(load_case2(&p));
   char *txt = ro_compare_json(&p, &cmp);
   cJSON *root = txt ? cJSON_Parse(txt) : NULL;
-  CU_ASSERT_FATAL(root != NULL);
+  TK_ASSERT_OR(root != NULL, done);
   const cJSON *curves = item(root, "curves");
-  CU_ASSERT_FATAL(cJSON_IsArray(curves) && cJSON_GetArraySize(curves) == RO_CMP_N);
+  TK_ASSERT_OR(cJSON_IsArray(curves) && cJSON_GetArraySize(curves) == RO_CMP_N, done);
   const char *names[RO_CMP_N] = {"parabola", "standard", "collocation", "shooting"};
   for (int k = 0; k < RO_CMP_N; k++) {
     const cJSON *c = cJSON_GetArrayItem(curves, k);
@@ -404,6 +415,7 @@ static void test_compare_json(void)
   CU_ASSERT(cJSON_IsNumber(item(root, "ratio_opt_standard")));
   CU_ASSERT(cJSON_IsBool(item(root, "agree")) && cJSON_IsObject(item(root, "difference")));
   CU_ASSERT(cJSON_IsObject(item(root, "agreement")));
+done:
   cJSON_Delete(root);
   ro_free(txt);
 }
@@ -449,9 +461,11 @@ static void test_cli(void)
   int rc = pk_run(args, &so, &se);
   CU_ASSERT_EQUAL(rc, 1);  /* stopped by the evaluation limit: not converged */
   cJSON *j = so ? cJSON_Parse(so) : NULL;
-  CU_ASSERT_FATAL(j != NULL);
-  CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(j, "method")->valuestring, "shooting-nelder-mead");
-  CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(j, "status")->valuestring, "max_iter");
+  CU_ASSERT_PTR_NOT_NULL(j);
+  if (j) {
+    CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(j, "method")->valuestring, "shooting-nelder-mead");
+    CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(j, "status")->valuestring, "max_iter");
+  }
   cJSON_Delete(j);
   char path[700];
   snprintf(path, sizeof path, "%s/summary.json", out);

@@ -59,9 +59,9 @@ static void test_qf1_tolerance(void)
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
   for (int par = 0; par < 2; par++) {
     ro_route r = case2(par);
-    ro_sim_result a, b;
-    CU_ASSERT_FATAL(run(m, &r, 1e-8, RO_LINSOL_DENSE, 0, &a));
-    CU_ASSERT_FATAL(run(m, &r, 1e-10, RO_LINSOL_DENSE, 0, &b));
+    ro_sim_result a = {0}, b = {0};
+    TK_ASSERT_OR(run(m, &r, 1e-8, RO_LINSOL_DENSE, 0, &a), next);
+    TK_ASSERT_OR(run(m, &r, 1e-10, RO_LINSOL_DENSE, 0, &b), next);
     CU_ASSERT(a.ok && b.ok);
     double rel = fabs(a.qf1 / b.qf1 - 1);
     printf("\n    %s: QF1 %.10f (1e-8) %.10f (1e-10) rel %.2e, a_t %.8f, segments %ld",
@@ -70,6 +70,7 @@ static void test_qf1_tolerance(void)
     CU_ASSERT(fabs(a.qf1_at / b.qf1_at - 1) < 5e-7);
     CU_ASSERT(b.qf1 > 0 && b.n_zero_ab > 0);
     CU_ASSERT_EQUAL(b.nsegments, 7);  /* junctions Ls, Ls + l0 seen by 3 positions */
+  next:
     ro_sim_result_clear(&a), ro_sim_result_clear(&b);
   }
   ro_model_free(m);
@@ -82,8 +83,8 @@ static void test_qf1_trapezoid(void)
   ro_model *m = wagon(V2);
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
   ro_route r = case2(1);
-  ro_sim_result res;
-  CU_ASSERT_FATAL(run(m, &r, 1e-10, RO_LINSOL_DENSE, 0.01, &res));
+  ro_sim_result res = {0};
+  TK_ASSERT_OR(run(m, &r, 1e-10, RO_LINSOL_DENSE, 0.01, &res), done);
   const ro_traj *t = &res.traj;
   const ro_int ia = ro_model_output_index(m, "a_b");
   double sum = 0, sumsq = 0;
@@ -100,6 +101,7 @@ static void test_qf1_trapezoid(void)
          res.qf1, q, fabs(q / res.qf1 - 1), res.ms_ab, sumsq / L);
   CU_ASSERT(fabs(q / res.qf1 - 1) < 1e-5);  /* trapezoid error O(h^2) ~ 1e-6 here */
   CU_ASSERT(fabs(sumsq / L / res.ms_ab - 1) < 1e-5);
+done:
   ro_sim_result_clear(&res);
   ro_model_free(m);
 }
@@ -111,8 +113,8 @@ static void test_jerk(void)
   ro_model *m = wagon(V2);
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
   ro_route r = case2(0);
-  ro_sim_result res;
-  CU_ASSERT_FATAL(run(m, &r, 1e-10, RO_LINSOL_DENSE, 0.01, &res));
+  ro_sim_result res = {0};
+  TK_ASSERT_OR(run(m, &r, 1e-10, RO_LINSOL_DENSE, 0.01, &res), done);
   const ro_traj *t = &res.traj;
   const ro_int ia = ro_model_output_index(m, "a_b");
   double worst = 0, jmax = 0;
@@ -128,6 +130,7 @@ static void test_jerk(void)
   CU_ASSERT(jmax > 0);
   CU_ASSERT(worst < 1e-4 * jmax);  /* difference error h^2 j''/6 ~ 1e-6 jmax */
   CU_ASSERT_DOUBLE_EQUAL(res.max_abs_jerk, jmax, 1e-3 * jmax);
+done:
   ro_sim_result_clear(&res);
   ro_model_free(m);
 }
@@ -137,12 +140,13 @@ static void test_dense_klu(void)
   ro_model *m = wagon(V2);
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
   ro_route r = case2(0);
-  ro_sim_result a, b;
-  CU_ASSERT_FATAL(run(m, &r, 1e-9, RO_LINSOL_DENSE, 0, &a));
-  CU_ASSERT_FATAL(run(m, &r, 1e-9, RO_LINSOL_KLU, 0, &b));
+  ro_sim_result a = {0}, b = {0};
+  TK_ASSERT_OR(run(m, &r, 1e-9, RO_LINSOL_DENSE, 0, &a), done);
+  TK_ASSERT_OR(run(m, &r, 1e-9, RO_LINSOL_KLU, 0, &b), done);
   CU_ASSERT(a.ok && b.ok);
   CU_ASSERT(fabs(a.qf1 / b.qf1 - 1) < 1e-6);
   CU_ASSERT(b.njac > 0);
+done:
   ro_sim_result_clear(&a), ro_sim_result_clear(&b);
   ro_model_free(m);
 }
@@ -163,12 +167,12 @@ static void test_breakpoint_rows(void)
   ro_model *m = wagon(V2);
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
   ro_route r = case2(1);
-  ro_sim_result res;
-  CU_ASSERT_FATAL(run(m, &r, 1e-8, RO_LINSOL_DENSE, 1.0, &res));
+  ro_sim_result res = {0};
+  TK_ASSERT_OR(run(m, &r, 1e-8, RO_LINSOL_DENSE, 1.0, &res), done);
   const ro_traj *t = &res.traj;
   const ro_int ia = ro_model_output_index(m, "a_b");
   int k = pair_at(t, r.Ls), q = pair_at(t, r.Ls - m->offsets[1]);
-  CU_ASSERT_FATAL(k >= 0 && q >= 0);
+  TK_ASSERT_OR(k >= 0 && q >= 0, done);
   CU_ASSERT_EQUAL(t->geom[k].piece, 0);
   CU_ASSERT_EQUAL(t->geom[k + 1].piece, 1);
   CU_ASSERT_EQUAL(t->geom[k].dphi, 0.0);
@@ -179,6 +183,7 @@ static void test_breakpoint_rows(void)
   }
   CU_ASSERT_EQUAL(t->y[q * t->ny + ia], 0.0);       /* still at rest */
   CU_ASSERT(fabs(t->y[(q + 1) * t->ny + ia]) > 1e-3);  /* the jump */
+done:
   ro_sim_result_clear(&res);
   ro_model_free(m);
 }
@@ -190,16 +195,17 @@ static void test_straight_rest(void)
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
   ro_route r = case2(0);
   ro_sim_settings s = ro_sim_settings_default();
-  ro_sim_result res;
+  ro_sim_result res = {0};
   ro_error err;
   s.s_end = r.Ls - m->offsets[1] - 1.0;
-  CU_ASSERT_EQUAL_FATAL(ro_sim_run(m, &r, &s, &res, &err), RO_OK);
+  TK_ASSERT_OR(ro_sim_run(m, &r, &s, &res, &err) == RO_OK, done);
   CU_ASSERT(res.ok);
   int nonzero = 0;
   for (ro_int k = 0; k < res.traj.n * res.traj.nx; k++) nonzero += res.traj.x[k] != 0.0;
   CU_ASSERT_EQUAL(nonzero, 0);
   CU_ASSERT_EQUAL(res.qf1, 0.0);
   CU_ASSERT_EQUAL(res.max_abs_ab, 0.0);
+done:
   ro_sim_result_clear(&res);
   ro_model_free(m);
 }
@@ -224,7 +230,8 @@ static void test_all_cases_complete(void)
   for (int k = 0; k < 24; k++)
     for (int par = 0; par < 2; par++) {
       ro_model *m = wagon(cs[k].v);
-      CU_ASSERT_PTR_NOT_NULL_FATAL(m);
+      CU_ASSERT_PTR_NOT_NULL(m);  /* not fatal: the loop owns nothing else */
+      if (!m) continue;
       ro_curve c;
       ro_error err;
       if (par) ro_curve_parabola(cs[k].n, &c, &err);
@@ -234,7 +241,7 @@ static void test_all_cases_complete(void)
         ro_sim_settings s = ro_sim_settings_default();
         ro_sim_result res;
         s.rtol = rt[t], s.ds_out = 0.0, s.max_steps = 200000;
-        CU_ASSERT_EQUAL_FATAL(ro_sim_run(m, &r, &s, &res, &err), RO_OK);
+        CU_ASSERT_EQUAL(ro_sim_run(m, &r, &s, &res, &err), RO_OK);  /* res cleared if not */
         if (!res.ok) printf("\n    case %d %s rtol %g: %s", k + 1, par ? "parabola" : "standard", rt[t], res.message);
         CU_ASSERT(res.ok);
         if (res.steps > worst) worst = res.steps;
@@ -251,13 +258,14 @@ static void test_lift(void)
   ro_model *m = wagon(70.0);
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
   ro_route r = case2(0);
-  ro_sim_result res;
-  CU_ASSERT_FATAL(run(m, &r, 1e-8, RO_LINSOL_DENSE, 0.25, &res));
+  ro_sim_result res = {0};
+  TK_ASSERT_OR(run(m, &r, 1e-8, RO_LINSOL_DENSE, 0.25, &res), done);
   printf("\n    %s", res.message);
   CU_ASSERT_EQUAL(res.ok, 0);
   CU_ASSERT_PTR_NOT_NULL(strstr(res.message, "wheel lift at s = "));
   CU_ASSERT_PTR_NOT_NULL(strstr(res.message, "N_"));
   CU_ASSERT(res.s_fail > r.Ls - 4.5 && res.s_fail < ro_route_length(&r));
+done:
   ro_sim_result_clear(&res);
   ro_model_free(m);
 }
@@ -281,12 +289,13 @@ static void test_nonfinite(void)
   inner = m;
   fake.eval = nan_eval;
   ro_route r = case2(0);
-  ro_sim_result res;
-  CU_ASSERT_FATAL(run(&fake, &r, 1e-8, RO_LINSOL_DENSE, 0.25, &res));
+  ro_sim_result res = {0};
+  TK_ASSERT_OR(run(&fake, &r, 1e-8, RO_LINSOL_DENSE, 0.25, &res), done);
   printf("\n    %s", res.message);
   CU_ASSERT_EQUAL(res.ok, 0);
   CU_ASSERT_PTR_NOT_NULL(strstr(res.message, "non-finite"));
   CU_ASSERT(res.s_fail > 119.9 && res.s_fail < 121.0);
+done:
   ro_sim_result_clear(&res);
   ro_model_free(m);
 }

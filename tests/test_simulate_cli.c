@@ -76,23 +76,26 @@ static void test_json_matches_library(void)
   int rc;
   const char *args[] = {"simulate", case_file(), "--json", "-o", dir, NULL};
   cJSON *j = run_json(args, &rc, &err);
+  char *csv = NULL;
   CU_ASSERT_EQUAL(rc, 0);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
+  TK_ASSERT_OR(j != NULL, done);
   const cJSON *st = cJSON_GetObjectItemCaseSensitive(j, "status");
   CU_ASSERT(cJSON_IsString(st) && strcmp(st->valuestring, "completed") == 0);
   double q = library_qf1(case_file());
   CU_ASSERT(fabs(num(j, "qf1") - q) <= 1e-14 * q);
+  CU_ASSERT_EQUAL(num(j, "objective"), num(j, "qf1"));  /* case 2: mean_abs of a_b */
   CU_ASSERT(num(j, "max_abs_ab") > 0 && num(j, "max_abs_u") > 0);
   CU_ASSERT(num(j, "min_wheel_load") > 0 && num(j, "steps") > 0 && num(j, "wall_s") > 0);
   /* the trajectory file: header plus one row per sample, a_b among the columns */
   char path[800];
   snprintf(path, sizeof path, "%s/simulation_initial.csv", dir);
-  char *csv = pk_read(path);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(csv);
+  csv = pk_read(path);
+  TK_ASSERT_OR(csv != NULL, done);
   CU_ASSERT_PTR_NOT_NULL(strstr(csv, ",a_b,a_t,"));
   CU_ASSERT_PTR_NOT_NULL(strstr(csv, ",N_1p,"));
   CU_ASSERT_PTR_NOT_NULL(strstr(csv, ",flange_1,"));
   CU_ASSERT(pk_lines(csv) > 1100);  /* 292 m at 0.25 m plus breakpoints */
+done:
   free(csv);
   cJSON_Delete(j);
   free(err);
@@ -113,11 +116,11 @@ static void test_coefficients(void)
   free(err), err = NULL;
   cJSON *j2 = run_json(a2, &rc2, &err);
   CU_ASSERT(rc1 == 0 && rc2 == 0);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j1);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j2);
+  TK_ASSERT_OR(j1 && j2, done);
   double q1 = num(j1, "qf1"), q2 = num(j2, "qf1");
   printf("\n    parabola %.12f, coefficients A3 = 1/6 %.12f", q1, q2);
   CU_ASSERT(fabs(q1 - q2) <= 1e-9 * q1);
+done:
   cJSON_Delete(j1), cJSON_Delete(j2);
   free(err);
 }
@@ -143,27 +146,29 @@ static void test_bad_input(void)
 static void test_lift(void)
 {
   char *text = pk_read(case_file()), *err = NULL;
-  CU_ASSERT_PTR_NOT_NULL_FATAL(text);
+  cJSON *j = NULL;
+  CU_ASSERT_PTR_NOT_NULL_FATAL(text);  /* nothing owned yet */
   char *sp = strstr(text, "speed = 24.26");
-  CU_ASSERT_PTR_NOT_NULL_FATAL(sp);
+  TK_ASSERT_OR(sp != NULL, done);
   memcpy(sp, "speed = 70.00", 13);
   char name[700];
   snprintf(name, sizeof name, "%s/zboinski2021/fast.ini", tree);
   FILE *fp = fopen(name, "w");
-  CU_ASSERT_PTR_NOT_NULL_FATAL(fp);
+  TK_ASSERT_OR(fp != NULL, done);
   fputs(text, fp);
   fclose(fp);
-  free(text);
   int rc;
   const char *args[] = {"simulate", name, "--json", "-o", dir, NULL};
-  cJSON *j = run_json(args, &rc, &err);
+  j = run_json(args, &rc, &err);
   CU_ASSERT_EQUAL(rc, 1);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
+  TK_ASSERT_OR(j != NULL, done);
   const cJSON *st = cJSON_GetObjectItemCaseSensitive(j, "status");
   const cJSON *msg = cJSON_GetObjectItemCaseSensitive(j, "message");
   CU_ASSERT(cJSON_IsString(st) && strcmp(st->valuestring, "failed") == 0);
   CU_ASSERT(cJSON_IsString(msg) && strstr(msg->valuestring, "wheel lift at s = "));
   CU_ASSERT(num(j, "s_fail") > 40);
+done:
+  free(text);
   cJSON_Delete(j);
   free(err);
 }

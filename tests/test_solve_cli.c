@@ -71,7 +71,7 @@ static void test_converged(void)
   int rc = pk_run(args, &so, &se);
   CU_ASSERT_EQUAL(rc, 0);
   cJSON *j = so ? cJSON_Parse(so) : NULL;
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
+  TK_ASSERT_OR(j != NULL, done);
   CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(j, "status")->valuestring, "converged");
   const char *keys[] = {"iterations", "qf1", "qf1_simulated", "coefficients", "bc_residuals",
                         "kkt_error", "wall_s", "nlp", "verification", "timings_s"};
@@ -86,6 +86,7 @@ static void test_converged(void)
   CU_ASSERT(fabs(q - qs) < 0.02 * qs);
   const char *files[] = {"summary.json", "solution.csv", "simulation.csv", "history.csv"};
   for (int k = 0; k < 4; k++) CU_ASSERT(exists(out, files[k]));
+done:
   cJSON_Delete(j);
   free(so), free(se);
 }
@@ -103,12 +104,13 @@ static void test_failed_keeps_iterate(void)
   CU_ASSERT_EQUAL(pk_run(args, &so, &se), 1);
   CU_ASSERT_PTR_NOT_NULL(so && strstr(so, "max_iter"));
   cJSON *j = summary(out);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
+  TK_ASSERT_OR(j != NULL, done);
   CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(j, "status")->valuestring, "max_iter");
   CU_ASSERT(cJSON_IsFalse(cJSON_GetObjectItem(j, "converged")));
   CU_ASSERT_EQUAL(cJSON_GetObjectItem(j, "iterations")->valueint, 2);
   CU_ASSERT_PTR_NOT_NULL(cJSON_GetObjectItem(cJSON_GetObjectItem(j, "coefficients"), "A3"));
   CU_ASSERT(exists(out, "solution.csv"));
+done:
   cJSON_Delete(j);
   free(so), free(se);
 }
@@ -151,9 +153,8 @@ static void test_polish(void)
   char *so = NULL, *se = NULL;
   CU_ASSERT_EQUAL(pk_run(args, &so, &se), 0);
   cJSON *j = so ? cJSON_Parse(so) : NULL;
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
   const cJSON *pol = cJSON_GetObjectItem(j, "polish");
-  CU_ASSERT_PTR_NOT_NULL_FATAL(pol);
+  TK_ASSERT_OR(j && pol, done);
   CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(pol, "status")->valuestring, "converged");
   CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(pol, "method")->valuestring, "shooting-gradient");
   double jc = cJSON_GetObjectItem(j, "qf1_simulated")->valuedouble;
@@ -165,6 +166,7 @@ static void test_polish(void)
   snprintf(sub, sizeof sub, "%s/polish", out);
   CU_ASSERT_TRUE(exists(sub, "summary.json"));
   CU_ASSERT_TRUE(exists(out, "summary.json"));
+done:
   cJSON_Delete(j);
   free(so), free(se);
   const char *fb = variant("c2polishbound", "[collocation]\nh_max = 2\n[constraints]\nu_1 = -0.0066, 0.0066\n");
@@ -192,11 +194,12 @@ static void test_bound_hint(void)
   char *so = NULL, *se = NULL;
   CU_ASSERT_EQUAL(pk_run(args, &so, &se), 1);
   cJSON *j = so ? cJSON_Parse(so) : NULL;
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
+  TK_ASSERT_OR(j != NULL, first);
   const cJSON *h = cJSON_GetObjectItem(j, "hint");
   CU_ASSERT_TRUE(cJSON_IsString(h));
   CU_ASSERT_PTR_NOT_NULL(cJSON_IsString(h) && strstr(h->valuestring, "u_1") ? h : NULL);
   CU_ASSERT_PTR_NOT_NULL(cJSON_IsString(h) && strstr(h->valuestring, "probably infeasible") ? h : NULL);
+first:
   cJSON_Delete(j);
   free(so), free(se);
   const char *g = variant("c2nohint", "[collocation]\nh_max = 2\n[solver]\nmax_iter = 2\n"
@@ -206,8 +209,8 @@ static void test_bound_hint(void)
   so = se = NULL;
   pk_run(a2, &so, &se);
   j = so ? cJSON_Parse(so) : NULL;
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
-  CU_ASSERT_TRUE(cJSON_IsNull(cJSON_GetObjectItem(j, "hint")));
+  CU_ASSERT_PTR_NOT_NULL(j);
+  CU_ASSERT_TRUE(cJSON_IsNull(cJSON_GetObjectItem(j, "hint")));  /* false for j NULL */
   cJSON_Delete(j);
   free(so), free(se);
 }

@@ -31,8 +31,8 @@ static void test_trapezoidal_order(void)
   int rc;
   cJSON *j = run_json(args, &rc);
   CU_ASSERT_EQUAL(rc, 0);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
-  CU_ASSERT_EQUAL_FATAL(cJSON_GetArraySize(j), 3);
+  CU_ASSERT_PTR_NOT_NULL_FATAL(j);  /* nothing owned yet */
+  TK_ASSERT_OR(cJSON_GetArraySize(j) == 3, done);
   for (int m = 0; m < 3; m++) {
     const cJSON *r = cJSON_GetArrayItem(j, m);
     CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(r, "status")->valuestring, "converged");
@@ -46,6 +46,7 @@ static void test_trapezoidal_order(void)
       CU_ASSERT_DOUBLE_EQUAL(o->valuedouble, 2.0, 0.1);
     }
   }
+done:
   cJSON_Delete(j);
 }
 
@@ -58,13 +59,14 @@ static void test_hermite_simpson_checked(void)
   int rc;
   cJSON *j = run_json(args, &rc);
   CU_ASSERT_EQUAL(rc, 0);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(j);
-  CU_ASSERT_EQUAL_FATAL(cJSON_GetArraySize(j), 2);
+  CU_ASSERT_PTR_NOT_NULL_FATAL(j);  /* nothing owned yet */
+  TK_ASSERT_OR(cJSON_GetArraySize(j) == 2, done);
   const cJSON *r = cJSON_GetArrayItem(j, 1);
   CU_ASSERT_DOUBLE_EQUAL(cJSON_GetObjectItem(r, "observed_order")->valuedouble, 4.0, 0.2);
   CU_ASSERT(fabs(cJSON_GetObjectItem(r, "error")->valuedouble) < 1e-6);
   CU_ASSERT(cJSON_GetObjectItem(r, "jacobian_worst")->valuedouble <= 1e-6);
   CU_ASSERT(cJSON_GetObjectItem(r, "hessian_worst")->valuedouble <= 1e-4);
+done:
   cJSON_Delete(j);
 }
 

@@ -113,8 +113,10 @@ static int check_point(const ro_model *m, const double *x, const double *g, doub
   c.m = m;
   memcpy(c.x, x, sizeof c.x);
   memcpy(c.g, g, sizeof c.g);
-  CU_ASSERT_EQUAL_FATAL(m->eval(m->data, 0.0, x, g, f, y, fx, fg, yx, yg), 0);
   *outside = 0;
+  int rc = m->eval(m->data, 0.0, x, g, f, y, fx, fg, yx, yg);
+  CU_ASSERT_EQUAL(rc, 0);  /* not fatal: the caller owns the model */
+  if (rc != 0) return 1;
   for (int col = 0; col < NX; col++) {
     for (int r = 0; r < NX; r++) *outside += fx[r + NX * col] != 0 && !ro_csc_has(m->pat_fx, r, col);
     for (int r = 0; r < NY; r++) *outside += yx[r + NY * col] != 0 && !ro_csc_has(m->pat_yx, r, col);
@@ -384,7 +386,7 @@ static void test_balance_speed(void)
   double v = sqrt(RO_G * sin(phi) * R), x[NX], y[64];
   ro_model *m = make(v, NULL);
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
-  CU_ASSERT_EQUAL_FATAL(steady_on_arc(m, k, phi, x, y), 0);
+  TK_ASSERT_OR(steady_on_arc(m, k, phi, x, y) == 0, done);
   double e = p.a * p.a * k / 2;   /* the wheelsets' centre line in F(s) */
   ro_int iu1 = ro_model_output_index(m, "u_1"), iu2 = ro_model_output_index(m, "u_2");
   ro_int iab = ro_model_output_index(m, "a_b");
@@ -402,6 +404,7 @@ static void test_balance_speed(void)
   CU_ASSERT(fabs(x[0] - centred) <= defl);
   /* felt lateral acceleration tiny against the g sin(phi_t) it balances */
   CU_ASSERT(fabs(y[ro_model_output_index(m, "a_p")]) < 0.05 * RO_G * sin(phi));
+done:
   ro_model_free(m);
 }
 
@@ -414,11 +417,12 @@ static void test_steady_curving(void)
   double R = 1500.0, k = 1.0 / R, x[NX], y[64];
   ro_model *m = make(5.0, &p);
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
-  CU_ASSERT_EQUAL_FATAL(steady_on_arc(m, k, 0.0, x, y), 0);
+  TK_ASSERT_OR(steady_on_arc(m, k, 0.0, x, y) == 0, done);
   double uref = -p.r0 * p.b0 * k / p.lambda;
   const ro_int iu[2] = {ro_model_output_index(m, "u_1"), ro_model_output_index(m, "u_2")};
   printf("\n    u_1 %.6e u_2 %.6e m, -r0 b0 k/lambda %.6e m\n", y[iu[0]], y[iu[1]], uref);
   for (int j = 0; j < 2; j++) CU_ASSERT(fabs(y[iu[j]] / uref - 1) < 1e-3);
+done:
   ro_model_free(m);
 }
 

@@ -5,6 +5,16 @@
 
 #include <CUnit/CUnit.h>
 
+/** CU_ASSERT(cond), then `goto label` when it failed.  For a test that owns memory at
+ *  that point: a *_FATAL assert would return from the test without freeing it (a leak
+ *  under ASan), so the test jumps to its cleanup instead (STYLE.md, Tests). */
+#define TK_ASSERT_OR(cond, label)                                                   \
+  do {                                                                              \
+    CU_BOOL tk_ok_ = (cond) ? CU_TRUE : CU_FALSE;                                   \
+    CU_assertImplementation(tk_ok_, __LINE__, #cond, __FILE__, "", CU_FALSE);       \
+    if (!tk_ok_) goto label;                                                        \
+  } while (0)
+
 /** Register the NULL-terminated suites and run them; returns the process exit code
  *  (0 only if every assertion passed). */
 int tk_run(CU_SuiteInfo *suites);

@@ -115,6 +115,10 @@ typedef struct ro_mesh_level {
 /** Free what a result owns (NULL allowed). */
 void ro_design_result_clear(ro_design_result *r);
 
+/** The boundary conditions of a result: nbc, and for each condition of bc its name
+ *  (bc_name) and residual at the final coefficients res->A (bc_res).  bc NULL: nothing. */
+void ro_design_result_bc(ro_design_result *res, const ro_bc *bc);
+
 /** Solve the design problem p.  Returns RO_OK whenever the solver ran (the outcome is
  *  in res: converged or not, with the last iterate); RO_ERR_* for bad input (a bound on
  *  an unknown quantity, inconsistent boundary conditions, ...) with a message.

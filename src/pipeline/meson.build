@@ -1,7 +1,7 @@
 # Whole solves from a problem file (pipeline.h, shoot.h, compare.h) and sweeps over
 # folders of them (sweep.h).
 ro_sources += files(
-  'sim_objective.c',
+  'design_sim.c',
   'solve.c',
   'shoot.c',
   'shoot_eval.c',

@@ -3,6 +3,7 @@
  * Nelder-Mead) -> re-simulation of the optimum at verify_rtol, reported as an
  * ro_design_result. */
 #include "shoot_impl.h"
+#include "pipeline/design_impl.h"
 #include "railopt/alloc.h"
 
 #include <math.h>
@@ -95,15 +96,7 @@ static ro_status setup(shoot_ctx *c, ro_design_result *res, ro_int *out, ro_erro
 /* The starting curve by the plain simulation (reported as the initial objective). */
 static ro_status initial_sim(shoot_ctx *c, ro_design_result *res, ro_error *err)
 {
-  ro_sim_settings s = ro_design_sim_settings(c->p, c->model, 0.0);
-  s.ds_out = 0.0;
-  ro_status st = ro_sim_run(c->model, &c->route, &s, &res->sim_init, err);
-  if (st != RO_OK) return st;
-  if (!res->sim_init.ok)
-    return ro_error_set(err, RO_ERR_NUMERIC, "%s: the starting curve cannot be simulated: %s",
-                        c->p->path, res->sim_init.message);
-  res->objective_init_sim = ro_sim_objective(&res->sim_init, &c->p->objective);
-  return RO_OK;
+  return ro_design_start_sim_(c->p, c->model, &c->route, 0.0, res, err);
 }
 
 /* The optimizer's simulations: sensitivity workspace, step budget, variables w. */
@@ -169,21 +162,13 @@ static ro_status keep_names(const ro_model *m, ro_colloc_traj *t, ro_error *err)
   return RO_OK;
 }
 
-static void bc_report(shoot_ctx *c, ro_design_result *res)
-{
-  res->nbc = c->bc->ncond;
-  ro_bc_residuals(c->bc, res->A, res->bc_res);
-  for (ro_int k = 0; k < res->nbc; k++)
-    ro_bc_cond_name(&c->bc->cond[k], res->bc_name[k], sizeof res->bc_name[k]);
-}
-
 /* The final curve: its objective at the optimizer's rtol and by the re-simulation at
  * verify_rtol (with the trajectory), exactly as for a collocation optimum. */
 static ro_status verify(shoot_ctx *c, ro_design_result *res, ro_error *err)
 {
   const ro_problem *p = c->p;
   ro_bc_coeffs(c->bc, res->z, res->A);
-  bc_report(c, res);
+  ro_design_result_bc(res, c->bc);
   res->objective = ro_shoot_eval(c, c->wfinal, 0) ? NAN : c->last.value;
   ro_route r = c->route;
   memcpy(r.curve.A, res->A, sizeof(double) * (size_t)c->nA);

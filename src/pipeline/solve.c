@@ -1,7 +1,7 @@
 /* `railopt solve` as a library call (pipeline.h; docs/solve.md): starting curve ->
  * CVODES simulation (initial guess) -> design OCP -> collocation NLP -> Ipopt ->
  * independent verification. */
-#include "railopt/pipeline.h"
+#include "pipeline/design_impl.h"
 #include "railopt/alloc.h"
 #include "railopt/benchmarks.h"
 #include "railopt/design.h"
@@ -63,15 +63,9 @@ static ro_status setup(solve_ctx *c, ro_design_result *res, ro_error *err)
 /* CVODES run of the starting curve, densely sampled for the interpolation. */
 static ro_status guess_sim(solve_ctx *c, ro_design_result *res, ro_error *err)
 {
-  ro_sim_settings s = ro_design_sim_settings(c->p, c->model, 0.0);
-  s.ds_out = fmin(s.ds_out > 0 ? s.ds_out : 0.1, 0.25 * c->p->mesh.h_min);
-  ro_status st = ro_sim_run(c->model, &c->route, &s, &res->sim_init, err);
-  if (st != RO_OK) return st;
-  if (!res->sim_init.ok)
-    return ro_error_set(err, RO_ERR_NUMERIC, "%s: the starting curve cannot be simulated: %s",
-                        c->p->path, res->sim_init.message);
-  res->objective_init_sim = ro_sim_objective(&res->sim_init, &c->p->objective);
-  return RO_OK;
+  double ds = c->p->sim.ds_out > 0 ? c->p->sim.ds_out : 0.1;
+  return ro_design_start_sim_(c->p, c->model, &c->route, fmin(ds, 0.25 * c->p->mesh.h_min),
+                              res, err);
 }
 
 /* Output scales: the largest magnitude along the starting simulation (1 if zero). */
@@ -187,21 +181,12 @@ static ro_status keep_traj(solve_ctx *c, ro_design_result *res, ro_error *err)
 }
 
 /* Boundary-condition residuals at the final coefficients. */
-static void bc_report(solve_ctx *c, ro_design_result *res)
-{
-  if (!c->bc) return;
-  res->nbc = c->bc->ncond;
-  ro_bc_residuals(c->bc, res->A, res->bc_res);
-  for (ro_int k = 0; k < res->nbc; k++)
-    ro_bc_cond_name(&c->bc->cond[k], res->bc_name[k], sizeof res->bc_name[k]);
-}
-
 static ro_status verify(solve_ctx *c, ro_design_result *res, ro_error *err)
 {
   const ro_problem *p = c->p;
   memcpy(res->z, c->v, sizeof(double) * (size_t)res->nz);
   ro_design_coeffs(c->ocp, res->z, res->A);
-  bc_report(c, res);
+  ro_design_result_bc(res, c->bc);
   ro_status st = ro_colloc_verify(c->col, c->v, &res->check, err);
   if (st == RO_OK) st = keep_traj(c, res, err);
   if (st != RO_OK) return st;
@@ -273,6 +258,15 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
   if (getrusage(RUSAGE_SELF, &ru) == 0) res->peak_rss_kb = ru.ru_maxrss;
   ctx_free(&c);
   return st;
+}
+
+void ro_design_result_bc(ro_design_result *res, const ro_bc *bc)
+{
+  if (!bc) return;
+  res->nbc = bc->ncond;
+  ro_bc_residuals(bc, res->A, res->bc_res);
+  for (ro_int k = 0; k < res->nbc; k++)
+    ro_bc_cond_name(&bc->cond[k], res->bc_name[k], sizeof res->bc_name[k]);
 }
 
 void ro_design_result_clear(ro_design_result *r)

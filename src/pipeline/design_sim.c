@@ -1,0 +1,30 @@
+/* The simulations of a solve (pipeline.h): the problem's settings with the objective's
+ * output integrated (docs/simulation.md section 4), the starting curve's run. */
+#include "pipeline/design_impl.h"
+
+#include <stdio.h>
+
+ro_sim_settings ro_design_sim_settings(const ro_problem *p, const ro_model *m, double rtol)
+{
+  ro_sim_settings s = p->sim;
+  if (rtol > 0) s.rtol = rtol;
+  int k = 0;
+  while (k < RO_SIM_MAX_MEAN_OUT && s.mean_out[k][0]) k++;
+  if (k < RO_SIM_MAX_MEAN_OUT && ro_model_output_index(m, p->objective.output) >= 0)
+    snprintf(s.mean_out[k], sizeof s.mean_out[k], "%s", p->objective.output);
+  return s;
+}
+
+ro_status ro_design_start_sim_(const ro_problem *p, const ro_model *m, const ro_route *r,
+                               double ds_out, ro_design_result *res, ro_error *err)
+{
+  ro_sim_settings s = ro_design_sim_settings(p, m, 0.0);
+  s.ds_out = ds_out;
+  ro_status st = ro_sim_run(m, r, &s, &res->sim_init, err);
+  if (st != RO_OK) return st;
+  if (!res->sim_init.ok)
+    return ro_error_set(err, RO_ERR_NUMERIC, "%s: the starting curve cannot be simulated: %s",
+                        p->path, res->sim_init.message);
+  res->objective_init_sim = ro_sim_objective(&res->sim_init, &p->objective);
+  return RO_OK;
+}
