@@ -6,6 +6,7 @@
 # (docs/architecture.md, "Public surface").
 test_env = environment()
 test_env.set('RAILOPT_SOURCE_ROOT', meson.project_source_root())
+test_env.set('RAILOPT_PROJECT_VERSION', meson.project_version())
 
 ro_tests = []
 

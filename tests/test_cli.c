@@ -13,6 +13,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "railopt/version.h"
+
 static const char *dir;
 static char tree[512]; /* copy of the seed cases with a vehicle file */
 
@@ -47,6 +49,9 @@ static void test_usage(void)
   CU_ASSERT_EQUAL(run((const char *[]){"frobnicate", NULL}, NULL, &err), 2);
   CU_ASSERT_EQUAL(pk_lines(err), 1);
   free(err);
+  CU_ASSERT_EQUAL(run((const char *[]){"--version", NULL}, &out, NULL), 0);
+  CU_ASSERT_STRING_EQUAL(out ? out : "", "railopt " RAILOPT_VERSION_STRING "\n");
+  free(out);
   const char *cmds[] = {"geometry", "cases"};
   for (int i = 0; i < 2; i++) {
     CU_ASSERT_EQUAL(run((const char *[]){cmds[i], "--help", NULL}, &out, NULL), 0);

@@ -9,6 +9,9 @@
 #include "railopt/alloc.h"
 #include "railopt/csc.h"
 #include "railopt/ini.h"
+#include "railopt/version.h"
+
+#include <stdlib.h>
 
 static const char *write_tmp(const char *name, const char *text)
 {
@@ -98,6 +101,43 @@ static void test_csc_compress(void)
   ro_csc_free(A);
 }
 
+/* The version: the macros, the string, ro_version() and meson's project version (given
+ * by the test's environment, RAILOPT_PROJECT_VERSION) are one. */
+static void test_version(void)
+{
+  char v[64];
+  snprintf(v, sizeof v, "%d.%d.%d", RAILOPT_VERSION_MAJOR, RAILOPT_VERSION_MINOR,
+           RAILOPT_VERSION_PATCH);
+  const char *meson = getenv("RAILOPT_PROJECT_VERSION");
+  printf("\n    ro_version() %s, macros %s, meson %s ", ro_version(), v, meson ? meson : "?");
+  CU_ASSERT_STRING_EQUAL(ro_version(), RAILOPT_VERSION_STRING);
+  CU_ASSERT_STRING_EQUAL(v, RAILOPT_VERSION_STRING);
+  CU_ASSERT_PTR_NOT_NULL(meson);
+  CU_ASSERT_STRING_EQUAL(meson ? meson : "", ro_version());
+  CU_ASSERT_EQUAL(RAILOPT_VERSION_NUMBER, RAILOPT_VERSION_MAJOR * 10000 +
+                  RAILOPT_VERSION_MINOR * 100 + RAILOPT_VERSION_PATCH);
+}
+
+/* The pattern of a square matrix plus its diagonal: rows stay sorted, an existing
+ * diagonal entry is not repeated. */
+static void test_csc_add_diag(void)
+{
+  /* 4x4, column-major mask: col 0 {1, 3}, col 1 {1}, col 2 {} , col 3 {0, 2} */
+  const unsigned char mask[16] = {0, 1, 0, 1, 0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 1, 0};
+  ro_csc *P = ro_csc_from_mask(4, 4, mask), *D = P ? ro_csc_add_diag(P, 1) : NULL;
+  CU_ASSERT_PTR_NOT_NULL(D);
+  if (D) {
+    const ro_int p[5] = {0, 3, 4, 5, 8}, i[8] = {0, 1, 3, 1, 2, 0, 2, 3};
+    CU_ASSERT_EQUAL(D->p[4], 8);
+    for (int k = 0; k < 5; k++) CU_ASSERT_EQUAL(D->p[k], p[k]);
+    for (int k = 0; k < 8; k++) CU_ASSERT_EQUAL(D->i[k], i[k]);
+    CU_ASSERT_PTR_NOT_NULL(D->x);
+  }
+  ro_csc *R = ro_csc_alloc(2, 3, 0, 0);
+  CU_ASSERT_PTR_NULL(R ? ro_csc_add_diag(R, 0) : NULL);  /* not square */
+  ro_csc_free(R), ro_csc_free(D), ro_csc_free(P);
+}
+
 int main(void)
 {
   CU_TestInfo ini_tests[] = {
@@ -106,9 +146,13 @@ int main(void)
       {"allocation failures are clean", test_ini_nomem},
       CU_TEST_INFO_NULL};
   CU_TestInfo csc_tests[] = {{"triplet compression and map", test_csc_compress},
+                             {"pattern plus diagonal", test_csc_add_diag},
                              CU_TEST_INFO_NULL};
+  CU_TestInfo version_tests[] = {{"ro_version, macros, meson", test_version},
+                                 CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"ini", NULL, NULL, NULL, NULL, ini_tests},
                            {"csc", NULL, NULL, NULL, NULL, csc_tests},
+                           {"version", NULL, NULL, NULL, NULL, version_tests},
                            CU_SUITE_INFO_NULL};
   return tk_run(suites);
 }
