@@ -1,6 +1,6 @@
 /* The simulations of a solve (pipeline.h): the problem's settings with the objective's
  * output integrated (docs/simulation.md section 4), the starting curve's run. */
-#include "pipeline/design_impl.h"
+#include "pipeline/pipeline_impl.h"
 
 #include <stdio.h>
 

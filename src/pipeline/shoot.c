@@ -3,7 +3,7 @@
  * Nelder-Mead) -> re-simulation of the optimum at verify_rtol, reported as an
  * ro_design_result. */
 #include "shoot_impl.h"
-#include "pipeline/design_impl.h"
+#include "pipeline/pipeline_impl.h"
 #include "railopt/alloc.h"
 
 #include <math.h>

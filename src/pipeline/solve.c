@@ -1,7 +1,7 @@
 /* `railopt solve` as a library call (pipeline.h; docs/solve.md): starting curve ->
  * CVODES simulation (initial guess) -> design OCP -> collocation NLP -> Ipopt ->
  * independent verification. */
-#include "pipeline/design_impl.h"
+#include "pipeline/pipeline_impl.h"
 #include "railopt/alloc.h"
 #include "railopt/benchmarks.h"
 #include "railopt/design.h"

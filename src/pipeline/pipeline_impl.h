@@ -1,7 +1,7 @@
 /* Private pieces the collocation solve (solve.c) and the shooting solve (shoot.c) share
  * (pipeline.h, shoot.h). */
-#ifndef RAILOPT_DESIGN_IMPL_H
-#define RAILOPT_DESIGN_IMPL_H
+#ifndef RAILOPT_PIPELINE_IMPL_H
+#define RAILOPT_PIPELINE_IMPL_H
 
 #include "railopt/pipeline.h"
 
