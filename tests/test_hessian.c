@@ -159,10 +159,10 @@ static void test_model_hess_diff(void)
     v[3] *= 0.25, v[5] *= 0.25;
     for (ro_int k = nx; k < nv; k++) v[k] = tk_rand(-1, 1) * gmag[(k - nx) % RO_GS_N];
     for (ro_int k = 0; k < nv; k++) h[k] = 1e-3 * (k < nx ? m->state_scale[k] : gmag[(k - nx) % RO_GS_N]);
-    CU_ASSERT_EQUAL_FATAL(m->eval(m->data, L.s, v, v + nx, f, y, NULL, NULL, NULL, NULL), 0);
+    TK_ASSERT_OR(m->eval(m->data, L.s, v, v + nx, f, y, NULL, NULL, NULL, NULL) == 0, done);
     for (ro_int i = 0; i < nx; i++) wf[i] = tk_rand(-1, 1) / fmax(fabs(f[i]), 1e-3);
     for (ro_int k = 0; k < m->ny; k++) wy[k] = tk_rand(-1, 1) / fmax(fabs(y[k]), 1e-3);
-    CU_ASSERT_EQUAL_FATAL(ro_model_hess_diff(w, L.s, v, v + nx, wf, wy, H), 0);
+    TK_ASSERT_OR(ro_model_hess_diff(w, L.s, v, v + nx, wf, wy, H) == 0, done);
     for (ro_int k = 0; k < nv; k++) rmax[k] = 0.0;
     for (ro_int j = 0; j < nv; j++)
       for (ro_int e = P->p[j]; e < P->p[j + 1]; e++)
@@ -180,6 +180,7 @@ static void test_model_hess_diff(void)
   printf("\n    wagon2: %d of %d nonzero entries compared, worst %.2e ", checked, nonzero, worst);
   CU_ASSERT(checked >= nonzero / 2);
   CU_ASSERT(worst <= 1e-5);
+done:
   ro_model_hdiff_free(w);
 }
 
@@ -272,7 +273,7 @@ static void test_bench_points(void)
       random_point(o, NULL, V, wf, wy);
       double s = o->s0 + tk_rand(0, 1) * (o->s1 - o->s0);
       ro_deriv_check chk;
-      CU_ASSERT_EQUAL_FATAL(ro_ocp_check_point(o, s, 1, V, wf, wy, 0.0, 1e-9, &chk, &err), RO_OK);
+      TK_ASSERT_OR(ro_ocp_check_point(o, s, 1, V, wf, wy, 0.0, 1e-9, &chk, &err) == RO_OK, next);
       CU_ASSERT_EQUAL(chk.hess_missing, 0);
       CU_ASSERT_EQUAL(chk.jac_missing, 0);
       CU_ASSERT(chk.jac_worst <= 1e-6);
@@ -281,6 +282,7 @@ static void test_bench_points(void)
     printf("\n    %s: %d Hessian entries, worst %.2e ", names[k], checked, worst);
     CU_ASSERT(checked >= 5);
     CU_ASSERT(worst <= 1e-7);
+  next:
     ro_ocp_free(o);
   }
 }
@@ -439,7 +441,7 @@ static void test_nlp_bench(void)
         ro_ocp *o = NULL;
         ro_benchmark b;
         ro_colloc *c = bench_colloc(names[k], (ro_scheme)sc, 10, kinds[kk], &o, &b);
-        CU_ASSERT_PTR_NOT_NULL_FATAL(c);
+        TK_ASSERT_OR(c != NULL, next);  /* o may be set: freed below */
         CU_ASSERT_STRING_EQUAL(ro_colloc_hessian_method(c), "exact");
         double s[21], x[21 * 4], u[21 * 2], p[4] = {0};
         for (int i = 0; i < 21; i++) {
@@ -452,6 +454,7 @@ static void test_nlp_bench(void)
         if (w > 1e-7) printf("\n    %s %s %d: %.2e", names[k], ro_scheme_name(sc), kk, w);
         CU_ASSERT(w <= 1e-7);
         worst = fmax(worst, w);
+      next:
         ro_colloc_free(c);
         ro_ocp_free(o);
       }
@@ -496,7 +499,7 @@ static void test_nlp_check_exact(void)
     ro_benchmark b;
     ro_error err;
     ro_colloc *c = bench_colloc(names[k], RO_SCHEME_HERMITE_SIMPSON, 8, RO_OBJ_MEAN_SQUARE, &o, &b);
-    CU_ASSERT_PTR_NOT_NULL_FATAL(c);
+    TK_ASSERT_OR(c != NULL, next);  /* o may be set: freed below */
     const ro_nlp *nlp = ro_colloc_nlp(c);
     double *v = calloc((size_t)nlp->n, sizeof(double));
     for (ro_int j = 0; j < nlp->n; j++) v[j] = tk_rand(-0.5, 0.5);
@@ -508,6 +511,7 @@ static void test_nlp_check_exact(void)
     CU_ASSERT(chk.hess_worst <= 1e-7);
     CU_ASSERT_EQUAL(chk.hess_missing, 0);
     free(v);
+  next:
     ro_colloc_free(c);
     ro_ocp_free(o);
   }
@@ -519,12 +523,12 @@ static void test_methods(void)
 {
   ro_ocp *o;
   ro_benchmark b;
-  ro_colloc *c;
+  ro_colloc *c = NULL;
   ro_error err;
   CU_ASSERT_EQUAL_FATAL(ro_benchmark_create("hypersensitive", &o, &b, &err), RO_OK);
   ro_mesh_settings ms = ro_mesh_settings_default();
   ms.h_max = ms.h_min = 1.0;
-  CU_ASSERT_EQUAL_FATAL(ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, &err), RO_OK);
+  TK_ASSERT_OR(ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, &err) == RO_OK, done);
   ro_colloc_sizes sz;
   ro_colloc_get_sizes(c, &sz);
   CU_ASSERT_EQUAL(sz.nnz_hess, 2 * sz.npoints); /* diagonal (x, x), (u, u) per point */
@@ -544,10 +548,11 @@ static void test_methods(void)
   printf("\n    %s ", err.msg);
   ro_csc_free(o->pat_hess); /* without second derivatives: the OCP path is refused */
   o->pat_hess = NULL, o->hess = NULL;
-  CU_ASSERT_EQUAL_FATAL(ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, &err), RO_OK);
+  TK_ASSERT_OR(ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, &err) == RO_OK, done);
   CU_ASSERT_STRING_EQUAL(ro_colloc_hessian_method(c), "differences");
   CU_ASSERT_EQUAL(ro_colloc_set_hessian(c, RO_COLLOC_HESS_OCP, &err), RO_ERR_INPUT);
   printf("\n    %s ", err.msg);
+done:
   ro_colloc_free(c);
   ro_ocp_free(o);
   CU_ASSERT_STRING_EQUAL(ro_hessian_name(RO_HESSIAN_DIFFERENCES), "differences");
@@ -568,12 +573,15 @@ static void test_solve_report(void)
     ro_design_options opt = {0, 0.0, 1};
     ro_design_result r;
     ro_error err;
-    CU_ASSERT_EQUAL_FATAL(ro_design_solve(&p, &opt, NULL, NULL, &r, &err), RO_OK);
+    char *js = NULL;
+    cJSON *root = NULL;
+    TK_ASSERT_OR(ro_design_solve(&p, &opt, NULL, NULL, &r, &err) == RO_OK, next);
     CU_ASSERT_STRING_EQUAL(r.hessian_used, want[k]);
-    char *js = ro_design_json(&p, &r);
-    cJSON *root = js ? cJSON_Parse(js) : NULL;
+    js = ro_design_json(&p, &r, NULL);
+    root = js ? cJSON_Parse(js) : NULL;
     const cJSON *u = cJSON_GetObjectItem(cJSON_GetObjectItem(root, "nlp"), "hessian_used");
     CU_ASSERT(cJSON_IsString(u) && strcmp(u->valuestring, want[k]) == 0);
+  next:
     cJSON_Delete(root);
     free(js);
     ro_design_result_clear(&r);

@@ -4,7 +4,7 @@
  *        include/railopt/ (the test `exports` checks that none is missing).
  *
  * Pipeline, left to right: geometry (geometry.h, bc.h) -> vehicle model (model.h,
- * wagon2.h) -> transcription (ocp.h, design.h, transcription.h) -> NLP (nlp.h,
+ * wagon2.h, vehicle.h) -> transcription (ocp.h, design.h, transcription.h) -> NLP (nlp.h,
  * solver.h) -> verification by simulation (sim.h, sim_sens.h) -> report (report.h,
  * plot.h, classify.h).  Whole solves on a problem file (problem.h): pipeline.h,
  * shoot.h, compare.h, sweep.h.  Validation problems: benchmarks.h.  Utilities:
@@ -23,6 +23,7 @@
 #include "railopt/bc.h"
 #include "railopt/model.h"
 #include "railopt/wagon2.h"
+#include "railopt/vehicle.h"
 #include "railopt/ocp.h"
 #include "railopt/design.h"
 #include "railopt/transcription.h"
