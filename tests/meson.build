@@ -68,8 +68,10 @@ test('exports', find_program(meson.project_source_root() / 'tools' / 'check-expo
          meson.project_build_root() / 'include'],
   suite: 'fast', workdir: meson.project_source_root())
 
-# --- layers: the folders of src/ call each other one way only ----------------------
+# --- layers: the folders of src/ call each other one way only; each public header ---
+# --- declares the functions of one folder ---------------------------------------
 test('layers', find_program(meson.project_source_root() / 'tools' / 'check-layers'),
   args: [meson.project_build_root() / 'librailopt_internal.a.p',
-         meson.project_source_root() / 'src'],
+         meson.project_source_root() / 'src', meson.project_source_root() / 'include',
+         meson.project_build_root() / 'include'],
   depends: ro_internal, suite: 'fast', workdir: meson.project_source_root())
