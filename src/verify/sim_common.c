@@ -2,6 +2,7 @@
  * validation, the work arrays and the outputs by kind, failure messages, CVODES's error
  * handler and the guard against a stalled root (sim_impl.h; docs/simulation.md). */
 #include "sim_impl.h"
+#include "railopt/sim_sens.h"
 #include "railopt/alloc.h"
 
 #include <cvodes/cvodes.h>
@@ -94,11 +95,15 @@ void ro_sim_cv_error_(int code, const char *module, const char *fn, char *msg, v
   snprintf(c->cv_msg, sizeof c->cv_msg, "%s (flag %d): %s", fn, code, msg);
 }
 
+/* Both results' messages have the length ro_sim_fail_ writes. */
+_Static_assert(sizeof(((ro_sim_result *)0)->message) == RO_SIM_MSG_LEN, "message length");
+_Static_assert(sizeof(((ro_sim_sens_result *)0)->message) == RO_SIM_MSG_LEN, "message length");
+
 int ro_sim_fail_(const sim_outcome *o, double s, const char *fmt, const char *what)
 {
   *o->ok = 0;
   *o->s_fail = s;
-  snprintf(o->msg, 256, fmt, s, what);
+  snprintf(o->msg, RO_SIM_MSG_LEN, fmt, s, what);
   return 1;
 }
 

@@ -63,7 +63,11 @@ typedef struct sim_ctx {
   char cv_msg[256];          /* last CVODES error message */
 } sim_ctx;
 
-/* A run's report of its outcome: the ok, s_fail and message[256] fields of its result. */
+/* Length of the message of ro_sim_result and ro_sim_sens_result. */
+#define RO_SIM_MSG_LEN 256
+
+/* A run's report of its outcome: the ok, s_fail and message[RO_SIM_MSG_LEN] fields of
+ * its result. */
 typedef struct sim_outcome {
   int *ok;
   double *s_fail;
