@@ -137,7 +137,11 @@ static int check_jacobians(ro_model *m, const double *x, const double *g, double
   for (int i = 0; i < ng; i++) v[nx + i] = g[i], sc[nx + i] = gscale[i % RO_GS_N];
   int rc = m->eval(m->data, 0.0, x, g, r0, r0 + nx, fx, fg, yx, yg);
   if (rc) printf("\n      evaluation failed (%d)", rc);
-  CU_ASSERT_EQUAL_FATAL(rc, 0);
+  CU_ASSERT_EQUAL(rc, 0);  /* not fatal: v and the caller's model are owned */
+  if (rc) {
+    ro_free(v);
+    return 1;
+  }
   double rs[1024];
   for (int r = 0; r < nr; r++) {
     rs[r] = fabs(r0[r]);
@@ -195,7 +199,9 @@ static void test_files(void)
 static void rest_exact(ro_model *m, double Qstatic)
 {
   double x[128] = {0}, g[256] = {0}, f[128], y[512];
-  CU_ASSERT_EQUAL_FATAL(m->eval(m->data, 0.0, x, g, f, y, NULL, NULL, NULL, NULL), 0);
+  int rc = m->eval(m->data, 0.0, x, g, f, y, NULL, NULL, NULL, NULL);
+  CU_ASSERT_EQUAL(rc, 0);  /* not fatal: the caller owns the model */
+  if (rc) return;
   int nz = 0;
   for (int i = 0; i < m->nx; i++) nz += f[i] != 0.0;
   CU_ASSERT_EQUAL(nz, 0);
@@ -270,8 +276,10 @@ static int mirror_check(ro_model *m, int trials)
     random_state(m, 0.004, x);
     for (int i = 0; i < m->nx; i++) xm[i] = state_sign(m->state_names[i]) * x[i];
     for (int i = 0; i < m->ng; i++) gm[i] = -g[i];
-    CU_ASSERT_EQUAL_FATAL(m->eval(m->data, 0.0, x, g, f, y, NULL, NULL, NULL, NULL), 0);
-    CU_ASSERT_EQUAL_FATAL(m->eval(m->data, 0.0, xm, gm, fm, ym, NULL, NULL, NULL, NULL), 0);
+    int rc = m->eval(m->data, 0.0, x, g, f, y, NULL, NULL, NULL, NULL);
+    rc = rc ? rc : m->eval(m->data, 0.0, xm, gm, fm, ym, NULL, NULL, NULL, NULL);
+    CU_ASSERT_EQUAL(rc, 0);  /* not fatal: the caller owns the model */
+    if (rc) return bad + 1;
     for (int i = 0; i < m->nx; i++)
       if (fm[i] != state_sign(m->state_names[i]) * f[i]) {
         if (bad++ < 4) printf("\n      %s: %.17g vs %.17g", m->state_names[i], fm[i], f[i]);
@@ -356,7 +364,7 @@ static void test_jacobians_bumpstop(void)
   double worst = 0.0, x[128], g[256], y[512], f[128];
   int bad = 0;
   int iy = ro_model_state_index(m, "y.car"), iF = ro_model_output_index(m, "F.bumpstop_1");
-  CU_ASSERT_FATAL(iy >= 0 && iF >= 0);
+  TK_ASSERT_OR(iy >= 0 && iF >= 0, done);
   for (int t = 0; t < 3; t++) {
     random_geometry(m, g);
     random_state(m, 0.003, x);
@@ -367,6 +375,7 @@ static void test_jacobians_bumpstop(void)
   }
   printf("\n    bump stops engaged (F %.0f N): worst %.2e, %d failing", y[iF], worst, bad);
   CU_ASSERT_EQUAL(bad, 0);
+done:
   ro_model_free(m);
 }
 
@@ -477,8 +486,7 @@ static void test_contract(void)
   ro_wagon2_params p = ro_wagon2_params_default();
   ro_model *w = NULL, *e = wagon_elements(&p, VP_CONTRACT, VT_FULL, 27.71);
   ro_error err;
-  CU_ASSERT_EQUAL_FATAL(ro_wagon2_create(&p, 27.71, &w, &err), RO_OK);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(e);
+  TK_ASSERT_OR(ro_wagon2_create(&p, 27.71, &w, &err) == RO_OK && e != NULL, done);
   CU_ASSERT_EQUAL(e->nx, w->nx);
   CU_ASSERT(e->ny >= w->ny);
   for (int k = 0; k < w->ny; k++) CU_ASSERT_STRING_EQUAL(e->output_names[k], w->output_names[k]);
@@ -492,8 +500,8 @@ static void test_contract(void)
     for (int i = 0; i < nx; i++) x[i] = tk_rand(-1, 1) * w->state_scale[i];
     x[3] = tk_rand(-0.01, 0.01) + 0.46 * sin(g[RO_GS_N + RO_GS_PHI]);
     x[5] = tk_rand(-0.01, 0.01) + 0.46 * sin(g[2 * RO_GS_N + RO_GS_PHI]);
-    CU_ASSERT_EQUAL_FATAL(w->eval(w->data, 0, x, g, f1, y1, fx1, fg1, yx1, yg1), 0);
-    CU_ASSERT_EQUAL_FATAL(e->eval(e->data, 0, x, g, f2, y2, fx2, fg2, yx2, yg2), 0);
+    TK_ASSERT_OR(w->eval(w->data, 0, x, g, f1, y1, fx1, fg1, yx1, yg1) == 0, done);
+    TK_ASSERT_OR(e->eval(e->data, 0, x, g, f2, y2, fx2, fg2, yx2, yg2) == 0, done);
     for (int r = 0; r < nx + nyw; r++) {
       int isf = r < nx, i = isf ? r : r - nx, ld1 = isf ? nx : nyw, ld2 = isf ? nx : nye;
       const double *A1 = isf ? fx1 : yx1, *A2 = isf ? fx2 : yx2, *B1 = isf ? fg1 : yg1, *B2 = isf ? fg2 : yg2;
@@ -510,6 +518,7 @@ static void test_contract(void)
          "their Jacobians %.2e, outputs and theirs %.2e", worst, worst_y);
   CU_ASSERT(worst <= 1e-12);
   CU_ASSERT(worst_y <= 1e-11);  /* ratios such as Y/Q round in their own way */
+done:
   ro_model_free(w);
   ro_model_free(e);
 }
@@ -662,7 +671,9 @@ static double kinematic_wavelength(ro_model *m, const char *const *names)
   int n = m->nx, idx[4];
   for (int k = 0; k < 4; k++) idx[k] = ro_model_state_index(m, names[k]);
   double x[64] = {0}, g[64] = {0}, f[64], fx[64 * 64];
-  CU_ASSERT_EQUAL_FATAL(m->eval(m->data, 0.0, x, g, f, NULL, fx, NULL, NULL, NULL), 0);
+  int rc = m->eval(m->data, 0.0, x, g, f, NULL, fx, NULL, NULL, NULL);
+  CU_ASSERT_EQUAL(rc, 0);  /* not fatal: the caller owns the model */
+  if (rc) return NAN;
   gsl_matrix *A = gsl_matrix_alloc(4, 4);
   gsl_vector_complex *ev = gsl_vector_complex_alloc(4);
   gsl_eigen_nonsymm_workspace *w = gsl_eigen_nonsymm_alloc(4);
@@ -691,8 +702,7 @@ static void test_klingel(void)
   double kap = 1.0 + p.lambda * p.r0 / p.b0 + p.lambda * p.lambda;
   ro_model *c = wagon_elements(&p, VP_CONTRACT, VT_FULL, 1.0);
   ro_model *m = wagon_elements(&p, VP_CONSISTENT, VT_FULL, 1.0);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(c);
-  CU_ASSERT_PTR_NOT_NULL_FATAL(m);
+  TK_ASSERT_OR(c && m, done);
   const char *const cn[4] = {"Y_1", "psi_1", "dY_1", "dpsi_1"};
   const char *const vn[4] = {"y.ws1", "yaw.ws1", "wy.ws1", "Wz.ws1"};
   double Lc = kinematic_wavelength(c, cn), L = kinematic_wavelength(m, vn);
@@ -701,6 +711,7 @@ static void test_klingel(void)
          Lk * sqrt(kap), 100 * (L / (Lk * sqrt(kap)) - 1));
   CU_ASSERT(fabs(Lc / Lk - 1.0) < 0.02);
   CU_ASSERT(fabs(L / (Lk * sqrt(kap)) - 1.0) < 0.002);
+done:
   ro_model_free(c);
   ro_model_free(m);
 }
@@ -717,7 +728,8 @@ static void test_stability(void)
     for (int i = 0; i < 2; i++) {
       ro_model *m = NULL;
       ro_stability st;
-      CU_ASSERT_EQUAL_FATAL(ro_vehicle_create(s, vs[i], &m, &err), RO_OK);
+      CU_ASSERT_EQUAL(ro_vehicle_create(s, vs[i], &m, &err), RO_OK);  /* s is owned */
+      if (!m) continue;
       CU_ASSERT_EQUAL(ro_model_stability(m, &st, &err), RO_OK);
       CU_ASSERT(st.max_re < 0.0);
       ro_model_free(m);
@@ -744,7 +756,7 @@ static void test_bumpstop(void)
   int e = -1;
   for (int k = 0; k < vm->spec.nelem; k++)
     if (vm->spec.elem[k].type == VE_BUMPSTOP) e = k;
-  CU_ASSERT_FATAL(e >= 0);
+  TK_ASSERT_OR(e >= 0, done);
   const veh_elem *E = &vm->spec.elem[e];
   int iy = ro_model_state_index(m, "y.car"), iF = m->nx - m->nx + vm->eo[e] + 1;
   double x[128] = {0}, g[256] = {0}, f[128], y[512], prev = 0.0, worst = 0.0;
@@ -768,6 +780,7 @@ static void test_bumpstop(void)
     CU_ASSERT(fabs(y[iF] - E->tf[k]) <= allowed);
   }
   printf("\n    table reproduced within %.2f of the corner-rounding bound", worst);
+done:
   ro_model_free(m);
 }
 
