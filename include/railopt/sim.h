@@ -132,6 +132,12 @@ void ro_sim_result_clear(ro_sim_result *r);
 ro_status ro_sim_run(const ro_model *m, const ro_route *r, const ro_sim_settings *set,
                      ro_sim_result *res, ro_error *err);
 
+/** The smallest and largest static wheel load of model m: its outputs of kind
+ *  RO_OUT_WHEEL_LOAD at the rest state (x = 0, zero geometry samples; model.h), N (both
+ *  NaN when it has no such output).  RO_ERR_NUMERIC when the evaluation fails.  Allocates
+ *  its work space. */
+ro_status ro_sim_rest_loads(const ro_model *m, double *qmin, double *qmax, ro_error *err);
+
 /** The figures of output `name` in r (NULL if it was not integrated). */
 const ro_sim_mean *ro_sim_find_mean(const ro_sim_result *r, const char *name);
 

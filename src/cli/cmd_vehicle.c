@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "railopt/model.h"
+#include "railopt/sim.h"
 #include "railopt/vehicle.h"
 
 static const char usage[] =
@@ -37,22 +38,6 @@ typedef struct vehicle_report {
   ro_stability st;
   double vcrit, vmax;
 } vehicle_report;
-
-/* Static wheel loads: the wheel-load outputs at rest on straight track. */
-static ro_status static_loads(const ro_model *m, vehicle_report *r, ro_error *err)
-{
-  double *buf = calloc((size_t)(2 * m->nx + m->ng + m->ny + 1), sizeof(double));
-  if (!buf) return ro_error_set(err, RO_ERR_NOMEM, "out of memory");
-  double *x = buf, *f = x + m->nx, *g = f + m->nx, *y = g + m->ng;
-  int rc = m->eval(m->data, 0.0, x, g, f, y, NULL, NULL, NULL, NULL);
-  r->qmin = INFINITY, r->qmax = -INFINITY;
-  for (ro_int k = 0; !rc && k < m->ny; k++)
-    if (m->output_kind[k] == RO_OUT_WHEEL_LOAD) r->qmin = fmin(r->qmin, y[k]), r->qmax = fmax(r->qmax, y[k]);
-  if (!(r->qmin <= r->qmax)) r->qmin = r->qmax = NAN;
-  free(buf);
-  return rc ? ro_error_set(err, RO_ERR_NUMERIC, "%s: the model could not be evaluated at rest", r->path)
-            : RO_OK;
-}
 
 static void print_text(const vehicle_report *r, const ro_model *m, int outputs)
 {
@@ -144,7 +129,7 @@ static ro_status describe(vehicle_report *r, double v, ro_model **m, ro_error *e
     st = ro_model_create("wagon2", r->path, v, m, err);
     if (st == RO_OK) snprintf(r->name, sizeof r->name, "%s", (*m)->name);
   }
-  if (st == RO_OK) st = static_loads(*m, r, err);
+  if (st == RO_OK) st = ro_sim_rest_loads(*m, &r->qmin, &r->qmax, err);
   if (st == RO_OK) st = ro_model_stability(*m, &r->st, err);
   if (st == RO_OK && r->vmax > 0)
     st = ro_model_critical_speed(r->model, r->path, 1.0, r->vmax, 150, &r->vcrit, err);

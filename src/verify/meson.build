@@ -3,6 +3,7 @@ ro_sources += files(
   'sim.c',
   'sim_common.c',
   'sim_objective.c',
+  'sim_rest.c',
   'sim_cb.c',
   'sim_sens.c',
   'sim_sens_cb.c',
