@@ -35,6 +35,7 @@ ro_tests += [['vehicle', ['test_vehicle.c'], 'fast', 'internal']]
 ro_tests += [['sim', ['test_sim.c'], 'fast', 'public']]
 ro_tests += [['sim_generic', ['test_sim_generic.c'], 'fast', 'public']]
 ro_tests += [['simulate_cli', ['test_simulate_cli.c', 'pkit.c'], 'fast', 'public']]
+ro_tests += [['vehicle_cli', ['test_vehicle_cli.c', 'pkit.c'], 'fast', 'public']]
 
 
 # --- transcription and NLP (issue 4) ----------------------------------------

@@ -101,6 +101,11 @@ double ro_problem_a_unb(const ro_problem *p);
  *  before any work; p is unchanged on failure. */
 ro_status ro_problem_set_vehicle(ro_problem *p, const char *path, ro_error *err);
 
+/** RO_ERR_INPUT `file:line: [objective] output: 'X' is not an output of MODEL ...` unless
+ *  model m has the objective's output (checked by solve, shoot and simulate, since
+ *  `--vehicle` may change the outputs). */
+ro_status ro_problem_check_objective(const ro_problem *p, const ro_model *m, ro_error *err);
+
 /** The problem's vehicle model at its speed: ro_model_create(p->model, p->vehicle_file,
  *  p->v) (no file: the model's defaults).  *out owned by the caller (ro_model_free). */
 ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err);

@@ -68,8 +68,10 @@ static int simulate(const ro_problem *p, const char *curve, const char *dir, int
   ro_error err;
   ro_sim_result r;
   char csv[RO_PATH_LEN + 64];
-  if (ro_problem_model(p, &m, &err) != RO_OK)
+  if (ro_problem_model(p, &m, &err) != RO_OK || ro_problem_check_objective(p, m, &err) != RO_OK) {
+    ro_model_free(m);
     return cli_fail(&err);
+  }
   ro_sim_settings set = ro_design_sim_settings(p, m, 0.0);
   ro_status st = ro_sim_run(m, &p->route, &set, &r, &err);
   snprintf(csv, sizeof csv, "%s/simulation_%s.csv", dir, curve);

@@ -84,12 +84,9 @@ static ro_status setup(shoot_ctx *c, ro_design_result *res, ro_int *out, ro_erro
   ro_status st = ro_shoot_check(p, err);
   if (st == RO_OK)
     st = ro_problem_model(p, &c->model, err);
+  if (st == RO_OK) st = ro_problem_check_objective(p, c->model, err);
   if (st != RO_OK) return st;
   *out = ro_model_output_index(c->model, p->objective.output);
-  if (*out < 0)
-    return ro_error_set(err, RO_ERR_INPUT, "%s:%d: [objective] output: '%s' is not a model "
-                        "output of %s", p->path, p->objective_line, p->objective.output,
-                        c->model->name);
   return start_curve(c, res, err);
 }
 

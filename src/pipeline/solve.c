@@ -135,10 +135,8 @@ static ro_status transcribe(solve_ctx *c, ro_design_result *res, ro_error *err)
   ro_status st = ro_design_ocp_create(&c->route, c->model, c->bc, &c->ocp, err);
   if (st == RO_OK) st = ro_design_set_bounds(c->ocp, p->bounds, p->nbounds, p->path, err);
   if (st != RO_OK) return st;
+  if ((st = ro_problem_check_objective(p, c->model, err)) != RO_OK) return st;
   ro_int obj = ro_ocp_output_index(c->ocp, p->objective.output);
-  if (obj < 0 || obj >= c->model->ny)
-    return ro_error_set(err, RO_ERR_INPUT, "%s: [objective] output: '%s' is not a model output of %s",
-                        p->path, p->objective.output, c->model->name);
   output_scales(c, &res->sim_init.traj);
   bound_hint(c, res);
   st = ro_colloc_create(c->ocp, &p->mesh, p->objective.kind, obj, &c->col, err);

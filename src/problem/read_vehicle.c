@@ -76,3 +76,12 @@ ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err)
 {
   return ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v, out, err);
 }
+
+ro_status ro_problem_check_objective(const ro_problem *p, const ro_model *m, ro_error *err)
+{
+  if (ro_model_output_index(m, p->objective.output) >= 0) return RO_OK;
+  return ro_error_set(err, RO_ERR_INPUT, "%s:%d: [objective] output: '%s' is not an output of "
+                      "%s%s%s (list them: railopt vehicle FILE --outputs)", p->path,
+                      p->objective_line, p->objective.output, m->name,
+                      p->vehicle_file[0] ? ", " : "", p->vehicle_file);
+}
