@@ -89,6 +89,7 @@ static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
   cJSON_AddStringToObject(root, "objective_output", p->objective.output);
   ro_json_add_num_(root, "objective", r->objective);
   ro_json_add_num_(root, "objective_simulated", r->objective_sim);
+  ro_json_add_num_(root, "objective_initial_simulated", r->objective_init_sim);
   ro_json_add_num_(root, "qf1", is_qf1(p) ? r->objective : NAN); /* QF1 only if it is the objective */
   ro_json_add_num_(root, "qf1_simulated", r->sim_opt.ok ? r->sim_opt.qf1 : NAN);
   ro_json_add_num_(root, "qf1_initial_simulated", r->sim_init.qf1);
