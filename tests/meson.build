@@ -29,6 +29,7 @@ ro_tests += [['cli', ['test_cli.c', 'pkit.c'], 'fast', 'public']]
 # --- model (issue 3) ------------------------------------------------------
 ro_tests += [['wagon2', ['test_wagon2.c'], 'fast', 'internal']]
 ro_tests += [['vehicle', ['test_vehicle.c'], 'fast', 'internal']]
+ro_tests += [['vehicle_kin', ['test_vehicle_kin.c'], 'fast', 'internal']]
 
 
 # --- simulation (issue 3) -------------------------------------------------
