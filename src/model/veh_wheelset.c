@@ -50,9 +50,18 @@ static void creepages(ro_ad_tape *T, const veh_model *m, const veh_contact *k, c
   ro_ad slip = ro_ad_add(T, ro_ad_add(T, wx, ro_ad_mul(T, in->psi, in->w[1])),
                          ro_ad_sub(T, ro_ad_mul(T, Omy, rs), ro_ad_scale(T, sig * b0, in->Om[2])));
   xi[0] = ro_ad_sub(T, ro_ad_scale(T, 1.0 / v, slip), ro_ad_scale(T, sig, ro_ad_div(T, hd, in->rref)));
-  /* xi_y = (cos g (V_y - Om_x r) - sigma sin g (V_z + sigma b0 Om_x))/v */
+  /* The contact on a twisted track: rail sigma rises at sigma b0 phi_t' in the wheelset's
+   * axes, so the wheel touches it at x_c = -sigma b0 r phi_t', where the spin's velocity
+   * -(Om_y + Om_s) x_c (Om_s = -v/r_ref) cancels the vertical one of the track's roll
+   * rate, sigma b0 v phi_t' (docs/vehicle-model.md 5.3 and 11a). */
+  ro_ad xc = ro_ad_scale(T, -sig * b0 / v, ro_ad_mul(T, rs, in->om[0]));
+  ro_ad spin = ro_ad_sub(T, ro_ad_div(T, ro_ad_c(v), in->rref), Omy);
+  /* xi_y = (cos g (V_y - Om_x r + Om_z x_c) - sigma sin g (V_z + sigma b0 Om_x
+   * - (Om_y + Om_s) x_c))/v */
   ro_ad Vcy = ro_ad_sub(T, Vby, ro_ad_mul(T, in->Om[0], rs));
-  ro_ad Vcz = ro_ad_add(T, Vbz, ro_ad_scale(T, sig * b0, in->Om[0]));
+  if (full) Vcy = ro_ad_add(T, Vcy, ro_ad_mul(T, in->Om[2], xc));
+  ro_ad Vcz = ro_ad_add(T, ro_ad_add(T, Vbz, ro_ad_scale(T, sig * b0, in->Om[0])),
+                        ro_ad_mul(T, spin, xc));
   xi[1] = ro_ad_scale(T, 1.0 / v, ro_ad_sub(T, ro_ad_mul(T, cg, Vcy), ro_ad_scale(T, sig, ro_ad_mul(T, sg, Vcz))));
   /* xi_sp = (sigma sin g (Om_y + Om_s) + cos g Om_z)/v, Om_s = -v/r_ref */
   ro_ad sp = ro_ad_sub(T, ro_ad_scale(T, sig / v, ro_ad_mul(T, sg, Omy)),
