@@ -276,13 +276,20 @@ static void fn_Om(const audit *A, int b, double t, double *o)
 
 /* ---- model evaluation at the truth's states ---------------------------------------------- */
 
-static ro_model *load(const char *rel, double v)
+/* Vehicle file rel at speed v with the transport terms tr (VT_*). */
+static ro_model *load_tr(const char *rel, double v, int tr)
 {
+  ro_vehicle_spec *s = NULL;
   ro_model *M = NULL;
   ro_error err;
-  if (ro_vehicle_load(tk_path(rel), v, &M, &err) != RO_OK) printf("\n  %s: %s", rel, err.msg);
+  if (ro_vehicle_spec_load(tk_path(rel), &s, &err) != RO_OK) return NULL;
+  s->transport = tr;
+  if (ro_vehicle_create(s, v, &M, &err) != RO_OK) printf("\n  %s: %s", rel, err.msg);
+  ro_vehicle_spec_free(s);
   return M;
 }
+
+static ro_model *load(const char *rel, double v) { return load_tr(rel, v, VT_FULL); }
 
 /* The states of the prescribed motion at t = 0: positions from the motion, the
  * quasi-velocities from the truth (not from the model's formulas). */
@@ -449,12 +456,12 @@ static void random_motion(audit *A, double yaw0)
 }
 
 /* One audit run of vehicle rel at speed v on a track: rigid (rest relative to the
- * frames) or a random motion; the worst figures into W. */
-static int audit_run(const char *rel, double v, track T, int rigid, double yaw0, worst *W)
+ * frames) or a random motion; the worst figures into W.  tr: the transport terms. */
+static int audit_tr(const char *rel, double v, track T, int rigid, double yaw0, int tr, worst *W)
 {
   audit A;
   memset(&A, 0, sizeof A);
-  A.M = load(rel, v);
+  A.M = load_tr(rel, v, tr);
   if (!A.M) return 1;
   A.m = A.M->data, A.T = T, A.v = v;
   if (!rigid) random_motion(&A, yaw0);
@@ -464,6 +471,11 @@ static int audit_run(const char *rel, double v, track T, int rigid, double yaw0,
     if (A.m->spec.body[b].kind != VB_WHEELSET) body_audit(&A, b, f, y, rigid, W);
   ro_model_free(A.M);
   return rc;
+}
+
+static int audit_run(const char *rel, double v, track T, int rigid, double yaw0, worst *W)
+{
+  return audit_tr(rel, v, T, rigid, yaw0, VT_FULL, W);
 }
 
 static void print_worst(const char *what, const worst *W)
@@ -491,6 +503,14 @@ static void test_rigid_following(void)
       CU_ASSERT(W.closed <= 1e-8);
       CU_ASSERT(W.pitch_res <= 1e-8);
     }
+  /* transport = first-order is no way to isolate the kinematics: it drops real terms
+   * (on the arc omega_T x w, h v^2 k^2 sin phi_t cos phi_t = 3.2e-4 m/s^2 of a_sf) */
+  worst F = {0};
+  CU_ASSERT_EQUAL(audit_tr(wagon, 27.71, track_case(0), 1, 0.0, VT_FIRST, &F), 0);
+  double hk = 1.5 * 27.71 * 27.71 * sin(asin(0.1)) * cos(asin(0.1)) / (600.0 * 600.0);
+  printf("\n    wagon2c, transport = first-order, rest on the arc: outputs off by %.2e m/s^2 "
+         "(h v^2 k^2 sin phi_t cos phi_t = %.2e)", F.out, hk);
+  CU_ASSERT(fabs(F.out - hk) < 1e-3 * hk);
 }
 
 /* Arbitrary relative motions (random positions, rates, accelerations; yaw zero at the
