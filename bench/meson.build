@@ -17,3 +17,5 @@ executable('bench_sens', 'bench_sens.c',
   dependencies: [railopt_dep, gsl_dep, m_dep])
 executable('bench_hess', 'bench_hess.c',
   dependencies: [railopt_dep, m_dep])
+executable('bench_vehicle', 'bench_vehicle.c',
+  dependencies: [railopt_dep, m_dep])

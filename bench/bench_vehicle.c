@@ -1,0 +1,262 @@
+/* bench_vehicle: cost of one evaluation of the vehicle models (wagon2 and the
+ * element-based wagon2c, coach4-soft, coach4-stiff) at a generic state on a canted
+ * transition, f only, f + df/dx, f + y + all four Jacobians and the Hessian callback,
+ * with ratios to wagon2 measured in the same run; then the CVODES simulation of case 2
+ * (problems/zboinski2021/case02.ini, the vehicle replaced) for each vehicle.
+ * Times are process CPU times, best of 5 rounds; the load average is printed with them
+ * (the machine's cores are shared: compare ratios, and counts from callgrind).
+ *
+ * Usage (from the source root):
+ *   build/bench/bench_vehicle                        the table and the simulations
+ *   build/bench/bench_vehicle count VEHICLE WHAT N   N evaluations of one kind only
+ *     VEHICLE: wagon2, wagon2c, coach4-soft, coach4-stiff; WHAT: f, fx, all, hess
+ *
+ * Instructions per evaluation (deterministic, unlike times): run the count mode under
+ * callgrind with N evaluations and with 0, subtract the totals and divide by N:
+ *   valgrind --tool=callgrind --callgrind-out-file=/dev/null \
+ *     build/bench/bench_vehicle count wagon2c all 2000   2>&1 | grep Collected
+ *   (the same with 0), or bench/callgrind_vehicle.sh [N] for every vehicle and kind.
+ * docs/vehicle-model.md section 11 quotes both outputs. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "railopt/geometry.h"
+#include "railopt/model.h"
+#include "railopt/problem.h"
+#include "railopt/sim.h"
+#include "railopt/vehicle.h"
+
+#define NVEH 4
+#define NKIND 4
+#define MAXV 512
+static const char *const veh_name[NVEH] = {"wagon2", "wagon2c", "coach4-soft", "coach4-stiff"};
+static const char *const kind_name[NKIND] = {"f", "fx", "all", "hess"};
+static const char *const kind_label[NKIND] = {"f only", "f + df/dx", "f, y, all Jacobians",
+                                              "Hessian"};
+static const char *const problem_file = "problems/zboinski2021/case02.ini";
+
+/* A model and its evaluation point, weights and buffers. */
+typedef struct bench {
+  ro_model *m;
+  double x[MAXV], g[MAXV], f[MAXV], y[MAXV], wf[MAXV], wy[MAXV];
+  double *fx, *fg, *yx, *yg, *H;
+} bench;
+
+static double cpu_now(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void print_load(const char *when)
+{
+  double l[3] = {0, 0, 0};
+  FILE *f = fopen("/proc/loadavg", "r");
+  if (f && fscanf(f, "%lf %lf %lf", &l[0], &l[1], &l[2]) != 3) l[0] = l[1] = l[2] = NAN;
+  if (f) fclose(f);
+  printf("load average %s: %.2f %.2f %.2f\n", when, l[0], l[1], l[2]);
+}
+
+static ro_status create(const char *name, double v, ro_model **m, ro_error *err)
+{
+  char path[256];
+  if (strcmp(name, "wagon2") == 0) return ro_model_create("wagon2", NULL, v, m, err);
+  snprintf(path, sizeof path, "problems/vehicles/%s.ini", name);
+  return ro_model_create("vehicle", path, v, m, err);
+}
+
+/* Samples of a canted transition of R 600 m, H 150 mm at 60 % of its length: curvature,
+ * cant and their rates all nonzero (a local cubic at every position). */
+static void transition_point(const ro_model *m, double *g)
+{
+  const double L = 142.0, k = 0.6 / 600.0, dk = 1.0 / (600.0 * L), ph = 0.06, dph = 0.1 / L;
+  for (int j = 0; j < m->npos; j++) {
+    double o = m->offsets[j], *q = g + j * RO_GS_N;
+    q[RO_GS_K] = k + o * dk, q[RO_GS_DK] = dk, q[RO_GS_DDK] = 0.0;
+    q[RO_GS_PSI] = 0.02 + o * k + o * o * dk / 2;
+    q[RO_GS_Y] = 0.5 + o * 0.02 + o * o * k / 2 + o * o * o * dk / 6;
+    q[RO_GS_PHI] = ph + o * dph, q[RO_GS_DPHI] = dph, q[RO_GS_DDPHI] = 0.0;
+  }
+}
+
+/* A physical state: the quasi-static equilibrium at the samples, perturbed by 5 % of
+ * every state's scale (signs and sizes from a fixed sequence). */
+static void state_point(bench *b)
+{
+  const ro_model *m = b->m;
+  ro_error err;
+  memset(b->x, 0, sizeof b->x);
+  if (ro_model_equilibrium(m, 0.0, b->g, b->x, 1e-12, 50, &err) != RO_OK)
+    memset(b->x, 0, sizeof b->x);
+  for (int i = 0; i < m->nx; i++) {
+    double r = 0.5 + 0.5 * fabs(sin(1.0 + 7.3 * i));
+    b->x[i] += 0.05 * m->state_scale[i] * r * (i % 3 ? 1.0 : -1.0);
+  }
+  for (int i = 0; i < m->nx; i++) b->wf[i] = cos(0.7 * i) / m->state_scale[i];
+  for (int i = 0; i < m->ny; i++) b->wy[i] = 0.3 + 0.7 * fabs(cos(1.3 * i));
+}
+
+static int setup(bench *b, const char *name, ro_error *err)
+{
+  memset(b, 0, sizeof *b);
+  if (create(name, 24.26, &b->m, err) != RO_OK) return 1;
+  const ro_model *m = b->m;
+  size_t nx = (size_t)m->nx, ny = (size_t)m->ny, ng = (size_t)m->ng;
+  b->fx = malloc(sizeof(double) * nx * nx), b->fg = malloc(sizeof(double) * nx * ng);
+  b->yx = malloc(sizeof(double) * ny * nx), b->yg = malloc(sizeof(double) * ny * ng);
+  b->H = malloc(sizeof(double) * (size_t)(m->pat_hess ? m->pat_hess->p[nx + ng] : 1));
+  if (!b->fx || !b->fg || !b->yx || !b->yg || !b->H || nx + ng > MAXV || ny > MAXV) return 1;
+  transition_point(m, b->g);
+  state_point(b);
+  return 0;
+}
+
+static void teardown(bench *b)
+{
+  free(b->fx), free(b->fg), free(b->yx), free(b->yg), free(b->H);
+  ro_model_free(b->m);
+}
+
+/* One evaluation of the given kind; the model's return code. */
+static int eval_one(bench *b, int kind)
+{
+  ro_model *m = b->m;
+  if (kind == 0) return m->eval(m->data, 0, b->x, b->g, b->f, NULL, NULL, NULL, NULL, NULL);
+  if (kind == 1) return m->eval(m->data, 0, b->x, b->g, b->f, NULL, b->fx, NULL, NULL, NULL);
+  if (kind == 2) return m->eval(m->data, 0, b->x, b->g, b->f, b->y, b->fx, b->fg, b->yx, b->yg);
+  return m->hess(m->data, 0, b->x, b->g, b->wf, b->wy, b->H);
+}
+
+/* n evaluations; nonzero if one failed. */
+static int run_n(bench *b, int kind, long n)
+{
+  for (long k = 0; k < n; k++) {
+    b->x[0] += 1e-15 * b->m->state_scale[0];  /* a new point each time */
+    if (eval_one(b, kind)) return 1;
+  }
+  return 0;
+}
+
+/* CPU time per evaluation, best of 5 rounds of about 50 ms each; NaN on failure. */
+static double time_kind(bench *b, int kind)
+{
+  long n = 1;
+  double t = 0.0, best = HUGE_VAL;
+  while (t < 0.05 && n < (1L << 26)) {
+    double t0 = cpu_now();
+    if (run_n(b, kind, n)) return NAN;
+    t = cpu_now() - t0;
+    if (t < 0.05) n *= 2;
+  }
+  for (int r = 0; r < 5; r++) {
+    double t0 = cpu_now();
+    if (run_n(b, kind, n)) return NAN;
+    best = fmin(best, (cpu_now() - t0) / (double)n);
+  }
+  return best;
+}
+
+static void eval_table(void)
+{
+  static bench b[NVEH];
+  double t[NVEH][NKIND];
+  ro_error err;
+  for (int v = 0; v < NVEH; v++) {
+    if (setup(&b[v], veh_name[v], &err)) {
+      printf("%s: setup failed: %s\n", veh_name[v], err.msg);
+      exit(1);
+    }
+    for (int k = 0; k < NKIND; k++) t[v][k] = time_kind(&b[v], k);
+  }
+  printf("\nevaluation CPU time per call, us (ratio to wagon2); best of 5 rounds\n");
+  printf("| %-20s |", "kind");
+  for (int v = 0; v < NVEH; v++) printf(" %-19s |", veh_name[v]);
+  printf("\n| --- |%s\n", " --- | --- | --- | --- |");
+  for (int k = 0; k < NKIND; k++) {
+    printf("| %-20s |", kind_label[k]);
+    for (int v = 0; v < NVEH; v++) printf(" %8.2f (%6.2fx)   |", 1e6 * t[v][k], t[v][k] / t[0][k]);
+    printf("\n");
+  }
+  printf("| %-20s |", "states, Hessian nnz");
+  for (int v = 0; v < NVEH; v++)
+    printf(" nx %2d, nnz %5d     |", b[v].m->nx, b[v].m->pat_hess->p[b[v].m->nx + b[v].m->ng]);
+  printf("\n");
+  for (int v = 0; v < NVEH; v++) teardown(&b[v]);
+}
+
+/* Case 2 with each vehicle: CPU and wall time (best of 3), steps, evaluations, QF1. */
+static void sim_table(void)
+{
+  ro_problem p;
+  ro_error err;
+  if (ro_problem_load(problem_file, &p, &err) != RO_OK) {
+    printf("%s\n", err.msg);
+    exit(1);
+  }
+  printf("\nCVODES simulation of %s (rtol %g, ds_out %g m), the vehicle replaced; "
+         "best of 3\n", problem_file, p.sim.rtol, p.sim.ds_out);
+  printf("| vehicle | CPU s | wall s | ratio | steps | rhs | jac | QF1 m/s^2 |\n");
+  printf("| --- | --- | --- | --- | --- | --- | --- | --- |\n");
+  double t0 = NAN;
+  for (int v = 0; v < NVEH; v++) {
+    ro_model *m = NULL;
+    ro_sim_result r;
+    double best = HUGE_VAL, wall = HUGE_VAL;
+    if (create(veh_name[v], p.v, &m, &err) != RO_OK) {
+      printf("%s: %s\n", veh_name[v], err.msg);
+      continue;
+    }
+    for (int k = 0; k < 3; k++) {
+      double c0 = cpu_now();
+      if (ro_sim_run(m, &p.route, &p.sim, &r, &err) != RO_OK) break;
+      best = fmin(best, cpu_now() - c0), wall = fmin(wall, r.wall_s);
+      if (k < 2) ro_sim_result_clear(&r);
+    }
+    if (v == 0) t0 = best;
+    printf("| %s | %.3f | %.3f | %.2f | %ld | %ld | %ld | %.12f%s |\n", veh_name[v], best,
+           wall, best / t0, r.steps, r.nrhs, r.njac, r.qf1, r.ok ? "" : " (failed)");
+    ro_sim_result_clear(&r);
+    ro_model_free(m);
+  }
+}
+
+/* `count VEHICLE WHAT N`: N evaluations only (for callgrind). */
+static int count_mode(const char *name, const char *what, long n)
+{
+  static bench b;
+  ro_error err;
+  int kind = -1;
+  for (int k = 0; k < NKIND; k++)
+    if (strcmp(what, kind_name[k]) == 0) kind = k;
+  if (kind < 0) {
+    printf("WHAT: f, fx, all or hess (got '%s')\n", what);
+    return 2;
+  }
+  if (setup(&b, name, &err)) {
+    printf("%s: setup failed: %s\n", name, err.msg);
+    return 1;
+  }
+  int rc = run_n(&b, kind, n);
+  printf("%s %s: %ld evaluations%s\n", name, what, n, rc ? " (one failed)" : "");
+  teardown(&b);
+  return rc;
+}
+
+int main(int argc, char **argv)
+{
+  if (argc == 5 && strcmp(argv[1], "count") == 0)
+    return count_mode(argv[2], argv[3], atol(argv[4]));
+  if (argc != 1) {
+    printf("usage: bench_vehicle | bench_vehicle count VEHICLE WHAT N\n");
+    return 2;
+  }
+  print_load("at start");
+  eval_table();
+  sim_table();
+  print_load("at end");
+  return 0;
+}

@@ -1,0 +1,20 @@
+#!/bin/sh
+# Instructions per evaluation of the vehicle models under callgrind (deterministic):
+# bench_vehicle's count mode with N evaluations minus the same with 0, divided by N.
+# Usage (from the source root, after ninja -C build): bench/callgrind_vehicle.sh [N [VEHICLES]]
+n=${1:-500}
+vehicles=${2:-"wagon2 wagon2c coach4-soft coach4-stiff"}
+bin=build/bench/bench_vehicle
+count() {
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" count "$1" "$2" "$3" 2>&1 |
+    sed -n 's/.*Collected : *//p'
+}
+printf '%-14s %12s %12s %12s %12s\n' vehicle f fx all hess
+for v in $vehicles; do
+  printf '%-14s' "$v"
+  for w in f fx all hess; do
+    a=$(count "$v" "$w" "$n") b=$(count "$v" "$w" 0)
+    printf ' %12d' $(( (a - b) / n ))
+  done
+  printf '\n'
+done
