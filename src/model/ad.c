@@ -1,5 +1,8 @@
 /* The derivative tape of the vehicle models: nodes, and the reverse sweep that
- * accumulates the exact Hessian (ad.h; docs/vehicle-model.md section 9). */
+ * accumulates the exact Hessian (ad.h; docs/vehicle-model.md sections 9 and 11).
+ *
+ * Gradients are handled in blocks of four entries (the stride is padded), written out so
+ * that GCC's SLP pass vectorises them at -O2, and only over each node's block range. */
 #include "ad.h"
 #include "railopt/alloc.h"
 
@@ -7,27 +10,31 @@ ro_ad_tape *ro_ad_tape_alloc(int cap)
 {
   ro_ad_tape *T = ro_calloc(1, sizeof *T);
   if (!T) return NULL;
+  size_t c = (size_t)cap;
   T->cap = cap;
-  T->g = ro_malloc(sizeof(double) * (size_t)cap * RO_AD_MAXN);
-  T->np = ro_malloc((size_t)cap);
-  T->nh = ro_malloc((size_t)cap);
-  T->par = ro_malloc(sizeof(int) * (size_t)cap * RO_AD_MAXP);
-  T->dp = ro_malloc(sizeof(double) * (size_t)cap * RO_AD_MAXP);
-  T->hs = ro_malloc((size_t)cap * RO_AD_MAXH * 2);
-  T->hv = ro_malloc(sizeof(double) * (size_t)cap * RO_AD_MAXH);
-  T->adj = ro_malloc(sizeof(double) * (size_t)cap);
-  if (!T->g || !T->np || !T->nh || !T->par || !T->dp || !T->hs || !T->hv || !T->adj) {
+  T->g = ro_malloc(sizeof(double) * c * RO_AD_MAXN);
+  T->gd = ro_malloc(sizeof(double) * c * RO_AD_MAXN);
+  T->par = ro_malloc(sizeof(int) * c * RO_AD_MAXP);
+  T->dp = ro_malloc(sizeof(double) * c * RO_AD_MAXP);
+  T->hv = ro_malloc(sizeof(double) * c * RO_AD_MAXH);
+  T->adj = ro_malloc(sizeof(double) * c);
+  T->al = ro_malloc(sizeof(ro_ad_alias) * c);
+  /* the byte arrays in one block: lo, hi, np, nh, glo, ghi, hs */
+  T->lo = ro_malloc(c * (6 + 2 * RO_AD_MAXH));
+  if (!T->g || !T->gd || !T->par || !T->dp || !T->hv || !T->adj || !T->lo || !T->al) {
     ro_ad_tape_free(T);
     return NULL;
   }
+  T->hi = T->lo + c, T->np = T->hi + c, T->nh = T->np + c;
+  T->glo = T->nh + c, T->ghi = T->glo + c, T->hs = T->ghi + c;
   return T;
 }
 
 void ro_ad_tape_free(ro_ad_tape *T)
 {
   if (!T) return;
-  ro_free(T->g), ro_free(T->np), ro_free(T->nh), ro_free(T->par), ro_free(T->dp);
-  ro_free(T->hs), ro_free(T->hv), ro_free(T->adj);
+  ro_free(T->g), ro_free(T->gd), ro_free(T->par), ro_free(T->dp), ro_free(T->hv);
+  ro_free(T->adj), ro_free(T->lo), ro_free(T->al);
   ro_free(T);
 }
 
@@ -36,14 +43,10 @@ void ro_ad_begin(ro_ad_tape *T, int mode, int n)
   T->mode = mode;
   T->n = n;
   T->ld = (n + 3) & ~3;
-  T->len = 0;
+  T->len = T->nal = T->done = 0;
   T->overflow = n > RO_AD_MAXN;
   if (T->overflow) T->mode = RO_AD_VAL;
-}
-
-void ro_ad_grad(const ro_ad_tape *T, ro_ad a, double *out)
-{
-  for (int j = 0; j < T->n; j++) out[j] = ro_ad_dj(T, a, j);
+  for (int k = 0; mode == RO_AD_HESS && k < RO_AD_MAXN; k++) T->in[k] = -1;
 }
 
 /* A new node index, or -1 (and the overflow flag) when the tape is full. */
@@ -56,175 +59,237 @@ static int take(ro_ad_tape *T)
   return T->len++;
 }
 
+/* ---- blocks of four ------------------------------------------------------------------- */
+
+static inline void blk_zero(double *o, int b0, int b1)
+{
+  for (int j = 4 * b0; j < 4 * b1; j += 4) o[j] = o[j + 1] = o[j + 2] = o[j + 3] = 0.0;
+}
+
+static inline void blk_set(double *restrict o, double c, const double *restrict x, int b0,
+                           int b1)
+{
+  for (int j = 4 * b0; j < 4 * b1; j += 4) {
+    o[j] = c * x[j], o[j + 1] = c * x[j + 1];
+    o[j + 2] = c * x[j + 2], o[j + 3] = c * x[j + 3];
+  }
+}
+
+static inline void blk_axpy(double *restrict o, double c, const double *restrict x, int b0,
+                            int b1)
+{
+  for (int j = 4 * b0; j < 4 * b1; j += 4) {
+    o[j] += c * x[j], o[j + 1] += c * x[j + 1];
+    o[j + 2] += c * x[j + 2], o[j + 3] += c * x[j + 3];
+  }
+}
+
+static const double *grad_of(const ro_ad_tape *T, int k)
+{
+  return T->g + (size_t)k * (size_t)T->ld;
+}
+
+/* ---- forward sweep ---------------------------------------------------------------------- */
+
+/* Node k's gradient sum_p d_p g(par_p) over the union of the parents' ranges. */
+static inline void combine(ro_ad_tape *T, int k)
+{
+  const int *par = T->par + k * RO_AD_MAXP, np = T->np[k];
+  const double *d = T->dp + k * RO_AD_MAXP;
+  double *o = T->g + (size_t)k * (size_t)T->ld;
+  int p0 = par[0], lo0 = T->lo[p0], hi0 = T->hi[p0], lo = lo0, hi = hi0;
+  for (int p = 1; p < np; p++) {
+    if (T->lo[par[p]] < lo) lo = T->lo[par[p]];
+    if (T->hi[par[p]] > hi) hi = T->hi[par[p]];
+  }
+  blk_zero(o, lo, lo0);
+  blk_set(o, d[0], grad_of(T, p0), lo0, hi0);
+  blk_zero(o, hi0, hi);
+  for (int p = 1; p < np; p++) blk_axpy(o, d[p], grad_of(T, par[p]), T->lo[par[p]], T->hi[par[p]]);
+  T->lo[k] = (unsigned char)lo, T->hi[k] = (unsigned char)hi;
+}
+
+void ro_ad_forward(ro_ad_tape *T)
+{
+  for (int k = T->done; k < T->len; k++)
+    if (T->np[k]) combine(T, k);
+  T->done = T->len;
+}
+
+void ro_ad_grad(ro_ad_tape *T, ro_ad a, double *out)
+{
+  double s;
+  int lo, hi;
+  const double *g = ro_ad_gblocks(T, a, &s, &lo, &hi);
+  for (int j = 0; j < T->n; j++) out[j] = g && j >= 4 * lo && j < 4 * hi ? s * g[j] : 0.0;
+}
+
+/* ---- recording ---------------------------------------------------------------------------- */
+
+ro_ad ro_ad_alias_of(ro_ad_tape *T, double v, double c, ro_ad a)
+{
+  double s;
+  int b = ro_ad_base(T, a, &s);
+  if (T->nal >= T->cap) {
+    T->overflow = 1;
+    return ro_ad_c(v);
+  }
+  T->al[T->nal].b = b, T->al[T->nal].s = c * s;
+  return ro_ad_mk(v, -2 - T->nal++);
+}
+
 ro_ad ro_ad_in_slow(ro_ad_tape *T, double v, int k)
 {
-  ro_ad r = {v, -1};
   int i = take(T);
-  if (i < 0) return r;
+  if (i < 0) return ro_ad_c(v);
   double *o = T->g + (size_t)i * (size_t)T->ld;
-  memset(o, 0, sizeof(double) * (size_t)T->ld);
+  int b = k / 4;
+  blk_zero(o, b, b + 1);
   o[k] = 1.0;
+  T->lo[i] = (unsigned char)b, T->hi[i] = (unsigned char)(b + 1);
   T->np[i] = T->nh[i] = 0;
-  T->adj[i] = 0.0;
-  r.i = i;
-  return r;
+  T->adj[i] = 0.0, T->glo[i] = T->ghi[i] = 0;
+  T->in[k] = i;
+  return ro_ad_mk(v, i);
 }
 
-/* o = sum_p d[p] g(par[p]) in blocks of four (the stride is padded): the compiler's SLP
- * pass vectorises them. */
-static void combine(ro_ad_tape *T, double *restrict o, int np, const int *par, const double *d)
+/* Slot k = T->len for a node being recorded; -1 (and the overflow flag) when full. */
+static int slot(ro_ad_tape *T)
 {
-  int ld = T->ld;
-  const double *g0 = T->g + (size_t)par[0] * (size_t)ld;
-  double c0 = d[0];
-  for (int j = 0; j < ld; j += 4) {
-    o[j] = c0 * g0[j], o[j + 1] = c0 * g0[j + 1];
-    o[j + 2] = c0 * g0[j + 2], o[j + 3] = c0 * g0[j + 3];
-  }
-  for (int p = 1; p < np; p++) {
-    const double *gp = T->g + (size_t)par[p] * (size_t)ld;
-    double c = d[p];
-    for (int j = 0; j < ld; j += 4) {
-      o[j] += c * gp[j], o[j + 1] += c * gp[j + 1];
-      o[j + 2] += c * gp[j + 2], o[j + 3] += c * gp[j + 3];
-    }
-  }
+  if (T->len < T->cap) return T->len;
+  T->overflow = 1;
+  return -1;
 }
 
-ro_ad ro_ad_new(ro_ad_tape *T, double v, int np, const ro_ad *p, const double *d, int nh,
-                const unsigned char *hi, const unsigned char *hj, const double *hv)
+/* Close the node recorded in slot k with m parents and h second-partial terms: no
+ * parent is a constant, one parent without terms is an alias of it. */
+static ro_ad finish(ro_ad_tape *T, int k, double v, int m, int h)
 {
-  ro_ad r = {v, -1};
-  if (T->mode == RO_AD_VAL) return r;
-  /* keep the parents that are nodes with a first or a second partial */
-  int keep[RO_AD_MAXP], slot[RO_AD_MAXP], par[RO_AD_MAXP], m = 0;
-  double dd[RO_AD_MAXP];
-  for (int q = 0; q < np; q++) {
-    int used = p[q].i >= 0 && d[q] != 0.0;
-    for (int t = 0; !used && p[q].i >= 0 && t < nh; t++)
-      used = hv[t] != 0.0 && (hi[t] == q || hj[t] == q) && p[hi[t]].i >= 0 && p[hj[t]].i >= 0;
-    keep[q] = used;
-    slot[q] = used ? m : -1;
-    if (used) par[m] = p[q].i, dd[m++] = d[q];
-  }
-  if (m == 0) return r;
-  int k = take(T);
-  if (k < 0) return r;
-  combine(T, T->g + (size_t)k * (size_t)T->ld, m, par, dd);
-  if (T->mode == RO_AD_HESS) {
-    int h = 0;
-    for (int q = 0; q < m; q++) T->par[k * RO_AD_MAXP + q] = par[q], T->dp[k * RO_AD_MAXP + q] = dd[q];
-    for (int t = 0; t < nh; t++) {
-      if (hv[t] == 0.0 || !keep[hi[t]] || !keep[hj[t]]) continue;
-      T->hs[(k * RO_AD_MAXH + h) * 2] = (unsigned char)slot[hi[t]];
-      T->hs[(k * RO_AD_MAXH + h) * 2 + 1] = (unsigned char)slot[hj[t]];
-      T->hv[k * RO_AD_MAXH + h++] = hv[t];
-    }
-    T->np[k] = (unsigned char)m, T->nh[k] = (unsigned char)h;
-    T->adj[k] = 0.0;
-  }
-  r.i = k;
-  return r;
+  if (m == 0) return ro_ad_c(v);
+  if (m == 1 && h == 0)
+    return ro_ad_like(T, v, T->dp[k * RO_AD_MAXP], ro_ad_mk(0.0, T->par[k * RO_AD_MAXP]));
+  T->len++;
+  T->np[k] = (unsigned char)m, T->nh[k] = (unsigned char)h;
+  T->adj[k] = 0.0, T->glo[k] = T->ghi[k] = 0;
+  return ro_ad_mk(v, k);
 }
 
 ro_ad ro_ad_node_slow(ro_ad_tape *T, double v, ro_ad a, double da, ro_ad b, double db,
                       double haa, double hab, double hbb)
 {
-  ro_ad r = {v, -1};
-  if (a.i < 0) da = 0.0, haa = hab = 0.0;
-  if (b.i < 0) db = 0.0, hbb = hab = 0.0;
+  int k = slot(T);
+  if (k < 0) return ro_ad_c(v);
+  double as, bs;
+  int ai = ro_ad_base(T, a, &as), bi = ro_ad_base(T, b, &bs);
+  if (ai < 0) da = 0.0, haa = hab = 0.0;
+  if (bi < 0) db = 0.0, hbb = hab = 0.0;
   /* a parent with no first or second partial does not depend on the node */
   int ua = da != 0.0 || haa != 0.0 || hab != 0.0, ub = db != 0.0 || hbb != 0.0 || hab != 0.0;
-  if (!ua && !ub) return r;
-  int k = take(T);
-  if (k < 0) return r;
-  int par[2], m = 0;
-  double d[2];
-  if (ua) par[m] = a.i, d[m++] = da;
-  if (ub) par[m] = b.i, d[m++] = db;
-  combine(T, T->g + (size_t)k * (size_t)T->ld, m, par, d);
-  if (T->mode == RO_AD_HESS) {
-    int *P = T->par + k * RO_AD_MAXP, h = 0;
-    double *D = T->dp + k * RO_AD_MAXP, *H = T->hv + k * RO_AD_MAXH;
-    unsigned char *S = T->hs + k * RO_AD_MAXH * 2, sb = (unsigned char)(ua ? 1 : 0);
-    for (int q = 0; q < m; q++) P[q] = par[q], D[q] = d[q];
-    if (haa != 0.0) S[2 * h] = S[2 * h + 1] = 0, H[h++] = haa;
-    if (hab != 0.0) S[2 * h] = 0, S[2 * h + 1] = 1, H[h++] = hab;
-    if (hbb != 0.0) S[2 * h] = S[2 * h + 1] = sb, H[h++] = hbb;
-    T->np[k] = (unsigned char)m, T->nh[k] = (unsigned char)h;
-    T->adj[k] = 0.0;
-  }
-  r.i = k;
-  return r;
+  int *P = T->par + k * RO_AD_MAXP, m = 0, h = 0;
+  double *D = T->dp + k * RO_AD_MAXP, *H = T->hv + k * RO_AD_MAXH;
+  unsigned char *S = T->hs + k * RO_AD_MAXH * 2, sb = (unsigned char)ua;
+  if (ua) P[m] = ai, D[m++] = da * as;
+  if (ub) P[m] = bi, D[m++] = db * bs;
+  if (haa != 0.0) S[2 * h] = S[2 * h + 1] = 0, H[h++] = haa * as * as;
+  if (hab != 0.0) S[2 * h] = 0, S[2 * h + 1] = 1, H[h++] = hab * as * bs;
+  if (hbb != 0.0) S[2 * h] = S[2 * h + 1] = sb, H[h++] = hbb * bs * bs;
+  return finish(T, k, v, m, h);
+}
+
+ro_ad ro_ad_lin2_slow(ro_ad_tape *T, double v, ro_ad a, double ca, ro_ad b, double cb)
+{
+  int k = slot(T);
+  if (k < 0) return ro_ad_c(v);
+  int *P = T->par + k * RO_AD_MAXP;
+  double *D = T->dp + k * RO_AD_MAXP, as, bs;
+  P[0] = ro_ad_base(T, a, &as), P[1] = ro_ad_base(T, b, &bs);
+  D[0] = ca * as, D[1] = cb * bs;
+  return finish(T, k, v, 2, 0);
 }
 
 ro_ad ro_ad_sop_slow(ro_ad_tape *T, double v, int np, const double *c, const ro_ad *a,
                      const ro_ad *b, int nl, const double *l, const ro_ad *u)
 {
-  ro_ad p[RO_AD_MAXP];
-  double d[RO_AD_MAXP], hv[RO_AD_MAXH];
-  unsigned char hi[RO_AD_MAXH], hj[RO_AD_MAXH];
-  int n = 0;
-  for (int k = 0; k < np; k++) {
-    /* c a b: partials c b, c a; the cross term c (slots n, n + 1) */
-    p[n] = a[k], d[n] = c[k] * b[k].v;
-    p[n + 1] = b[k], d[n + 1] = c[k] * a[k].v;
-    hi[k] = (unsigned char)n, hj[k] = (unsigned char)(n + 1), hv[k] = c[k];
-    n += 2;
-  }
-  for (int m = 0; m < nl; m++) p[n] = u[m], d[n++] = l[m];
-  return ro_ad_new(T, v, n, p, d, np, hi, hj, hv);
-}
-
-/* Indices and values of the nonzero entries of the union of the gradients ga, gb
- * (either may be NULL), in increasing order. */
-static int support(const double *ga, const double *gb, int n, int *idx, double *va,
-                   double *vb)
-{
-  int m = 0;
-  for (int j = 0; j < n; j++) {
-    double a = ga ? ga[j] : 0.0, b = gb ? gb[j] : 0.0;
-    if (a == 0.0 && b == 0.0) continue;
-    idx[m] = j, va[m] = a, vb[m] = b;
-    m++;
-  }
-  return m;
-}
-
-/* H += h ga ga^T (a term of one parent slot: same = 1) or h (ga gb^T + gb ga^T) (two
- * slots, possibly the same node), lower triangle. */
-static void rank_update(double *H, int n, double h, const double *ga, const double *gb,
-                        int same)
-{
-  int idx[RO_AD_MAXN];
-  double va[RO_AD_MAXN], vb[RO_AD_MAXN];
-  int m = support(ga, same ? NULL : gb, n, idx, va, vb);
-  for (int p = 0; p < m; p++) {
-    double *row = H + idx[p] * (idx[p] + 1) / 2;
-    if (same) {
-      double ca = h * va[p];
-      for (int q = 0; q <= p; q++) row[idx[q]] += ca * va[q];
-    } else {
-      double ca = h * vb[p], cb = h * va[p];
-      for (int q = 0; q <= p; q++) row[idx[q]] += ca * va[q] + cb * vb[q];
+  int k = slot(T);
+  if (k < 0) return ro_ad_c(v);
+  int *P = T->par + k * RO_AD_MAXP, m = 0, h = 0;
+  double *D = T->dp + k * RO_AD_MAXP, *H = T->hv + k * RO_AD_MAXH;
+  unsigned char *S = T->hs + k * RO_AD_MAXH * 2;
+  for (int q = 0; q < np; q++) {
+    /* c a b: partials c b, c a; the cross term c */
+    double sa, sb;
+    int ia = ro_ad_base(T, a[q], &sa), ib = ro_ad_base(T, b[q], &sb);
+    double da = c[q] * b[q].v * sa, db = c[q] * a[q].v * sb;
+    if (c[q] == 0.0) continue;
+    if (ia >= 0 && ib >= 0) {
+      P[m] = ia, D[m] = da, P[m + 1] = ib, D[m + 1] = db;
+      S[2 * h] = (unsigned char)m, S[2 * h + 1] = (unsigned char)(m + 1);
+      H[h++] = c[q] * sa * sb;
+      m += 2;
+    } else if (ia >= 0 && da != 0.0) {
+      P[m] = ia, D[m++] = da;
+    } else if (ib >= 0 && db != 0.0) {
+      P[m] = ib, D[m++] = db;
     }
+  }
+  for (int q = 0; q < nl; q++) {
+    double su;
+    int iu = ro_ad_base(T, u[q], &su);
+    if (iu >= 0 && l[q] != 0.0) P[m] = iu, D[m++] = l[q] * su;
+  }
+  return finish(T, k, v, m, h);
+}
+
+/* ---- the Hessian ---------------------------------------------------------------------- */
+
+/* Second-order adjoint of node p += c x over x's blocks [b0, b1) (growing p's range). */
+static void gd_axpy(ro_ad_tape *T, int p, double c, const double *x, int b0, int b1)
+{
+  double *o = T->gd + (size_t)p * (size_t)T->ld;
+  int lo = T->glo[p], hi = T->ghi[p];
+  if (lo == hi) {
+    blk_set(o, c, x, b0, b1);
+    T->glo[p] = (unsigned char)b0, T->ghi[p] = (unsigned char)b1;
+    return;
+  }
+  if (b0 < lo) blk_zero(o, b0, lo), T->glo[p] = (unsigned char)b0;
+  if (b1 > hi) blk_zero(o, hi, b1), T->ghi[p] = (unsigned char)b1;
+  blk_axpy(o, c, x, b0, b1);
+}
+
+/* Node k's share of the sweep: its adjoint and second-order adjoint to its parents
+ * (ad.h). */
+static void sweep_node(ro_ad_tape *T, int k)
+{
+  const int *par = T->par + k * RO_AD_MAXP;
+  const double *dp = T->dp + k * RO_AD_MAXP, w = T->adj[k];
+  if (T->glo[k] < T->ghi[k]) {
+    const double *a = T->gd + (size_t)k * (size_t)T->ld;
+    for (int q = 0; q < T->np[k]; q++) gd_axpy(T, par[q], dp[q], a, T->glo[k], T->ghi[k]);
+  }
+  if (w == 0.0) return;
+  for (int q = 0; q < T->np[k]; q++) T->adj[par[q]] += w * dp[q];
+  for (int t = 0; t < T->nh[k]; t++) {
+    const unsigned char *s = T->hs + (k * RO_AD_MAXH + t) * 2;
+    int a = par[s[0]], b = par[s[1]];
+    double h = w * T->hv[k * RO_AD_MAXH + t];
+    gd_axpy(T, a, h, grad_of(T, b), T->lo[b], T->hi[b]);
+    if (s[0] != s[1]) gd_axpy(T, b, h, grad_of(T, a), T->lo[a], T->hi[a]);
   }
 }
 
 void ro_ad_hessian(ro_ad_tape *T, double *H)
 {
-  const int n = T->n, ld = T->ld;
-  for (int k = T->len - 1; k >= 0; k--) {
-    double w = T->adj[k];
-    if (w == 0.0) continue;
-    const int *par = T->par + k * RO_AD_MAXP;
-    const double *dp = T->dp + k * RO_AD_MAXP;
-    for (int q = 0; q < T->np[k]; q++) T->adj[par[q]] += w * dp[q];
-    for (int t = 0; t < T->nh[k]; t++) {
-      const unsigned char *s = T->hs + (k * RO_AD_MAXH + t) * 2;
-      const double *gi = T->g + (size_t)par[s[0]] * (size_t)ld;
-      const double *gj = T->g + (size_t)par[s[1]] * (size_t)ld;
-      rank_update(H, n, w * T->hv[k * RO_AD_MAXH + t], gi, gj, s[0] == s[1]);
-    }
+  ro_ad_forward(T);
+  for (int k = T->len - 1; k >= 0; k--)
+    if (T->adj[k] != 0.0 || T->glo[k] < T->ghi[k]) sweep_node(T, k);
+  /* row i of the Hessian: the second-order adjoint of input i */
+  for (int i = 0; i < T->n; i++) {
+    int k = T->in[i];
+    if (k < 0) continue;
+    const double *a = T->gd + (size_t)k * (size_t)T->ld;
+    double *row = H + i * (i + 1) / 2;
+    int j1 = 4 * T->ghi[k] < i + 1 ? 4 * T->ghi[k] : i + 1;
+    for (int j = 4 * T->glo[k]; j < j1; j++) row[j] += a[j];
   }
 }

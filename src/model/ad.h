@@ -4,20 +4,22 @@
  * Every quantity of an evaluation is a ro_ad: its value and, when derivatives are on,
  * the index of its node on a tape.  Each elementary operation below codes its own first
  * and second partial derivatives by hand; the tape stores, per node, its gradient with
- * respect to the n local inputs of the pass (forward mode: the Jacobian rows) and, for
+ * respect to the n local inputs P of the pass (forward mode: the Jacobian rows) and, for
  * the Hessian, its parents, first partials and second partials.  The Hessian of a
- * weighted sum L = sum w_k y_k of results is then (Griewank & Walther, Evaluating
- * Derivatives, 2nd ed., sec. 5.4)
+ * weighted sum L = sum w_k y_k of results is the tangent of the reverse sweep in vector
+ * mode (second-order adjoints; Griewank & Walther, Evaluating Derivatives, 2nd ed.,
+ * ch. 5): one reverse sweep carries per node j its adjoint a_j = dL/dv_j and the
+ * n-vector a'_j = d a_j / dP,
  *
- *     d2L/dP2 = sum over nodes j of  adj_j * sum_{a,b parents} phi_j,ab g_a g_b^T,
+ *     a_p  += a_j d_jp,     a'_p += d_jp a'_j + a_j sum_{b parents} phi_j,pb g_b,
  *
- * adj_j = dL/dv_j from one reverse sweep, g the forward gradients: only nonlinear nodes
- * contribute, each by rank-one or rank-two updates over the supports of its parents'
- * gradients.  A node may have up to RO_AD_MAXP parents: the sums of products of the
- * kinematics (rotations, cross products, product-rule rates) are one node each.  Three
- * modes: values only (CVODES right-hand sides), values and gradients (Jacobians), and
- * the same with the tape kept for the Hessian.  Nothing allocates after
- * ro_ad_tape_alloc. */
+ * g the forward gradients, and row k of d2L/dP2 is a' of input k.  It costs one
+ * length-n axpy per edge and per second-partial term (docs/vehicle-model.md 11), where
+ * rank-one updates per nonlinear node would cost the square of its support.  A node may
+ * have up to RO_AD_MAXP parents: the sums of products of the kinematics (rotations,
+ * cross products, product-rule rates) are one node each.  Three modes: values only
+ * (CVODES right-hand sides), values and gradients (Jacobians), and the same with the
+ * tape kept for the Hessian.  Nothing allocates after ro_ad_tape_alloc. */
 #ifndef RAILOPT_AD_H
 #define RAILOPT_AD_H
 
@@ -33,21 +35,36 @@
 /* Modes of a pass. */
 enum { RO_AD_VAL = 0, RO_AD_GRAD = 1, RO_AD_HESS = 2 };
 
-/* A value and its node (-1: a constant, or any value in RO_AD_VAL mode). */
+/* A value and its node: i >= 0 a node of the tape, i = -1 a constant (or any value in
+ * RO_AD_VAL mode), i <= -2 an alias: s times node b of the alias table (al, at -2 - i).
+ * Aliases make c a and a + c free of nodes: any result linear in a single node is that
+ * node with a scale (docs/vehicle-model.md 11). */
 typedef struct ro_ad {
   double v;
   int i;
 } ro_ad;
 
-/* A tape: per node its gradient, parents and partials. */
+/* An alias: derivatives s times those of node b. */
+typedef struct ro_ad_alias {
+  int b;
+  double s;
+} ro_ad_alias;
+
+/* A tape: per node its parents and partials, recorded as the pass runs; the gradients
+ * are computed when first asked for, in one forward sweep over the recorded nodes
+ * (ro_ad_forward), and stored in blocks of four entries: node k's gradient holds blocks
+ * lo[k] <= b < hi[k] (entries outside are zero and not stored), the local inputs being
+ * ordered so that these ranges are short (veh_groups.c). */
 typedef struct ro_ad_tape {
   int mode;           /* RO_AD_VAL, RO_AD_GRAD or RO_AD_HESS */
   int n;              /* local inputs of the pass (<= RO_AD_MAXN) */
   int ld;             /* gradient stride: n rounded up to a multiple of 4 (zero padding) */
   int len, cap;       /* nodes used, allocated */
+  int done;           /* nodes whose gradients are computed */
   int overflow;       /* 1 once a pass needed more than cap nodes */
   double *g;          /* [cap * RO_AD_MAXN] gradients, node k at g + k * ld */
-  unsigned char *np;  /* [cap] number of parents */
+  unsigned char *lo, *hi; /* [cap] block range of each gradient */
+  unsigned char *np;  /* [cap] number of parents (0: an input) */
   unsigned char *nh;  /* [cap] number of second-partial terms */
   int *par;           /* [cap * RO_AD_MAXP] parents */
   double *dp;         /* [cap * RO_AD_MAXP] first partials */
@@ -55,6 +72,12 @@ typedef struct ro_ad_tape {
   double *hv;         /* [cap * RO_AD_MAXH] second partial d2v/dpi dpj of each term
                          (i < j: the term stands for both (i, j) and (j, i)) */
   double *adj;        /* [cap] adjoints of the reverse sweep */
+  double *gd;         /* [cap * RO_AD_MAXN] second-order adjoints d adj / dP (stride ld) */
+  unsigned char *glo, *ghi; /* [cap] block range of each second-order adjoint (empty:
+                               none yet) */
+  int in[RO_AD_MAXN]; /* node of each input of the pass (-1: none yet) */
+  ro_ad_alias *al;    /* [cap] aliases */
+  int nal;            /* aliases used */
 } ro_ad_tape;
 
 /* Allocate a tape of cap nodes; NULL without memory. */
@@ -63,28 +86,70 @@ ro_ad_tape *ro_ad_tape_alloc(int cap);
 void ro_ad_tape_free(ro_ad_tape *T);
 /* Start a pass of n local inputs in mode. */
 void ro_ad_begin(ro_ad_tape *T, int mode, int n);
+/* The gradients of the nodes recorded since the last call. */
+void ro_ad_forward(ro_ad_tape *T);
 /* Reverse sweep from the adjoints set on the nodes (ro_ad_seed) and accumulation of the
  * Hessian into H, the packed lower triangle of the n x n matrix (H[i(i+1)/2 + j], j <= i). */
 void ro_ad_hessian(ro_ad_tape *T, double *H);
-/* Add w to the adjoint of a's node (constants ignored); RO_AD_HESS mode only. */
+/* 1 if a is a constant (no derivatives). */
+static inline int ro_ad_const(ro_ad a) { return a.i == -1; }
+/* a's node and the scale of its derivatives to that node's (-1 for a constant). */
+static inline int ro_ad_base(const ro_ad_tape *T, ro_ad a, double *s)
+{
+  *s = 1.0;
+  if (a.i >= -1) return a.i;
+  const ro_ad_alias *A = &T->al[-2 - a.i];
+  *s = A->s;
+  return A->b;
+}
+/* Add w to the adjoint of a (constants ignored); RO_AD_HESS mode only. */
 static inline void ro_ad_seed(ro_ad_tape *T, ro_ad a, double w)
 {
-  if (a.i >= 0) T->adj[a.i] += w;
+  double s;
+  int k = ro_ad_base(T, a, &s);
+  if (k >= 0) T->adj[k] += w * s;
+}
+/* a's gradient: its node's stored blocks [*lo, *hi) (NULL for a constant) and the scale
+ * *s to apply to them. */
+static inline const double *ro_ad_gblocks(ro_ad_tape *T, ro_ad a, double *s, int *lo, int *hi)
+{
+  int k = ro_ad_base(T, a, s);
+  *lo = *hi = 0;
+  if (k < 0) return NULL;
+  if (T->done < T->len) ro_ad_forward(T);
+  *lo = T->lo[k], *hi = T->hi[k];
+  return T->g + (size_t)k * (size_t)T->ld;
 }
 /* Entry j of a's gradient (0 for a constant). */
-static inline double ro_ad_dj(const ro_ad_tape *T, ro_ad a, int j)
+static inline double ro_ad_dj(ro_ad_tape *T, ro_ad a, int j)
 {
-  return a.i >= 0 ? T->g[(size_t)a.i * (size_t)T->ld + (size_t)j] : 0.0;
+  double s;
+  int lo, hi;
+  const double *g = ro_ad_gblocks(T, a, &s, &lo, &hi);
+  return g && j >= 4 * lo && j < 4 * hi ? s * g[j] : 0.0;
 }
 /* a's gradient into out[n] (zeros for a constant). */
-void ro_ad_grad(const ro_ad_tape *T, ro_ad a, double *out);
-
-/* A node v of np parents p[] with first partials d[] and nh second-partial terms
- * (hi[t], hj[t], hv[t]); parents that are constants or without partials are dropped. */
-ro_ad ro_ad_new(ro_ad_tape *T, double v, int np, const ro_ad *p, const double *d, int nh,
-                const unsigned char *hi, const unsigned char *hj, const double *hv);
+void ro_ad_grad(ro_ad_tape *T, ro_ad a, double *out);
 
 /* ---- node construction ------------------------------------------------------------ */
+
+static inline ro_ad ro_ad_mk(double v, int i)
+{
+  ro_ad r = {v, i};
+  return r;
+}
+
+/* A constant. */
+static inline ro_ad ro_ad_c(double v) { return ro_ad_mk(v, -1); }
+
+/* The value v with derivatives c times a's (an alias; a constant when c = 0). */
+ro_ad ro_ad_alias_of(ro_ad_tape *T, double v, double c, ro_ad a);
+static inline ro_ad ro_ad_like(ro_ad_tape *T, double v, double c, ro_ad a)
+{
+  if (a.i == -1 || c == 0.0) return ro_ad_c(v);
+  if (c == 1.0) return ro_ad_mk(v, a.i);
+  return ro_ad_alias_of(T, v, c, a);
+}
 
 /* A node v = phi(a, b) with partials da, db and second partials haa, hab, hbb; in
  * value mode, or when both parents are constants, just the value. */
@@ -93,25 +158,26 @@ ro_ad ro_ad_node_slow(ro_ad_tape *T, double v, ro_ad a, double da, ro_ad b, doub
 static inline ro_ad ro_ad_node(ro_ad_tape *T, double v, ro_ad a, double da, ro_ad b,
                                double db, double haa, double hab, double hbb)
 {
-  ro_ad r = {v, -1};
-  if (T->mode == RO_AD_VAL || (a.i < 0 && b.i < 0)) return r;
+  if (T->mode == RO_AD_VAL || (a.i == -1 && b.i == -1)) return ro_ad_c(v);
   return ro_ad_node_slow(T, v, a, da, b, db, haa, hab, hbb);
+}
+
+/* v = ca a + cb b: a node of two parents, or a scaled one. */
+ro_ad ro_ad_lin2_slow(ro_ad_tape *T, double v, ro_ad a, double ca, ro_ad b, double cb);
+static inline ro_ad ro_ad_lin2(ro_ad_tape *T, double v, ro_ad a, double ca, ro_ad b, double cb)
+{
+  if (T->mode == RO_AD_VAL || (a.i == -1 && b.i == -1)) return ro_ad_c(v);
+  if (b.i == -1 || cb == 0.0) return ro_ad_like(T, v, ca, a);
+  if (a.i == -1 || ca == 0.0) return ro_ad_like(T, v, cb, b);
+  return ro_ad_lin2_slow(T, v, a, ca, b, cb);
 }
 
 /* Input k of the pass with value v (unit gradient e_k). */
 ro_ad ro_ad_in_slow(ro_ad_tape *T, double v, int k);
 static inline ro_ad ro_ad_in(ro_ad_tape *T, double v, int k)
 {
-  ro_ad r = {v, -1};
-  if (T->mode == RO_AD_VAL) return r;
+  if (T->mode == RO_AD_VAL) return ro_ad_c(v);
   return ro_ad_in_slow(T, v, k);
-}
-
-/* A constant. */
-static inline ro_ad ro_ad_c(double v)
-{
-  ro_ad r = {v, -1};
-  return r;
 }
 
 /* Sum of products: v = sum_k c[k] a[k] b[k] for k < np, plus sum_m l[m] u[m] for
@@ -124,8 +190,7 @@ static inline ro_ad ro_ad_sop(ro_ad_tape *T, int np, const double *c, const ro_a
   double v = 0.0;
   for (int k = 0; k < np; k++) v += c[k] * a[k].v * b[k].v;
   for (int m = 0; m < nl; m++) v += l[m] * u[m].v;
-  ro_ad r = {v, -1};
-  if (T->mode == RO_AD_VAL) return r;
+  if (T->mode == RO_AD_VAL) return ro_ad_c(v);
   return ro_ad_sop_slow(T, v, np, c, a, b, nl, l, u);
 }
 
@@ -133,26 +198,26 @@ static inline ro_ad ro_ad_sop(ro_ad_tape *T, int np, const double *c, const ro_a
 
 static inline ro_ad ro_ad_add(ro_ad_tape *T, ro_ad a, ro_ad b)
 {
-  return ro_ad_node(T, a.v + b.v, a, 1.0, b, 1.0, 0.0, 0.0, 0.0);
+  return ro_ad_lin2(T, a.v + b.v, a, 1.0, b, 1.0);
 }
 static inline ro_ad ro_ad_sub(ro_ad_tape *T, ro_ad a, ro_ad b)
 {
-  return ro_ad_node(T, a.v - b.v, a, 1.0, b, -1.0, 0.0, 0.0, 0.0);
+  return ro_ad_lin2(T, a.v - b.v, a, 1.0, b, -1.0);
 }
 /* c a */
 static inline ro_ad ro_ad_scale(ro_ad_tape *T, double c, ro_ad a)
 {
-  return ro_ad_node(T, c * a.v, a, c, ro_ad_c(0.0), 0.0, 0.0, 0.0, 0.0);
+  return ro_ad_like(T, c * a.v, c, a);
 }
 /* a + c */
 static inline ro_ad ro_ad_addc(ro_ad_tape *T, ro_ad a, double c)
 {
-  return ro_ad_node(T, a.v + c, a, 1.0, ro_ad_c(0.0), 0.0, 0.0, 0.0, 0.0);
+  return ro_ad_like(T, a.v + c, 1.0, a);
 }
 /* ca a + cb b */
 static inline ro_ad ro_ad_lin(ro_ad_tape *T, double ca, ro_ad a, double cb, ro_ad b)
 {
-  return ro_ad_node(T, ca * a.v + cb * b.v, a, ca, b, cb, 0.0, 0.0, 0.0);
+  return ro_ad_lin2(T, ca * a.v + cb * b.v, a, ca, b, cb);
 }
 static inline ro_ad ro_ad_neg(ro_ad_tape *T, ro_ad a) { return ro_ad_scale(T, -1.0, a); }
 static inline ro_ad ro_ad_mul(ro_ad_tape *T, ro_ad a, ro_ad b)

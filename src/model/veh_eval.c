@@ -54,7 +54,7 @@ static int implicit_step(const veh_ctx *c, double *dN)
   const veh_group *G = c->G;
   int n = G->n;
   double r0[RO_AD_MAXN], r1[RO_AD_MAXN];
-  if (c->res[0].i < 0 || c->res[1].i < 0) return 1;
+  if (ro_ad_const(c->res[0]) || ro_ad_const(c->res[1])) return 1;
   ro_ad_grad(c->T, c->res[0], r0), ro_ad_grad(c->T, c->res[1], r1);
   double a = r0[n], b = r0[n + 1], cc = r1[n], d = r1[n + 1], det = a * d - b * cc;
   if (!(det != 0.0) || !isfinite(det)) return 1;
