@@ -148,24 +148,37 @@ static void residuals(ro_ad_tape *T, const veh_model *m, const veh_body *B, cons
   R[1] = ro_ad_add(T, A[1], ro_ad_add(T, wh[0].M[0], wh[1].M[0]));
 }
 
-/* One wheel's share of the residuals at N (values), and with deriv its derivative in N
- * from a one-input pass of the small tape. */
+/* One wheel's share of the residuals at N (values), and with deriv its derivative in N by
+ * a forward difference (relative step 1e-7: error ~1e-8, which only sets the chord
+ * iteration's rate; the solution is that of the residuals to 1e-14).  Value passes of the
+ * small tape: a gradient pass costs several of them. */
+static void share_at(ro_ad_tape *S, const veh_contact *k, const cin *kc, const wkin *q, int w,
+                     double N, double r[2])
+{
+  wheel wh;
+  ro_ad_begin(S, RO_AD_VAL, 0);
+  wheel_contact(S, k, kc, q, w, ro_ad_c(N), &wh);
+  r[0] = wh.FT[2].v, r[1] = wh.M[0].v;
+}
+
 static void share(ro_ad_tape *S, const veh_contact *k, const cin *kc, const wkin *q, int w,
                   double N, int deriv, double r[2], double d[2])
 {
-  wheel wh;
-  ro_ad_begin(S, deriv ? RO_AD_GRAD : RO_AD_VAL, 1);
-  wheel_contact(S, k, kc, q, w, deriv ? ro_ad_in(S, N, 0) : ro_ad_c(N), &wh);
-  r[0] = wh.FT[2].v, r[1] = wh.M[0].v;
-  if (deriv) d[0] = ro_ad_dj(S, wh.FT[2], 0), d[1] = ro_ad_dj(S, wh.M[0], 0);
+  share_at(S, k, kc, q, w, N, r);
+  if (!deriv) return;
+  double h = 1e-7 * fmax(fabs(N), 1.0), rh[2];
+  share_at(S, k, kc, q, w, N + h, rh);
+  d[0] = (rh[0] - r[0]) / h, d[1] = (rh[1] - r[1]) / h;
 }
 
-/* The normal forces by the chord method: the residuals in plain numbers, their exact
- * Jacobian at the start, renewed whenever a step shrinks by less than a factor 4 (each
+/* The normal forces by the chord method: the residuals in plain numbers, their Jacobian
+ * at the start, renewed after the first step (which corrects the start by the load
+ * transfer, ~10 % of the load) and whenever a step shrinks by less than a factor 4 (each
  * wheel's share depends on its own N, so the Jacobian has one column per wheel), steps
- * until below 1e-14 N.  The start is half the normal
- * load on each wheel, the same for mirrored states, so that the solution is
- * mirror-symmetric to the last bit (docs/vehicle-model.md 5.2). */
+ * until below 1e-14 N: 4 iterations on average in the case-2 simulations (7 without the
+ * renewal after the first step).  The start is half the normal load on each wheel, the
+ * same for mirrored states, so that the solution is mirror-symmetric to the last bit
+ * (docs/vehicle-model.md 5.2). */
 static int solve_normal(veh_ctx *c, const veh_body *B, const cin *in, const wkin q[2],
                         double N[2])
 {
@@ -192,7 +205,7 @@ static int solve_normal(veh_ctx *c, const veh_body *B, const cin *in, const wkin
     if (!isfinite(N[0]) || !isfinite(N[1])) return 1;
     double step = fmax(fabs(d0), fabs(d1));
     if (step <= 1e-14 * fmax(fabs(N[0]), fabs(N[1]))) return 0;
-    renew = step > 0.25 * last;
+    renew = it == 0 || step > 0.25 * last;
     last = step;
   }
   return 1;
