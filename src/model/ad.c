@@ -1,8 +1,10 @@
 /* The derivative tape of the vehicle models: nodes, and the reverse sweep that
  * accumulates the exact Hessian (ad.h; docs/vehicle-model.md sections 9 and 11).
  *
- * Gradients are handled in blocks of four entries (the stride is padded), written out so
- * that GCC's SLP pass vectorises them at -O2, and only over each node's block range. */
+ * The sweeps over gradients (forward) and second-order adjoints (reverse) are written
+ * once as inline kernels of the stride ld and instantiated for every stride 4, 8, ..., 40
+ * (a switch on ld): with the stride a constant GCC unrolls and vectorises them at -O2,
+ * which halves their cost against loops of variable length. */
 #include "ad.h"
 #include "railopt/alloc.h"
 
@@ -19,14 +21,13 @@ ro_ad_tape *ro_ad_tape_alloc(int cap)
   T->hv = ro_malloc(sizeof(double) * c * RO_AD_MAXH);
   T->adj = ro_malloc(sizeof(double) * c);
   T->al = ro_malloc(sizeof(ro_ad_alias) * c);
-  /* the byte arrays in one block: lo, hi, np, nh, glo, ghi, hs */
-  T->lo = ro_malloc(c * (6 + 2 * RO_AD_MAXH));
-  if (!T->g || !T->gd || !T->par || !T->dp || !T->hv || !T->adj || !T->lo || !T->al) {
+  /* the byte arrays in one block: np, nh, gon, hs */
+  T->np = ro_malloc(c * (3 + 2 * RO_AD_MAXH));
+  if (!T->g || !T->gd || !T->par || !T->dp || !T->hv || !T->adj || !T->np || !T->al) {
     ro_ad_tape_free(T);
     return NULL;
   }
-  T->hi = T->lo + c, T->np = T->hi + c, T->nh = T->np + c;
-  T->glo = T->nh + c, T->ghi = T->glo + c, T->hs = T->ghi + c;
+  T->nh = T->np + c, T->gon = T->nh + c, T->hs = T->gon + c;
   return T;
 }
 
@@ -34,7 +35,7 @@ void ro_ad_tape_free(ro_ad_tape *T)
 {
   if (!T) return;
   ro_free(T->g), ro_free(T->gd), ro_free(T->par), ro_free(T->dp), ro_free(T->hv);
-  ro_free(T->adj), ro_free(T->lo), ro_free(T->al);
+  ro_free(T->adj), ro_free(T->np), ro_free(T->al);
   ro_free(T);
 }
 
@@ -59,69 +60,65 @@ static int take(ro_ad_tape *T)
   return T->len++;
 }
 
-/* ---- blocks of four ------------------------------------------------------------------- */
+/* ---- kernels of a constant stride ------------------------------------------------------- */
 
-static inline void blk_zero(double *o, int b0, int b1)
+/* o = c x and o += c x over ld entries, in blocks of four (the form GCC's SLP pass
+ * vectorises). */
+static inline void vset(double *restrict o, double c, const double *restrict x, const int ld)
 {
-  for (int j = 4 * b0; j < 4 * b1; j += 4) o[j] = o[j + 1] = o[j + 2] = o[j + 3] = 0.0;
-}
-
-static inline void blk_set(double *restrict o, double c, const double *restrict x, int b0,
-                           int b1)
-{
-  for (int j = 4 * b0; j < 4 * b1; j += 4) {
+#pragma GCC unroll 10
+  for (int j = 0; j < ld; j += 4) {
     o[j] = c * x[j], o[j + 1] = c * x[j + 1];
     o[j + 2] = c * x[j + 2], o[j + 3] = c * x[j + 3];
   }
 }
 
-static inline void blk_axpy(double *restrict o, double c, const double *restrict x, int b0,
-                            int b1)
+static inline void vaxpy(double *restrict o, double c, const double *restrict x, const int ld)
 {
-  for (int j = 4 * b0; j < 4 * b1; j += 4) {
+#pragma GCC unroll 10
+  for (int j = 0; j < ld; j += 4) {
     o[j] += c * x[j], o[j + 1] += c * x[j + 1];
     o[j + 2] += c * x[j + 2], o[j + 3] += c * x[j + 3];
   }
 }
 
-static const double *grad_of(const ro_ad_tape *T, int k)
-{
-  return T->g + (size_t)k * (size_t)T->ld;
-}
-
 /* ---- forward sweep ---------------------------------------------------------------------- */
 
-/* Node k's gradient sum_p d_p g(par_p) over the union of the parents' ranges. */
-static inline void combine(ro_ad_tape *T, int k)
+/* Gradients of nodes done..len-1: g_k = sum_p d_p g_par(p) (inputs have theirs). */
+static inline void forward_ld(ro_ad_tape *T, const int ld)
 {
-  const int *par = T->par + k * RO_AD_MAXP, np = T->np[k];
-  const double *d = T->dp + k * RO_AD_MAXP;
-  double *o = T->g + (size_t)k * (size_t)T->ld;
-  int p0 = par[0], lo0 = T->lo[p0], hi0 = T->hi[p0], lo = lo0, hi = hi0;
-  for (int p = 1; p < np; p++) {
-    if (T->lo[par[p]] < lo) lo = T->lo[par[p]];
-    if (T->hi[par[p]] > hi) hi = T->hi[par[p]];
+  for (int k = T->done; k < T->len; k++) {
+    const int np = T->np[k], *par = T->par + k * RO_AD_MAXP;
+    const double *d = T->dp + k * RO_AD_MAXP;
+    if (!np) continue;
+    double *o = T->g + (size_t)k * (size_t)ld;
+    vset(o, d[0], T->g + (size_t)par[0] * (size_t)ld, ld);
+    for (int p = 1; p < np; p++) vaxpy(o, d[p], T->g + (size_t)par[p] * (size_t)ld, ld);
   }
-  blk_zero(o, lo, lo0);
-  blk_set(o, d[0], grad_of(T, p0), lo0, hi0);
-  blk_zero(o, hi0, hi);
-  for (int p = 1; p < np; p++) blk_axpy(o, d[p], grad_of(T, par[p]), T->lo[par[p]], T->hi[par[p]]);
-  T->lo[k] = (unsigned char)lo, T->hi[k] = (unsigned char)hi;
 }
 
 void ro_ad_forward(ro_ad_tape *T)
 {
-  for (int k = T->done; k < T->len; k++)
-    if (T->np[k]) combine(T, k);
+  switch (T->ld) {
+  case 4: forward_ld(T, 4); break;
+  case 8: forward_ld(T, 8); break;
+  case 12: forward_ld(T, 12); break;
+  case 16: forward_ld(T, 16); break;
+  case 20: forward_ld(T, 20); break;
+  case 24: forward_ld(T, 24); break;
+  case 28: forward_ld(T, 28); break;
+  case 32: forward_ld(T, 32); break;
+  case 36: forward_ld(T, 36); break;
+  default: forward_ld(T, T->ld); break;
+  }
   T->done = T->len;
 }
 
 void ro_ad_grad(ro_ad_tape *T, ro_ad a, double *out)
 {
   double s;
-  int lo, hi;
-  const double *g = ro_ad_gblocks(T, a, &s, &lo, &hi);
-  for (int j = 0; j < T->n; j++) out[j] = g && j >= 4 * lo && j < 4 * hi ? s * g[j] : 0.0;
+  const double *g = ro_ad_gptr(T, a, &s);
+  for (int j = 0; j < T->n; j++) out[j] = g ? s * g[j] : 0.0;
 }
 
 /* ---- recording ---------------------------------------------------------------------------- */
@@ -143,12 +140,10 @@ ro_ad ro_ad_in_slow(ro_ad_tape *T, double v, int k)
   int i = take(T);
   if (i < 0) return ro_ad_c(v);
   double *o = T->g + (size_t)i * (size_t)T->ld;
-  int b = k / 4;
-  blk_zero(o, b, b + 1);
+  memset(o, 0, sizeof(double) * (size_t)T->ld);
   o[k] = 1.0;
-  T->lo[i] = (unsigned char)b, T->hi[i] = (unsigned char)(b + 1);
   T->np[i] = T->nh[i] = 0;
-  T->adj[i] = 0.0, T->glo[i] = T->ghi[i] = 0;
+  T->adj[i] = 0.0, T->gon[i] = 0;
   T->in[k] = i;
   return ro_ad_mk(v, i);
 }
@@ -170,7 +165,7 @@ static ro_ad finish(ro_ad_tape *T, int k, double v, int m, int h)
     return ro_ad_like(T, v, T->dp[k * RO_AD_MAXP], ro_ad_mk(0.0, T->par[k * RO_AD_MAXP]));
   T->len++;
   T->np[k] = (unsigned char)m, T->nh[k] = (unsigned char)h;
-  T->adj[k] = 0.0, T->glo[k] = T->ghi[k] = 0;
+  T->adj[k] = 0.0, T->gon[k] = 0;
   return ro_ad_mk(v, k);
 }
 
@@ -242,54 +237,61 @@ ro_ad ro_ad_sop_slow(ro_ad_tape *T, double v, int np, const double *c, const ro_
 
 /* ---- the Hessian ---------------------------------------------------------------------- */
 
-/* Second-order adjoint of node p += c x over x's blocks [b0, b1) (growing p's range). */
-static void gd_axpy(ro_ad_tape *T, int p, double c, const double *x, int b0, int b1)
+/* Second-order adjoint of node p += c x (the first write sets it). */
+static inline void gd_axpy(ro_ad_tape *T, const int ld, int p, double c, const double *x)
 {
-  double *o = T->gd + (size_t)p * (size_t)T->ld;
-  int lo = T->glo[p], hi = T->ghi[p];
-  if (lo == hi) {
-    blk_set(o, c, x, b0, b1);
-    T->glo[p] = (unsigned char)b0, T->ghi[p] = (unsigned char)b1;
+  double *o = T->gd + (size_t)p * (size_t)ld;
+  if (!T->gon[p]) {
+    T->gon[p] = 1;
+    vset(o, c, x, ld);
     return;
   }
-  if (b0 < lo) blk_zero(o, b0, lo), T->glo[p] = (unsigned char)b0;
-  if (b1 > hi) blk_zero(o, hi, b1), T->ghi[p] = (unsigned char)b1;
-  blk_axpy(o, c, x, b0, b1);
+  vaxpy(o, c, x, ld);
 }
 
-/* Node k's share of the sweep: its adjoint and second-order adjoint to its parents
- * (ad.h). */
-static void sweep_node(ro_ad_tape *T, int k)
+/* The reverse sweep (ad.h): adjoints and second-order adjoints to the parents. */
+static inline void reverse_ld(ro_ad_tape *T, const int ld)
 {
-  const int *par = T->par + k * RO_AD_MAXP;
-  const double *dp = T->dp + k * RO_AD_MAXP, w = T->adj[k];
-  if (T->glo[k] < T->ghi[k]) {
-    const double *a = T->gd + (size_t)k * (size_t)T->ld;
-    for (int q = 0; q < T->np[k]; q++) gd_axpy(T, par[q], dp[q], a, T->glo[k], T->ghi[k]);
-  }
-  if (w == 0.0) return;
-  for (int q = 0; q < T->np[k]; q++) T->adj[par[q]] += w * dp[q];
-  for (int t = 0; t < T->nh[k]; t++) {
-    const unsigned char *s = T->hs + (k * RO_AD_MAXH + t) * 2;
-    int a = par[s[0]], b = par[s[1]];
-    double h = w * T->hv[k * RO_AD_MAXH + t];
-    gd_axpy(T, a, h, grad_of(T, b), T->lo[b], T->hi[b]);
-    if (s[0] != s[1]) gd_axpy(T, b, h, grad_of(T, a), T->lo[a], T->hi[a]);
+  for (int k = T->len - 1; k >= 0; k--) {
+    const int *par = T->par + k * RO_AD_MAXP;
+    const double *dp = T->dp + k * RO_AD_MAXP, w = T->adj[k];
+    if (T->gon[k]) {
+      const double *a = T->gd + (size_t)k * (size_t)ld;
+      for (int q = 0; q < T->np[k]; q++) gd_axpy(T, ld, par[q], dp[q], a);
+    }
+    if (w == 0.0) continue;
+    for (int q = 0; q < T->np[k]; q++) T->adj[par[q]] += w * dp[q];
+    for (int t = 0; t < T->nh[k]; t++) {
+      const unsigned char *s = T->hs + (k * RO_AD_MAXH + t) * 2;
+      int a = par[s[0]], b = par[s[1]];
+      double h = w * T->hv[k * RO_AD_MAXH + t];
+      gd_axpy(T, ld, a, h, T->g + (size_t)b * (size_t)ld);
+      if (s[0] != s[1]) gd_axpy(T, ld, b, h, T->g + (size_t)a * (size_t)ld);
+    }
   }
 }
 
 void ro_ad_hessian(ro_ad_tape *T, double *H)
 {
   ro_ad_forward(T);
-  for (int k = T->len - 1; k >= 0; k--)
-    if (T->adj[k] != 0.0 || T->glo[k] < T->ghi[k]) sweep_node(T, k);
+  switch (T->ld) {
+  case 4: reverse_ld(T, 4); break;
+  case 8: reverse_ld(T, 8); break;
+  case 12: reverse_ld(T, 12); break;
+  case 16: reverse_ld(T, 16); break;
+  case 20: reverse_ld(T, 20); break;
+  case 24: reverse_ld(T, 24); break;
+  case 28: reverse_ld(T, 28); break;
+  case 32: reverse_ld(T, 32); break;
+  case 36: reverse_ld(T, 36); break;
+  default: reverse_ld(T, T->ld); break;
+  }
   /* row i of the Hessian: the second-order adjoint of input i */
   for (int i = 0; i < T->n; i++) {
     int k = T->in[i];
-    if (k < 0) continue;
+    if (k < 0 || !T->gon[k]) continue;
     const double *a = T->gd + (size_t)k * (size_t)T->ld;
     double *row = H + i * (i + 1) / 2;
-    int j1 = 4 * T->ghi[k] < i + 1 ? 4 * T->ghi[k] : i + 1;
-    for (int j = 4 * T->glo[k]; j < j1; j++) row[j] += a[j];
+    for (int j = 0; j <= i; j++) row[j] += a[j];
   }
 }

@@ -29,7 +29,7 @@
 /* Largest number of local inputs of one pass (a multiple of 4). */
 #define RO_AD_MAXN 40
 /* Largest number of parents of a node, and of second-partial terms. */
-#define RO_AD_MAXP 8
+#define RO_AD_MAXP 12
 #define RO_AD_MAXH 4
 
 /* Modes of a pass. */
@@ -52,9 +52,8 @@ typedef struct ro_ad_alias {
 
 /* A tape: per node its parents and partials, recorded as the pass runs; the gradients
  * are computed when first asked for, in one forward sweep over the recorded nodes
- * (ro_ad_forward), and stored in blocks of four entries: node k's gradient holds blocks
- * lo[k] <= b < hi[k] (entries outside are zero and not stored), the local inputs being
- * ordered so that these ranges are short (veh_groups.c). */
+ * (ro_ad_forward).  Gradients are dense over the padded stride ld: the kernels are
+ * compiled for each stride, unrolled and vectorised (ad.c). */
 typedef struct ro_ad_tape {
   int mode;           /* RO_AD_VAL, RO_AD_GRAD or RO_AD_HESS */
   int n;              /* local inputs of the pass (<= RO_AD_MAXN) */
@@ -63,7 +62,6 @@ typedef struct ro_ad_tape {
   int done;           /* nodes whose gradients are computed */
   int overflow;       /* 1 once a pass needed more than cap nodes */
   double *g;          /* [cap * RO_AD_MAXN] gradients, node k at g + k * ld */
-  unsigned char *lo, *hi; /* [cap] block range of each gradient */
   unsigned char *np;  /* [cap] number of parents (0: an input) */
   unsigned char *nh;  /* [cap] number of second-partial terms */
   int *par;           /* [cap * RO_AD_MAXP] parents */
@@ -73,8 +71,7 @@ typedef struct ro_ad_tape {
                          (i < j: the term stands for both (i, j) and (j, i)) */
   double *adj;        /* [cap] adjoints of the reverse sweep */
   double *gd;         /* [cap * RO_AD_MAXN] second-order adjoints d adj / dP (stride ld) */
-  unsigned char *glo, *ghi; /* [cap] block range of each second-order adjoint (empty:
-                               none yet) */
+  unsigned char *gon; /* [cap] 1 once a node's second-order adjoint holds a value */
   int in[RO_AD_MAXN]; /* node of each input of the pass (-1: none yet) */
   ro_ad_alias *al;    /* [cap] aliases */
   int nal;            /* aliases used */
@@ -109,24 +106,20 @@ static inline void ro_ad_seed(ro_ad_tape *T, ro_ad a, double w)
   int k = ro_ad_base(T, a, &s);
   if (k >= 0) T->adj[k] += w * s;
 }
-/* a's gradient: its node's stored blocks [*lo, *hi) (NULL for a constant) and the scale
- * *s to apply to them. */
-static inline const double *ro_ad_gblocks(ro_ad_tape *T, ro_ad a, double *s, int *lo, int *hi)
+/* a's gradient (stride ld) and the scale *s to apply to it; NULL for a constant. */
+static inline const double *ro_ad_gptr(ro_ad_tape *T, ro_ad a, double *s)
 {
   int k = ro_ad_base(T, a, s);
-  *lo = *hi = 0;
   if (k < 0) return NULL;
   if (T->done < T->len) ro_ad_forward(T);
-  *lo = T->lo[k], *hi = T->hi[k];
   return T->g + (size_t)k * (size_t)T->ld;
 }
 /* Entry j of a's gradient (0 for a constant). */
 static inline double ro_ad_dj(ro_ad_tape *T, ro_ad a, int j)
 {
   double s;
-  int lo, hi;
-  const double *g = ro_ad_gblocks(T, a, &s, &lo, &hi);
-  return g && j >= 4 * lo && j < 4 * hi ? s * g[j] : 0.0;
+  const double *g = ro_ad_gptr(T, a, &s);
+  return g ? s * g[j] : 0.0;
 }
 /* a's gradient into out[n] (zeros for a constant). */
 void ro_ad_grad(ro_ad_tape *T, ro_ad a, double *out);

@@ -174,5 +174,5 @@ void veh_place_in(veh_ctx *c, const veh_bst *a, const veh_bst *b, veh_place *p)
 
 kv3 veh_point_at(veh_ctx *c, const veh_place *p, const double *rho)
 {
-  return kv3_add(c->T, p->c, kv_ori_apply(c->T, &p->o, kv3_const(rho)));
+  return kv_ori_apply_at(c->T, &p->o, kv3_const(rho), &p->c);
 }

@@ -140,16 +140,40 @@ typedef struct kvori {
   kvrot r;
 } kvori;
 
-/* Vector from the oriented frame to H: R_x(phi) v + eps x (R_x(phi) v). */
+/* Component i of w + sg (a x w) (+ c_i when c is given), sg = +-1, and its rate: one
+ * node each.  The sums are formed in the order of kv_cross then kv3_add (or kv3_sub for
+ * sg = -1), so the values are those of the separate operations to the last bit: the
+ * products first (negated exactly for sg = -1), then w_i, then c_i. */
+static inline kv kv_cross_add(ro_ad_tape *T, kv3 a, kv3 w, int i, double sg, const kv3 *c)
+{
+  int j = (i + 1) % 3, k = (i + 2) % 3, nl = c ? 2 : 1;
+  const double k2[2] = {sg, -sg}, k4[4] = {sg, sg, -sg, -sg}, l[2] = {1.0, 1.0};
+  const ro_ad x1[2] = {a.c[j].x, a.c[k].x}, y1[2] = {w.c[k].x, w.c[j].x};
+  const ro_ad x2[4] = {a.c[j].d, a.c[j].x, a.c[k].d, a.c[k].x};
+  const ro_ad y2[4] = {w.c[k].x, w.c[k].d, w.c[j].x, w.c[j].d};
+  const ro_ad ux[2] = {w.c[i].x, c ? c->c[i].x : ro_ad_c(0.0)};
+  const ro_ad ud[2] = {w.c[i].d, c ? c->c[i].d : ro_ad_c(0.0)};
+  return kv_make(ro_ad_sop(T, 2, k2, x1, y1, nl, l, ux), ro_ad_sop(T, 4, k4, x2, y2, nl, l, ud));
+}
+
+/* Vector from the oriented frame to H: R_x(phi) v + eps x (R_x(phi) v), plus c when
+ * given (a point: its position in H and velocity). */
+static inline kv3 kv_ori_apply_at(ro_ad_tape *T, const kvori *o, kv3 v, const kv3 *c)
+{
+  kv3 w = kv_rotx(T, &o->r, v), out;
+  for (int i = 0; i < 3; i++) out.c[i] = kv_cross_add(T, o->eps, w, i, 1.0, c);
+  return out;
+}
 static inline kv3 kv_ori_apply(ro_ad_tape *T, const kvori *o, kv3 v)
 {
-  kv3 w = kv_rotx(T, &o->r, v);
-  return kv3_add(T, w, kv_cross(T, o->eps, w));
+  return kv_ori_apply_at(T, o, v, NULL);
 }
 /* Vector from H to the oriented frame: R_x(phi)^T (v - eps x v). */
 static inline kv3 kv_ori_inv(ro_ad_tape *T, const kvori *o, kv3 v)
 {
-  return kv_rotx_t(T, &o->r, kv3_sub(T, v, kv_cross(T, o->eps, v)));
+  kv3 u;
+  for (int i = 0; i < 3; i++) u.c[i] = kv_cross_add(T, o->eps, v, i, -1.0, NULL);
+  return kv_rotx_t(T, &o->r, u);
 }
 
 #endif
