@@ -125,22 +125,35 @@ int veh_eval_raw(veh_model *m, const double *x, const double *g, double *f, doub
   return 0;
 }
 
-/* Project the (n + k)-dimensional packed Hessian Hf onto P: Z^T Hf Z, Z = [I; dN]. */
+/* Project the (n + k)-dimensional packed Hessian Hf onto P: Z^T Hf Z, Z = [I; dN]:
+ * H_ij = Hf_ij + sum_a (u_a,i dN_a,j + dN_a,i u_a,j) + sum_b w_b,i dN_b,j with the cross
+ * blocks u_a,i = Hf(i, n + a) and w_b,i = sum_a dN_a,i Hf(n + a, n + b), k <= 2. */
 static void project(int n, int k, const double *Hf, const double *dN, double *H)
 {
-  int N = n + k;
-#define HF(i, j) ((i) >= (j) ? Hf[(i) * ((i) + 1) / 2 + (j)] : Hf[(j) * ((j) + 1) / 2 + (i)])
-  for (int i = 0; i < n; i++)
-    for (int j = 0; j <= i; j++) {
-      double s = HF(i, j);
+  double u[2][RO_AD_MAXN], w[2][RO_AD_MAXN];
+  for (int a = 0; a < k; a++) {
+    const double *row = Hf + (n + a) * (n + a + 1) / 2;
+    for (int i = 0; i < n; i++) u[a][i] = row[i];
+  }
+  for (int b = 0; b < k; b++)
+    for (int i = 0; i < n; i++) {
+      double s = 0.0;
       for (int a = 0; a < k; a++) {
-        s += HF(i, n + a) * dN[a * n + j] + dN[a * n + i] * HF(n + a, j);
-        for (int b = 0; b < k; b++) s += dN[a * n + i] * HF(n + a, n + b) * dN[b * n + j];
+        int r = n + (a > b ? a : b), c = n + (a > b ? b : a);
+        s += dN[a * n + i] * Hf[r * (r + 1) / 2 + c];
       }
-      H[i * (i + 1) / 2 + j] = s;
+      w[b][i] = s;
     }
-  (void)N;
-#undef HF
+  for (int i = 0; i < n; i++) {
+    const double *hi = Hf + i * (i + 1) / 2;
+    double *o = H + i * (i + 1) / 2;
+    for (int j = 0; j <= i; j++) {
+      double s = hi[j];
+      for (int a = 0; a < k; a++)
+        s += u[a][i] * dN[a * n + j] + dN[a * n + i] * u[a][j] + w[a][i] * dN[a * n + j];
+      o[j] = s;
+    }
+  }
 }
 
 /* Seeds: the weight of each row (wf / v for the states' rows), and lambda for the
