@@ -21,8 +21,9 @@ ro_status veh_statics(veh_model *m, ro_error *err);
 ro_status veh_patterns(veh_model *m, ro_error *err);
 
 /* The model's evaluation without the final division of the state rows by v (the rows
- * hold time rates), and its Hessian (veh_eval.c).  Return 0, > 0 recoverable, < 0
- * internal (tape overflow). */
+ * hold time rates), and its Hessian (veh_eval.c).  Return 0, > 0 recoverable (no
+ * convergence of the normal forces, a non-finite Jacobian entry), < 0 internal (tape
+ * overflow). */
 int veh_eval_raw(veh_model *m, const double *x, const double *g, double *f, double *y,
                  double *fx, double *fg, double *yx, double *yg);
 int veh_hess_raw(veh_model *m, const double *x, const double *g, const double *wf,

@@ -65,23 +65,43 @@ static int implicit_step(const veh_ctx *c, double *dN)
   return 0;
 }
 
-/* Gradient over P of a node (projected through dN when the group is implicit). */
-static void total_grad(const veh_ctx *c, ro_ad a, const double *dN, double *out)
+/* Gradient over P of a node (projected through dN when the group is implicit); 0 for a
+ * constant. */
+static int total_grad(const veh_ctx *c, ro_ad a, const double *dN, double *out)
 {
   int n = c->G->n;
-  double g[RO_AD_MAXN];
-  ro_ad_grad(c->T, a, g);
-  for (int j = 0; j < n; j++) out[j] = g[j];
-  for (int i = 0; dN && i < c->G->nimp; i++)
-    for (int j = 0; j < n; j++) out[j] += g[n + i] * dN[i * n + j];
+  double s;
+  const double *g = ro_ad_gptr(c->T, a, &s);
+  if (!g) return 0;
+  for (int j = 0; j < n; j++) out[j] = s * g[j];
+  for (int i = 0; dN && i < c->G->nimp; i++) {
+    double gi = s * g[n + i];
+    for (int j = 0; j < n; j++) out[j] += gi * dN[i * n + j];
+  }
+  return 1;
 }
 
-/* Add the group's rows into f, y and the dense Jacobians. */
-static void scatter(veh_model *m, const veh_ctx *c, const double *dN, double *f, double *y,
-                    double *fx, double *fg, double *yx, double *yg)
+/* The group's local inputs split by block: local index and global column of the states
+ * (into *nsx) and of the samples. */
+static void split_inputs(const veh_model *m, const veh_group *G, int *nsx, int *jx, int *cx,
+                         int *nsg, int *jg, int *cg)
 {
-  const veh_group *G = c->G;
-  double gr[RO_AD_MAXN];
+  *nsx = *nsg = 0;
+  for (int j = 0; j < G->n; j++) {
+    int col = G->in[j];
+    if (col < m->nx) jx[*nsx] = j, cx[(*nsx)++] = col;
+    else jg[*nsg] = j, cg[(*nsg)++] = col - m->nx;
+  }
+}
+
+/* Add the group's rows into f, y and the dense Jacobians; nonzero if a Jacobian entry
+ * is not finite (x * 0 is NaN exactly for a non-finite x). */
+static int scatter(veh_model *m, const veh_ctx *c, const double *dN, double *f, double *y,
+                   double *fx, double *fg, double *yx, double *yg)
+{
+  double gr[RO_AD_MAXN], chk = 0.0;
+  int nsx = 0, nsg = 0, jx[RO_AD_MAXN], cx[RO_AD_MAXN], jg[RO_AD_MAXN], cg[RO_AD_MAXN];
+  if (fx || fg || yx || yg) split_inputs(m, c->G, &nsx, jx, cx, &nsg, jg, cg);
   for (int k = 0; k < c->nrow; k++) {
     int r = c->row[k];
     ro_ad a = c->acc[r];
@@ -89,16 +109,12 @@ static void scatter(veh_model *m, const veh_ctx *c, const double *dN, double *f,
     if (isf && f) f[ro] += a.v;
     if (!isf && y) y[ro] += a.v;
     double *J1 = isf ? fx : yx, *J2 = isf ? fg : yg;
-    int ld = isf ? m->nx : m->ny;
-    if (!J1 && !J2) continue;
-    total_grad(c, a, dN, gr);
-    for (int j = 0; j < G->n; j++) {
-      int col = G->in[j];
-      if (col < m->nx) {
-        if (J1) J1[ro + ld * col] += gr[j];
-      } else if (J2) J2[ro + ld * (col - m->nx)] += gr[j];
-    }
+    size_t ld = (size_t)(isf ? m->nx : m->ny);
+    if ((!J1 && !J2) || !total_grad(c, a, dN, gr)) continue;
+    for (int q = 0; J1 && q < nsx; q++) J1[ro + ld * cx[q]] += gr[jx[q]], chk += gr[jx[q]] * 0.0;
+    for (int q = 0; J2 && q < nsg; q++) J2[ro + ld * cg[q]] += gr[jg[q]], chk += gr[jg[q]] * 0.0;
   }
+  return isnan(chk);
 }
 
 static void zero(double *a, size_t n)
@@ -120,7 +136,7 @@ int veh_eval_raw(veh_model *m, const double *x, const double *g, double *f, doub
     if (rc) return rc;
     int imp = m->grp[gi].nimp > 0 && mode != RO_AD_VAL;
     if (imp && implicit_step(&c, dN)) return 1;
-    scatter(m, &c, imp ? dN : NULL, f, y, fx, fg, yx, yg);
+    if (scatter(m, &c, imp ? dN : NULL, f, y, fx, fg, yx, yg)) return 1;
   }
   return 0;
 }

@@ -15,22 +15,28 @@ static int finite_all(const double *a, size_t n)
   return !isnan(s);
 }
 
+/* J *= s over the entries of pattern P (rows ld): the others are zero. */
+static void scale_pattern(const ro_csc *P, double *J, double s)
+{
+  if (!J) return;
+  for (int c = 0; c < P->n; c++)
+    for (int k = P->p[c]; k < P->p[c + 1]; k++) J[P->i[k] + (size_t)P->m * c] *= s;
+}
+
 static int veh_eval(void *data, double s, const double *x, const double *g, double *f,
                     double *y, double *fx, double *fg, double *yx, double *yg)
 {
   veh_model *m = data;
   (void)s;
+  /* the Jacobians' finiteness is checked as they are assembled */
   int rc = veh_eval_raw(m, x, g, f, y, fx, fg, yx, yg);
   if (rc) return rc;
   double iv = 1.0 / m->v;
-  size_t nx = (size_t)m->nx, ng = (size_t)m->ng, ny = (size_t)m->ny;
   /* dX/ds = (dX/dt)/v: the state rows */
-  for (size_t i = 0; f && i < nx; i++) f[i] *= iv;
-  for (size_t k = 0; fx && k < nx * nx; k++) fx[k] *= iv;
-  for (size_t k = 0; fg && k < nx * ng; k++) fg[k] *= iv;
-  int ok = finite_all(f, nx) && finite_all(y, ny) && finite_all(fx, nx * nx) &&
-           finite_all(fg, nx * ng) && finite_all(yx, ny * nx) && finite_all(yg, ny * ng);
-  return ok ? 0 : 1;
+  for (int i = 0; f && i < m->nx; i++) f[i] *= iv;
+  scale_pattern(m->pat[0], fx, iv);
+  scale_pattern(m->pat[1], fg, iv);
+  return finite_all(f, (size_t)m->nx) && finite_all(y, (size_t)m->ny) ? 0 : 1;
 }
 
 static int veh_hess(void *data, double s, const double *x, const double *g, const double *wf,
