@@ -8,6 +8,22 @@
 #include "ad.h"
 #include "railopt/alloc.h"
 
+/* The two sweeps are also compiled for AVX2 where GCC can choose at load time (an ifunc
+ * on x86-64): four doubles per instruction instead of two.  The arithmetic is the same
+ * (no contraction into fused multiply-adds in ISO C mode), so the results are identical
+ * to the last bit on either path. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define RO_AD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define RO_AD_CLONES
+#endif
+/* The kernels of a constant stride are inlined into every case of the switches. */
+#if defined(__GNUC__)
+#define RO_AD_KERNEL static inline __attribute__((always_inline))
+#else
+#define RO_AD_KERNEL static inline
+#endif
+
 ro_ad_tape *ro_ad_tape_alloc(int cap)
 {
   ro_ad_tape *T = ro_calloc(1, sizeof *T);
@@ -64,7 +80,7 @@ static int take(ro_ad_tape *T)
 
 /* o = c x and o += c x over ld entries, in blocks of four (the form GCC's SLP pass
  * vectorises). */
-static inline void vset(double *restrict o, double c, const double *restrict x, const int ld)
+RO_AD_KERNEL void vset(double *restrict o, double c, const double *restrict x, const int ld)
 {
 #pragma GCC unroll 10
   for (int j = 0; j < ld; j += 4) {
@@ -73,7 +89,7 @@ static inline void vset(double *restrict o, double c, const double *restrict x, 
   }
 }
 
-static inline void vaxpy(double *restrict o, double c, const double *restrict x, const int ld)
+RO_AD_KERNEL void vaxpy(double *restrict o, double c, const double *restrict x, const int ld)
 {
 #pragma GCC unroll 10
   for (int j = 0; j < ld; j += 4) {
@@ -85,7 +101,7 @@ static inline void vaxpy(double *restrict o, double c, const double *restrict x,
 /* ---- forward sweep ---------------------------------------------------------------------- */
 
 /* Gradients of nodes done..len-1: g_k = sum_p d_p g_par(p) (inputs have theirs). */
-static inline void forward_ld(ro_ad_tape *T, const int ld)
+RO_AD_KERNEL void forward_ld(ro_ad_tape *T, const int ld)
 {
   for (int k = T->done; k < T->len; k++) {
     const int np = T->np[k], *par = T->par + k * RO_AD_MAXP;
@@ -97,7 +113,7 @@ static inline void forward_ld(ro_ad_tape *T, const int ld)
   }
 }
 
-void ro_ad_forward(ro_ad_tape *T)
+RO_AD_CLONES void ro_ad_forward(ro_ad_tape *T)
 {
   switch (T->ld) {
   case 4: forward_ld(T, 4); break;
@@ -238,7 +254,7 @@ ro_ad ro_ad_sop_slow(ro_ad_tape *T, double v, int np, const double *c, const ro_
 /* ---- the Hessian ---------------------------------------------------------------------- */
 
 /* Second-order adjoint of node p += c x (the first write sets it). */
-static inline void gd_axpy(ro_ad_tape *T, const int ld, int p, double c, const double *x)
+RO_AD_KERNEL void gd_axpy(ro_ad_tape *T, const int ld, int p, double c, const double *x)
 {
   double *o = T->gd + (size_t)p * (size_t)ld;
   if (!T->gon[p]) {
@@ -250,7 +266,7 @@ static inline void gd_axpy(ro_ad_tape *T, const int ld, int p, double c, const d
 }
 
 /* The reverse sweep (ad.h): adjoints and second-order adjoints to the parents. */
-static inline void reverse_ld(ro_ad_tape *T, const int ld)
+RO_AD_KERNEL void reverse_ld(ro_ad_tape *T, const int ld)
 {
   for (int k = T->len - 1; k >= 0; k--) {
     const int *par = T->par + k * RO_AD_MAXP;
@@ -271,7 +287,7 @@ static inline void reverse_ld(ro_ad_tape *T, const int ld)
   }
 }
 
-void ro_ad_hessian(ro_ad_tape *T, double *H)
+RO_AD_CLONES void ro_ad_hessian(ro_ad_tape *T, double *H)
 {
   ro_ad_forward(T);
   switch (T->ld) {
