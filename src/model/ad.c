@@ -180,8 +180,8 @@ static ro_ad finish(ro_ad_tape *T, int k, double v, int m, int h)
   if (m == 1 && h == 0)
     return ro_ad_like(T, v, T->dp[k * RO_AD_MAXP], ro_ad_mk(0.0, T->par[k * RO_AD_MAXP]));
   T->len++;
-  T->np[k] = (unsigned char)m, T->nh[k] = (unsigned char)h;
-  T->adj[k] = 0.0, T->gon[k] = 0;
+  T->np[k] = (unsigned char)m;
+  if (T->mode == RO_AD_HESS) T->nh[k] = (unsigned char)h, T->adj[k] = 0.0, T->gon[k] = 0;
   return ro_ad_mk(v, k);
 }
 
@@ -201,10 +201,43 @@ ro_ad ro_ad_node_slow(ro_ad_tape *T, double v, ro_ad a, double da, ro_ad b, doub
   unsigned char *S = T->hs + k * RO_AD_MAXH * 2, sb = (unsigned char)ua;
   if (ua) P[m] = ai, D[m++] = da * as;
   if (ub) P[m] = bi, D[m++] = db * bs;
+  if (T->mode != RO_AD_HESS) return finish(T, k, v, m, haa != 0.0 || hab != 0.0 || hbb != 0.0);
   if (haa != 0.0) S[2 * h] = S[2 * h + 1] = 0, H[h++] = haa * as * as;
   if (hab != 0.0) S[2 * h] = 0, S[2 * h + 1] = 1, H[h++] = hab * as * bs;
   if (hbb != 0.0) S[2 * h] = S[2 * h + 1] = sb, H[h++] = hbb * bs * bs;
   return finish(T, k, v, m, h);
+}
+
+ro_ad ro_ad_mul_slow(ro_ad_tape *T, double v, ro_ad a, ro_ad b)
+{
+  if (a.i == -1) return ro_ad_like(T, v, a.v, b);
+  if (b.i == -1) return ro_ad_like(T, v, b.v, a);
+  int k = slot(T);
+  if (k < 0) return ro_ad_c(v);
+  int *P = T->par + k * RO_AD_MAXP;
+  double *D = T->dp + k * RO_AD_MAXP, as, bs;
+  P[0] = ro_ad_base(T, a, &as), P[1] = ro_ad_base(T, b, &bs);
+  D[0] = b.v * as, D[1] = a.v * bs;
+  if (T->mode == RO_AD_HESS) {
+    T->hs[k * RO_AD_MAXH * 2] = 0, T->hs[k * RO_AD_MAXH * 2 + 1] = 1;
+    T->hv[k * RO_AD_MAXH] = as * bs;
+  }
+  return finish(T, k, v, 2, 1);
+}
+
+ro_ad ro_ad_f1_slow(ro_ad_tape *T, double v, ro_ad a, double d1, double d2)
+{
+  if (d2 == 0.0) return ro_ad_like(T, v, d1, a);
+  int k = slot(T);
+  if (k < 0) return ro_ad_c(v);
+  double as;
+  T->par[k * RO_AD_MAXP] = ro_ad_base(T, a, &as);
+  T->dp[k * RO_AD_MAXP] = d1 * as;
+  if (T->mode == RO_AD_HESS) {
+    T->hs[k * RO_AD_MAXH * 2] = T->hs[k * RO_AD_MAXH * 2 + 1] = 0;
+    T->hv[k * RO_AD_MAXH] = d2 * as * as;
+  }
+  return finish(T, k, v, 1, 1);
 }
 
 ro_ad ro_ad_lin2_slow(ro_ad_tape *T, double v, ro_ad a, double ca, ro_ad b, double cb)
@@ -223,7 +256,7 @@ ro_ad ro_ad_sop_slow(ro_ad_tape *T, double v, int np, const double *c, const ro_
 {
   int k = slot(T);
   if (k < 0) return ro_ad_c(v);
-  int *P = T->par + k * RO_AD_MAXP, m = 0, h = 0;
+  int *P = T->par + k * RO_AD_MAXP, m = 0, h = 0, hess = T->mode == RO_AD_HESS;
   double *D = T->dp + k * RO_AD_MAXP, *H = T->hv + k * RO_AD_MAXH;
   unsigned char *S = T->hs + k * RO_AD_MAXH * 2;
   for (int q = 0; q < np; q++) {
@@ -234,9 +267,11 @@ ro_ad ro_ad_sop_slow(ro_ad_tape *T, double v, int np, const double *c, const ro_
     if (c[q] == 0.0) continue;
     if (ia >= 0 && ib >= 0) {
       P[m] = ia, D[m] = da, P[m + 1] = ib, D[m + 1] = db;
-      S[2 * h] = (unsigned char)m, S[2 * h + 1] = (unsigned char)(m + 1);
-      H[h++] = c[q] * sa * sb;
-      m += 2;
+      if (hess) {
+        S[2 * h] = (unsigned char)m, S[2 * h + 1] = (unsigned char)(m + 1);
+        H[h] = c[q] * sa * sb;
+      }
+      h++, m += 2;
     } else if (ia >= 0 && da != 0.0) {
       P[m] = ia, D[m++] = da;
     } else if (ib >= 0 && db != 0.0) {

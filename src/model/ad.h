@@ -213,9 +213,14 @@ static inline ro_ad ro_ad_lin(ro_ad_tape *T, double ca, ro_ad a, double cb, ro_a
   return ro_ad_lin2(T, ca * a.v + cb * b.v, a, ca, b, cb);
 }
 static inline ro_ad ro_ad_neg(ro_ad_tape *T, ro_ad a) { return ro_ad_scale(T, -1.0, a); }
+/* a b, and f(a) with f' = d1, f'' = d2: the common nodes' shorter recording paths. */
+ro_ad ro_ad_mul_slow(ro_ad_tape *T, double v, ro_ad a, ro_ad b);
+ro_ad ro_ad_f1_slow(ro_ad_tape *T, double v, ro_ad a, double d1, double d2);
 static inline ro_ad ro_ad_mul(ro_ad_tape *T, ro_ad a, ro_ad b)
 {
-  return ro_ad_node(T, a.v * b.v, a, b.v, b, a.v, 0.0, 1.0, 0.0);
+  double v = a.v * b.v;
+  if (T->mode == RO_AD_VAL || (a.i == -1 && b.i == -1)) return ro_ad_c(v);
+  return ro_ad_mul_slow(T, v, a, b);
 }
 static inline ro_ad ro_ad_div(ro_ad_tape *T, ro_ad a, ro_ad b)
 {
@@ -238,7 +243,8 @@ static inline ro_ad ro_ad_det2(ro_ad_tape *T, ro_ad a, ro_ad b, ro_ad c, ro_ad d
 /* Generic unary function with value f, first and second derivatives d1, d2. */
 static inline ro_ad ro_ad_f1(ro_ad_tape *T, ro_ad a, double f, double d1, double d2)
 {
-  return ro_ad_node(T, f, a, d1, ro_ad_c(0.0), 0.0, d2, 0.0, 0.0);
+  if (T->mode == RO_AD_VAL || a.i == -1) return ro_ad_c(f);
+  return ro_ad_f1_slow(T, f, a, d1, d2);
 }
 static inline ro_ad ro_ad_sq(ro_ad_tape *T, ro_ad a)
 {
