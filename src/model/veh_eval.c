@@ -65,18 +65,29 @@ static int implicit_step(const veh_ctx *c, double *dN)
   return 0;
 }
 
-/* Gradient over P of a node (projected through dN when the group is implicit); 0 for a
- * constant. */
-static int total_grad(const veh_ctx *c, ro_ad a, const double *dN, double *out)
+/* Gradient over P of a node, projected through dN/dP when the group is implicit (d0,
+ * d1: its two rows padded with zeros to the tape's stride; NULL: not implicit), over the
+ * stride in blocks of four; 0 for a constant. */
+static int total_grad(const veh_ctx *c, ro_ad a, const double *d0, const double *d1,
+                      double *out)
 {
-  int n = c->G->n;
+  int n = c->G->n, ld = c->T->ld;
   double s;
   const double *g = ro_ad_gptr(c->T, a, &s);
   if (!g) return 0;
-  for (int j = 0; j < n; j++) out[j] = s * g[j];
-  for (int i = 0; dN && i < c->G->nimp; i++) {
-    double gi = s * g[n + i];
-    for (int j = 0; j < n; j++) out[j] += gi * dN[i * n + j];
+  if (!d0) {
+    for (int j = 0; j < ld; j += 4) {
+      out[j] = s * g[j], out[j + 1] = s * g[j + 1];
+      out[j + 2] = s * g[j + 2], out[j + 3] = s * g[j + 3];
+    }
+    return 1;
+  }
+  const double a0 = s * g[n], a1 = s * g[n + 1];
+  for (int j = 0; j < ld; j += 4) {
+    out[j] = s * g[j] + a0 * d0[j] + a1 * d1[j];
+    out[j + 1] = s * g[j + 1] + a0 * d0[j + 1] + a1 * d1[j + 1];
+    out[j + 2] = s * g[j + 2] + a0 * d0[j + 2] + a1 * d1[j + 2];
+    out[j + 3] = s * g[j + 3] + a0 * d0[j + 3] + a1 * d1[j + 3];
   }
   return 1;
 }
@@ -99,9 +110,12 @@ static void split_inputs(const veh_model *m, const veh_group *G, int *nsx, int *
 static int scatter(veh_model *m, const veh_ctx *c, const double *dN, double *f, double *y,
                    double *fx, double *fg, double *yx, double *yg)
 {
-  double gr[RO_AD_MAXN], chk = 0.0;
+  double gr[RO_AD_MAXN], chk = 0.0, dNp[2][RO_AD_MAXN] = {{0.0}};
   int nsx = 0, nsg = 0, jx[RO_AD_MAXN], cx[RO_AD_MAXN], jg[RO_AD_MAXN], cg[RO_AD_MAXN];
-  if (fx || fg || yx || yg) split_inputs(m, c->G, &nsx, jx, cx, &nsg, jg, cg);
+  int n = c->G->n;
+  if (!fx && !fg && !yx && !yg) dN = NULL;
+  else split_inputs(m, c->G, &nsx, jx, cx, &nsg, jg, cg);
+  for (int i = 0; dN && i < 2; i++) memcpy(dNp[i], dN + i * n, sizeof(double) * (size_t)n);
   for (int k = 0; k < c->nrow; k++) {
     int r = c->row[k];
     ro_ad a = c->acc[r];
@@ -110,7 +124,7 @@ static int scatter(veh_model *m, const veh_ctx *c, const double *dN, double *f, 
     if (!isf && y) y[ro] += a.v;
     double *J1 = isf ? fx : yx, *J2 = isf ? fg : yg;
     size_t ld = (size_t)(isf ? m->nx : m->ny);
-    if ((!J1 && !J2) || !total_grad(c, a, dN, gr)) continue;
+    if ((!J1 && !J2) || !total_grad(c, a, dN ? dNp[0] : NULL, dNp[1], gr)) continue;
     for (int q = 0; J1 && q < nsx; q++) J1[ro + ld * cx[q]] += gr[jx[q]], chk += gr[jx[q]] * 0.0;
     for (int q = 0; J2 && q < nsg; q++) J2[ro + ld * cg[q]] += gr[jg[q]], chk += gr[jg[q]] * 0.0;
   }
