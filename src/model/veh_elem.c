@@ -58,17 +58,22 @@ static void load_on(ro_ad_tape *T, const veh_place *p, const ro_ad F_H[3], const
 
 /* ---- element axes --------------------------------------------------------------------- */
 
-/* Axes of element e: those of body a, of body b, or their mean (roll and small
- * rotation vector averaged; docs/vehicle-model.md 4.1). */
-static kvori element_axes(ro_ad_tape *T, const veh_elem *e, const veh_place *pa,
-                          const veh_place *pb)
+/* The mean of two placements' body axes (roll and small rotation vector averaged;
+ * docs/vehicle-model.md 4.1): the same for every element of a group (the mean is
+ * symmetric to the last bit), so computed once per group. */
+static kvori mean_axes(ro_ad_tape *T, const veh_place *pa, const veh_place *pb)
 {
-  if (e->axes == AX_A) return pa->o;
-  if (e->axes == AX_B) return pb->o;
   kvori E;
   for (int i = 0; i < 3; i++) E.eps.c[i] = kv_lin(T, 0.5, pa->o.eps.c[i], 0.5, pb->o.eps.c[i]);
   E.r = kv_angle(T, kv_lin(T, 0.5, pa->o.r.a, 0.5, pb->o.r.a));
   return E;
+}
+
+/* Axes of element e: those of body a, of body b, or their mean Em. */
+static const kvori *element_axes(const veh_elem *e, const veh_place *pa, const veh_place *pb,
+                                 const kvori *Em)
+{
+  return e->axes == AX_A ? &pa->o : e->axes == AX_B ? &pb->o : Em;
 }
 
 /* ---- force laws ---------------------------------------------------------------------- */
@@ -106,13 +111,13 @@ static void emit_out(veh_ctx *c, int e, int k, ro_ad v)
 /* Spring, damper and bump stop: deflection D of b's point from a's in the element axes,
  * minus its rest value; F = pre - K D - C D' on b (docs/vehicle-model.md 4.2). */
 static void spring(veh_ctx *c, int ie, const veh_place *pa, const veh_place *pb,
-                   veh_load *la, veh_load *lb)
+                   const kvori *Em, veh_load *la, veh_load *lb)
 {
   ro_ad_tape *T = c->T;
   const veh_elem *e = &c->m->spec.elem[ie];
   kv3 D = kv3_sub(T, veh_point_at(c, pb, e->pb), veh_point_at(c, pa, e->pa));
-  kvori E = element_axes(T, e, pa, pb);
-  kv3 DE = kv_ori_inv(T, &E, D);
+  const kvori *E = element_axes(e, pa, pb, Em);
+  kv3 DE = kv_ori_inv(T, E, D);
   ro_ad F[3], FH[3], FHm[3];
   if (c->m->capture)
     for (int i = 0; i < 3; i++) c->m->spec.elem[ie].drest[i] = DE.c[i].x.v;
@@ -124,7 +129,7 @@ static void spring(veh_ctx *c, int ie, const veh_place *pa, const veh_place *pb,
     if (e->type == VE_SPRING) emit_out(c, ie, i, d);
     if (e->type == VE_BUMPSTOP && i == 1) emit_out(c, ie, 0, d), emit_out(c, ie, 1, f);
   }
-  ori_apply(T, &E, F, FH);
+  ori_apply(T, E, F, FH);
   for (int i = 0; i < 3; i++) FHm[i] = ro_ad_neg(T, FH[i]);
   load_on(T, pb, FH, e->pb, NULL, lb);
   load_on(T, pa, FHm, e->pa, NULL, la);
@@ -133,21 +138,21 @@ static void spring(veh_ctx *c, int ie, const veh_place *pa, const veh_place *pb,
 /* Rotational spring and damper about the element's x (roll) or z (yaw) axis: the
  * relative rotation of b from a, M = -k theta - c theta' on b. */
 static void rotational(veh_ctx *c, int ie, const veh_place *pa, const veh_place *pb,
-                       veh_load *la, veh_load *lb)
+                       const kvori *Em, veh_load *la, veh_load *lb)
 {
   ro_ad_tape *T = c->T;
   const veh_elem *e = &c->m->spec.elem[ie];
-  kvori E = element_axes(T, e, pa, pb);
+  const kvori *E = element_axes(e, pa, pb, Em);
   kv3 rel;
   rel.c[0] = kv_sub(T, pb->o.r.a, pa->o.r.a);
   for (int i = 1; i < 3; i++) rel.c[i] = kv_sub(T, pb->o.eps.c[i], pa->o.eps.c[i]);
   rel.c[0] = kv_add(T, rel.c[0], kv_sub(T, pb->o.eps.c[0], pa->o.eps.c[0]));
-  kv3 relE = kv_ori_inv(T, &E, rel);
+  kv3 relE = kv_ori_inv(T, E, rel);
   kv th = relE.c[e->axis];
   ro_ad Mv = ro_ad_lin(T, -e->kr, th.x, -e->cr, th.d), ME[3], MH[3], MHm[3];
   emit_out(c, ie, 0, th.x);
   for (int i = 0; i < 3; i++) ME[i] = i == e->axis ? Mv : ro_ad_c(0.0);
-  ori_apply(T, &E, ME, MH);
+  ori_apply(T, E, ME, MH);
   for (int i = 0; i < 3; i++) MHm[i] = ro_ad_neg(T, MH[i]);
   ro_ad zero[3] = {ro_ad_c(0.0), ro_ad_c(0.0), ro_ad_c(0.0)};
   load_on(T, pb, zero, NULL, MH, lb);
@@ -167,27 +172,40 @@ void veh_load_add(ro_ad_tape *T, veh_load *l, const veh_load *a)
   }
 }
 
-void veh_element(veh_ctx *c, int ie, const veh_bst st[2], const veh_place pl[2],
-                 veh_load out[2])
+/* Element ie with the group's mean axes Em (NULL: computed here). */
+static void element(veh_ctx *c, int ie, const veh_place pl[2], const kvori *Em, veh_load out[2])
 {
   const veh_elem *e = &c->m->spec.elem[ie];
   int sa = c->G->bod[0] == e->a ? 0 : 1, sb = 1 - sa;
-  (void)st;
+  kvori E;
+  if (!Em && e->axes == AX_MEAN) E = mean_axes(c->T, &pl[0], &pl[1]), Em = &E;
   veh_load_zero(&out[0]);
   veh_load_zero(&out[1]);
-  if (e->type == VE_ROTATIONAL) rotational(c, ie, &pl[sa], &pl[sb], &out[sa], &out[sb]);
-  else spring(c, ie, &pl[sa], &pl[sb], &out[sa], &out[sb]);
+  if (e->type == VE_ROTATIONAL) rotational(c, ie, &pl[sa], &pl[sb], Em, &out[sa], &out[sb]);
+  else spring(c, ie, &pl[sa], &pl[sb], Em, &out[sa], &out[sb]);
+}
+
+void veh_element(veh_ctx *c, int ie, const veh_bst st[2], const veh_place pl[2],
+                 veh_load out[2])
+{
+  (void)st;
+  element(c, ie, pl, NULL, out);
 }
 
 void veh_elements(veh_ctx *c, const veh_bst st[2], const veh_place pl[2], veh_load acc[2])
 {
   const veh_group *G = c->G;
+  kvori Em;
+  int mean = 0;
+  (void)st;
+  for (int k = 0; k < G->nelem; k++) mean |= c->m->spec.elem[G->elem[k]].axes == AX_MEAN;
+  if (mean) Em = mean_axes(c->T, &pl[0], &pl[1]);
   for (int k = 0; k < G->nelem; k++) {
     veh_load l[2], l2[2];
-    veh_element(c, G->elem[k], st, pl, l);
+    element(c, G->elem[k], pl, mean ? &Em : NULL, l);
     /* a mirror twin follows its element: add the pair first, then to the sums */
     if (k + 1 < G->nelem && c->m->twin[G->elem[k]] == G->elem[k + 1]) {
-      veh_element(c, G->elem[++k], st, pl, l2);
+      element(c, G->elem[++k], pl, mean ? &Em : NULL, l2);
       for (int s = 0; s < 2; s++) veh_load_add(c->T, &l[s], &l2[s]);
     }
     for (int s = 0; s < 2; s++) veh_load_add(c->T, &acc[s], &l[s]);
