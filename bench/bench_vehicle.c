@@ -10,13 +10,15 @@
  *   build/bench/bench_vehicle                        the table and the simulations
  *   build/bench/bench_vehicle count VEHICLE WHAT N   N evaluations of one kind only
  *     VEHICLE: wagon2, wagon2c, coach4-soft, coach4-stiff; WHAT: f, fx, all, hess
+ *   build/bench/bench_vehicle sim VEHICLE            one simulation of case 2 (its
+ *     evaluations by kind, e.g. for callgrind)
  *
  * Instructions per evaluation (deterministic, unlike times): run the count mode under
  * callgrind with N evaluations and with 0, subtract the totals and divide by N:
  *   valgrind --tool=callgrind --callgrind-out-file=/dev/null \
  *     build/bench/bench_vehicle count wagon2c all 2000   2>&1 | grep Collected
  *   (the same with 0), or bench/callgrind_vehicle.sh [N] for every vehicle and kind.
- * docs/vehicle-model.md section 11 quotes both outputs. */
+ * docs/vehicle-model.md section 14 quotes both outputs. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -188,6 +190,37 @@ static void eval_table(void)
   for (int v = 0; v < NVEH; v++) teardown(&b[v]);
 }
 
+/* The model's evaluation callback, counting the calls by what they ask for. */
+static ro_model_eval_fn counted_eval;
+static long eval_calls[3]; /* f or y only; with the output Jacobians; with df/dx only */
+static int counting_eval(void *d, double s, const double *x, const double *g, double *f,
+                         double *y, double *fx, double *fg, double *yx, double *yg)
+{
+  eval_calls[yx || yg ? 1 : fx ? 2 : 0]++;
+  return counted_eval(d, s, x, g, f, y, fx, fg, yx, yg);
+}
+
+/* `sim VEHICLE`: one simulation of case 2, the evaluations counted by kind. */
+static int sim_mode(const char *name)
+{
+  ro_problem p;
+  ro_error err;
+  ro_model *m = NULL;
+  ro_sim_result r;
+  if (ro_problem_load(problem_file, &p, &err) != RO_OK || create(name, p.v, &m, &err) != RO_OK) {
+    printf("%s\n", err.msg);
+    return 1;
+  }
+  counted_eval = m->eval, m->eval = counting_eval;
+  ro_status st = ro_sim_run(m, &p.route, &p.sim, &r, &err);
+  printf("%s: %s, %ld steps; evaluations: %ld values only, %ld with the output Jacobians, "
+         "%ld with df/dx\n", name, st == RO_OK && r.ok ? "ok" : "failed", r.steps,
+         eval_calls[0], eval_calls[1], eval_calls[2]);
+  ro_sim_result_clear(&r);
+  ro_model_free(m);
+  return st == RO_OK && r.ok ? 0 : 1;
+}
+
 /* Case 2 with each vehicle: CPU and wall time (best of 3), steps, evaluations, QF1. */
 static void sim_table(void)
 {
@@ -250,8 +283,10 @@ int main(int argc, char **argv)
 {
   if (argc == 5 && strcmp(argv[1], "count") == 0)
     return count_mode(argv[2], argv[3], atol(argv[4]));
+  if (argc == 3 && strcmp(argv[1], "sim") == 0) return sim_mode(argv[2]);
   if (argc != 1) {
-    printf("usage: bench_vehicle | bench_vehicle count VEHICLE WHAT N\n");
+    printf("usage: bench_vehicle | bench_vehicle count VEHICLE WHAT N | bench_vehicle sim "
+           "VEHICLE\n");
     return 2;
   }
   print_load("at start");

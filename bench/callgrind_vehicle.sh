@@ -2,9 +2,10 @@
 # Instructions per evaluation of the vehicle models under callgrind (deterministic):
 # bench_vehicle's count mode with N evaluations minus the same with 0, divided by N.
 # Usage (from the source root, after ninja -C build): bench/callgrind_vehicle.sh [N [VEHICLES]]
+# (BENCH=path: another build of bench_vehicle, e.g. of an older commit)
 n=${1:-500}
 vehicles=${2:-"wagon2 wagon2c coach4-soft coach4-stiff"}
-bin=build/bench/bench_vehicle
+bin=${BENCH:-build/bench/bench_vehicle}
 count() {
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" count "$1" "$2" "$3" 2>&1 |
     sed -n 's/.*Collected : *//p'

@@ -1,5 +1,5 @@
 /* The derivative tape of the vehicle models: nodes, and the reverse sweep that
- * accumulates the exact Hessian (ad.h; docs/vehicle-model.md sections 9 and 11).
+ * accumulates the exact Hessian (ad.h; docs/vehicle-model.md sections 9 and 14).
  *
  * The sweeps over gradients (forward) and second-order adjoints (reverse) are written
  * once as inline kernels of the stride ld and instantiated for every stride 4, 8, ..., 40

@@ -14,7 +14,7 @@
  *     a_p  += a_j d_jp,     a'_p += d_jp a'_j + a_j sum_{b parents} phi_j,pb g_b,
  *
  * g the forward gradients, and row k of d2L/dP2 is a' of input k.  It costs one
- * length-n axpy per edge and per second-partial term (docs/vehicle-model.md 11), where
+ * length-n axpy per edge and per second-partial term (docs/vehicle-model.md 14), where
  * rank-one updates per nonlinear node would cost the square of its support.  A node may
  * have up to RO_AD_MAXP parents: the sums of products of the kinematics (rotations,
  * cross products, product-rule rates) are one node each.  Three modes: values only
@@ -38,7 +38,7 @@ enum { RO_AD_VAL = 0, RO_AD_GRAD = 1, RO_AD_HESS = 2 };
 /* A value and its node: i >= 0 a node of the tape, i = -1 a constant (or any value in
  * RO_AD_VAL mode), i <= -2 an alias: s times node b of the alias table (al, at -2 - i).
  * Aliases make c a and a + c free of nodes: any result linear in a single node is that
- * node with a scale (docs/vehicle-model.md 11). */
+ * node with a scale (docs/vehicle-model.md 14). */
 typedef struct ro_ad {
   double v;
   int i;
