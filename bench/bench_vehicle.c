@@ -180,7 +180,8 @@ static void eval_table(void)
   printf("\n| --- |%s\n", " --- | --- | --- | --- |");
   for (int k = 0; k < NKIND; k++) {
     printf("| %-20s |", kind_label[k]);
-    for (int v = 0; v < NVEH; v++) printf(" %8.2f (%6.2fx)   |", 1e6 * t[v][k], t[v][k] / t[0][k]);
+    for (int v = 0; v < NVEH; v++)
+      printf(" %8.2f (%6.2fx)   |", 1e6 * t[v][k], t[v][k] / t[0][k]);
     printf("\n");
   }
   printf("| %-20s |", "states, Hessian nnz");
@@ -207,7 +208,8 @@ static int sim_mode(const char *name)
   ro_error err;
   ro_model *m = NULL;
   ro_sim_result r;
-  if (ro_problem_load(problem_file, &p, &err) != RO_OK || create(name, p.v, &m, &err) != RO_OK) {
+  if (ro_problem_load(problem_file, &p, &err) != RO_OK ||
+      create(name, p.v, &m, &err) != RO_OK) {
     printf("%s\n", err.msg);
     return 1;
   }

@@ -11,7 +11,8 @@
 /* The two sweeps are also compiled for AVX2 where GCC can choose at load time (an ifunc
  * on x86-64): four doubles per instruction instead of two.  The arithmetic is the same
  * (no contraction into fused multiply-adds in ISO C mode), so the results are identical
- * to the last bit on either path. */
+ * to the last bit on either path.  The clones are static (an exported ifunc would ignore
+ * -fvisibility=hidden), called by the tape's functions. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 #define RO_AD_CLONES __attribute__((target_clones("avx2", "default")))
 #else
@@ -76,7 +77,7 @@ static int take(ro_ad_tape *T)
   return T->len++;
 }
 
-/* ---- kernels of a constant stride ------------------------------------------------------- */
+/* ---- kernels of a constant stride -------------------------------------------------- */
 
 /* o = c x and o += c x over ld entries, in blocks of four (the form GCC's SLP pass
  * vectorises). */
@@ -98,7 +99,7 @@ RO_AD_KERNEL void vaxpy(double *restrict o, double c, const double *restrict x, 
   }
 }
 
-/* ---- forward sweep ---------------------------------------------------------------------- */
+/* ---- forward sweep ----------------------------------------------------------------- */
 
 /* Gradients of nodes done..len-1: g_k = sum_p d_p g_par(p) (inputs have theirs). */
 RO_AD_KERNEL void forward_ld(ro_ad_tape *T, const int ld)
@@ -113,20 +114,11 @@ RO_AD_KERNEL void forward_ld(ro_ad_tape *T, const int ld)
   }
 }
 
-RO_AD_CLONES void ro_ad_forward(ro_ad_tape *T)
+static void sweep(ro_ad_tape *T, int reverse);
+
+void ro_ad_forward(ro_ad_tape *T)
 {
-  switch (T->ld) {
-  case 4: forward_ld(T, 4); break;
-  case 8: forward_ld(T, 8); break;
-  case 12: forward_ld(T, 12); break;
-  case 16: forward_ld(T, 16); break;
-  case 20: forward_ld(T, 20); break;
-  case 24: forward_ld(T, 24); break;
-  case 28: forward_ld(T, 28); break;
-  case 32: forward_ld(T, 32); break;
-  case 36: forward_ld(T, 36); break;
-  default: forward_ld(T, T->ld); break;
-  }
+  sweep(T, 0);
   T->done = T->len;
 }
 
@@ -137,7 +129,7 @@ void ro_ad_grad(ro_ad_tape *T, ro_ad a, double *out)
   for (int j = 0; j < T->n; j++) out[j] = g ? s * g[j] : 0.0;
 }
 
-/* ---- recording ---------------------------------------------------------------------------- */
+/* ---- recording --------------------------------------------------------------------- */
 
 ro_ad ro_ad_alias_of(ro_ad_tape *T, double v, double c, ro_ad a)
 {
@@ -322,21 +314,35 @@ RO_AD_KERNEL void reverse_ld(ro_ad_tape *T, const int ld)
   }
 }
 
-RO_AD_CLONES void ro_ad_hessian(ro_ad_tape *T, double *H)
+/* ---- dispatch on the stride ---------------------------------------------------------- */
+
+RO_AD_KERNEL void sweep_ld(ro_ad_tape *T, const int ld, int reverse)
+{
+  if (reverse) reverse_ld(T, ld);
+  else forward_ld(T, ld);
+}
+
+/* The forward (reverse = 0) or the reverse sweep, specialised for the stride. */
+RO_AD_CLONES static void sweep(ro_ad_tape *T, int reverse)
+{
+  switch (T->ld) {
+  case 4: sweep_ld(T, 4, reverse); break;
+  case 8: sweep_ld(T, 8, reverse); break;
+  case 12: sweep_ld(T, 12, reverse); break;
+  case 16: sweep_ld(T, 16, reverse); break;
+  case 20: sweep_ld(T, 20, reverse); break;
+  case 24: sweep_ld(T, 24, reverse); break;
+  case 28: sweep_ld(T, 28, reverse); break;
+  case 32: sweep_ld(T, 32, reverse); break;
+  case 36: sweep_ld(T, 36, reverse); break;
+  default: sweep_ld(T, T->ld, reverse); break;
+  }
+}
+
+void ro_ad_hessian(ro_ad_tape *T, double *H)
 {
   ro_ad_forward(T);
-  switch (T->ld) {
-  case 4: reverse_ld(T, 4); break;
-  case 8: reverse_ld(T, 8); break;
-  case 12: reverse_ld(T, 12); break;
-  case 16: reverse_ld(T, 16); break;
-  case 20: reverse_ld(T, 20); break;
-  case 24: reverse_ld(T, 24); break;
-  case 28: reverse_ld(T, 28); break;
-  case 32: reverse_ld(T, 32); break;
-  case 36: reverse_ld(T, 36); break;
-  default: reverse_ld(T, T->ld); break;
-  }
+  sweep(T, 1);
   /* row i of the Hessian: the second-order adjoint of input i */
   for (int i = 0; i < T->n; i++) {
     int k = T->in[i];

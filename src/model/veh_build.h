@@ -29,8 +29,8 @@ int veh_eval_raw(veh_model *m, const double *x, const double *g, double *f, doub
 int veh_hess_raw(veh_model *m, const double *x, const double *g, const double *wf,
                  const double *wy, double *H);
 
-/* Largest number of tape nodes of any group at a generic probe point (-1: overflow of
- * the current tape; veh_eval.c, probe point of veh_groups.c). */
+/* Largest number of tape nodes or aliases of any group at a generic probe point (-1:
+ * overflow of the current tape; veh_eval.c, probe point of veh_groups.c). */
 int veh_tape_need(veh_model *m);
 /* A generic probe point: every state and sample nonzero (veh_groups.c). */
 void veh_probe_point(const veh_model *m, unsigned seed, double *x, double *g);

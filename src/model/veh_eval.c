@@ -125,8 +125,10 @@ static int scatter(veh_model *m, const veh_ctx *c, const double *dN, double *f, 
     double *J1 = isf ? fx : yx, *J2 = isf ? fg : yg;
     size_t ld = (size_t)(isf ? m->nx : m->ny);
     if ((!J1 && !J2) || !total_grad(c, a, dN ? dNp[0] : NULL, dNp[1], gr)) continue;
-    for (int q = 0; J1 && q < nsx; q++) J1[ro + ld * cx[q]] += gr[jx[q]], chk += gr[jx[q]] * 0.0;
-    for (int q = 0; J2 && q < nsg; q++) J2[ro + ld * cg[q]] += gr[jg[q]], chk += gr[jg[q]] * 0.0;
+    for (int q = 0; J1 && q < nsx; q++)
+      J1[ro + ld * cx[q]] += gr[jx[q]], chk += gr[jx[q]] * 0.0;
+    for (int q = 0; J2 && q < nsg; q++)
+      J2[ro + ld * cg[q]] += gr[jg[q]], chk += gr[jg[q]] * 0.0;
   }
   return isnan(chk);
 }
@@ -245,7 +247,9 @@ int veh_tape_need(veh_model *m)
   int need = 0, rc = 0;
   for (int gi = 0; gi < m->ngroup && rc != -1; gi++) {
     rc = run_group(m, gi, RO_AD_HESS, z, z + m->nx, &c);
+    /* nodes and aliases share the capacity */
     if (m->T->len > need) need = m->T->len;
+    if (m->T->nal > need) need = m->T->nal;
   }
   ro_free(z);
   return rc == -1 ? -1 : need;

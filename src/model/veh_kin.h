@@ -153,7 +153,8 @@ static inline kv kv_cross_add(ro_ad_tape *T, kv3 a, kv3 w, int i, double sg, con
   const ro_ad y2[4] = {w.c[k].x, w.c[k].d, w.c[j].x, w.c[j].d};
   const ro_ad ux[2] = {w.c[i].x, c ? c->c[i].x : ro_ad_c(0.0)};
   const ro_ad ud[2] = {w.c[i].d, c ? c->c[i].d : ro_ad_c(0.0)};
-  return kv_make(ro_ad_sop(T, 2, k2, x1, y1, nl, l, ux), ro_ad_sop(T, 4, k4, x2, y2, nl, l, ud));
+  return kv_make(ro_ad_sop(T, 2, k2, x1, y1, nl, l, ux),
+                 ro_ad_sop(T, 4, k4, x2, y2, nl, l, ud));
 }
 
 /* Vector from the oriented frame to H: R_x(phi) v + eps x (R_x(phi) v), plus c when
