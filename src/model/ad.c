@@ -114,11 +114,11 @@ RO_AD_KERNEL void forward_ld(ro_ad_tape *T, const int ld)
   }
 }
 
-static void sweep(ro_ad_tape *T, int reverse);
+static void forward_sweep(ro_ad_tape *T);
 
 void ro_ad_forward(ro_ad_tape *T)
 {
-  sweep(T, 0);
+  forward_sweep(T);
   T->done = T->len;
 }
 
@@ -316,33 +316,29 @@ RO_AD_KERNEL void reverse_ld(ro_ad_tape *T, const int ld)
 
 /* ---- dispatch on the stride ---------------------------------------------------------- */
 
-RO_AD_KERNEL void sweep_ld(ro_ad_tape *T, const int ld, int reverse)
-{
-  if (reverse) reverse_ld(T, ld);
-  else forward_ld(T, ld);
-}
-
-/* The forward (reverse = 0) or the reverse sweep, specialised for the stride. */
-RO_AD_CLONES static void sweep(ro_ad_tape *T, int reverse)
-{
-  switch (T->ld) {
-  case 4: sweep_ld(T, 4, reverse); break;
-  case 8: sweep_ld(T, 8, reverse); break;
-  case 12: sweep_ld(T, 12, reverse); break;
-  case 16: sweep_ld(T, 16, reverse); break;
-  case 20: sweep_ld(T, 20, reverse); break;
-  case 24: sweep_ld(T, 24, reverse); break;
-  case 28: sweep_ld(T, 28, reverse); break;
-  case 32: sweep_ld(T, 32, reverse); break;
-  case 36: sweep_ld(T, 36, reverse); break;
-  default: sweep_ld(T, T->ld, reverse); break;
+/* switch (T->ld) with a case for every stride, each running KERNEL(T, ld) with ld a
+ * constant. */
+#define RO_AD_STRIDES(KERNEL)                                                              \
+  switch (T->ld) {                                                                        \
+  case 4: KERNEL(T, 4); break;                                                            \
+  case 8: KERNEL(T, 8); break;                                                            \
+  case 12: KERNEL(T, 12); break;                                                          \
+  case 16: KERNEL(T, 16); break;                                                          \
+  case 20: KERNEL(T, 20); break;                                                          \
+  case 24: KERNEL(T, 24); break;                                                          \
+  case 28: KERNEL(T, 28); break;                                                          \
+  case 32: KERNEL(T, 32); break;                                                          \
+  case 36: KERNEL(T, 36); break;                                                          \
+  default: KERNEL(T, T->ld); break;                                                       \
   }
-}
+
+RO_AD_CLONES static void forward_sweep(ro_ad_tape *T) { RO_AD_STRIDES(forward_ld) }
+RO_AD_CLONES static void reverse_sweep(ro_ad_tape *T) { RO_AD_STRIDES(reverse_ld) }
 
 void ro_ad_hessian(ro_ad_tape *T, double *H)
 {
   ro_ad_forward(T);
-  sweep(T, 1);
+  reverse_sweep(T);
   /* row i of the Hessian: the second-order adjoint of input i */
   for (int i = 0; i < T->n; i++) {
     int k = T->in[i];

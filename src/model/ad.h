@@ -265,6 +265,13 @@ static inline ro_ad ro_ad_cos(ro_ad_tape *T, ro_ad a)
   double c = cos(a.v);
   return ro_ad_f1(T, a, c, -sin(a.v), -c);
 }
+/* cos a and sin a from one evaluation of each (sin and cos of the same argument). */
+static inline void ro_ad_cossin(ro_ad_tape *T, ro_ad a, ro_ad *c, ro_ad *s)
+{
+  double sv = sin(a.v), cv = cos(a.v);
+  *c = ro_ad_f1(T, a, cv, -sv, -cv);
+  *s = ro_ad_f1(T, a, sv, cv, -sv);
+}
 static inline ro_ad ro_ad_sqrt(ro_ad_tape *T, ro_ad a)
 {
   double r = sqrt(a.v);

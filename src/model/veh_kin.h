@@ -77,8 +77,7 @@ static inline kvrot kv_angle(ro_ad_tape *T, kv a)
 {
   kvrot r;
   r.a = a;
-  r.c.x = ro_ad_cos(T, a.x);
-  r.s.x = ro_ad_sin(T, a.x);
+  ro_ad_cossin(T, a.x, &r.c.x, &r.s.x);
   r.c.d = ro_ad_neg(T, ro_ad_mul(T, r.s.x, a.d));
   r.s.d = ro_ad_mul(T, r.c.x, a.d);
   return r;
