@@ -22,25 +22,9 @@
 #include "railopt/pipeline.h"
 #include "railopt/problem.h"
 #include "railopt/shoot.h"
+#include "shootkit.h"
 
 #define REACH_RTOL 1e-5  /* "equal QF1": within 1e-5 relative (brief, issue 5) */
-
-static double cpu_now(void)
-{
-  struct timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
-
-typedef struct run {
-  const char *label;
-  int ok, converged, iters;
-  long sims, sens;
-  double wall, cpu, J, t_reach;
-  char status[64];
-  double t_hist[RO_SOLVER_HISTORY], J_hist[RO_SOLVER_HISTORY]; /* accepted iterates */
-  int nhist;
-} run;
 
 static void row(const char *name, const run *r, double Jc, double t_solve)
 {
@@ -55,74 +39,6 @@ static void row(const char *name, const run *r, double Jc, double t_solve)
   fflush(stdout);
 }
 
-static const run *solve(const ro_problem *p, const char *label)
-{
-  static run r;
-  memset(&r, 0, sizeof r);
-  r.label = label, r.J = r.t_reach = NAN;
-  ro_design_result d;
-  ro_error err;
-  double c0 = cpu_now();
-  if (ro_design_solve(p, NULL, NULL, NULL, &d, &err) != RO_OK) {
-    fprintf(stderr, "%s\n", err.msg);
-    snprintf(r.status, sizeof r.status, "error");
-    ro_design_result_clear(&d);
-    return &r;
-  }
-  r.cpu = cpu_now() - c0;
-  r.ok = 1, r.converged = d.converged, r.iters = d.info.iterations, r.sims = d.n_sim;
-  r.wall = d.t_total, r.J = d.objective_sim;
-  snprintf(r.status, sizeof r.status, "%s", d.converged ? "converged" : ro_solve_status_name(d.info.status));
-  r.nhist = 1, r.t_hist[0] = r.wall, r.J_hist[0] = r.J;  /* known only at the end */
-  ro_design_result_clear(&d);
-  return &r;
-}
-
-/* History CSV and the first time the objective is within REACH_RTOL of Jc: the time
- * before the optimizer started plus the iterate's wall time in it. */
-static double history(const char *dir, const ro_problem *p, const char *tag,
-                      const ro_design_result *d, double Jc, run *r)
-{
-  char path[1024];
-  snprintf(path, sizeof path, "%s/history_%s_%s.csv", dir, p->name, tag);
-  FILE *fp = fopen(path, "w");
-  double t_before = d->t_total - d->t_verify - d->info.t_total, reach = NAN;
-  if (fp) fprintf(fp, "iter,objective,wall_s\n");
-  for (int k = 0; k < d->info.nhist; k++) {
-    const ro_iter *it = &d->info.hist[k];
-    double t = t_before + it->wall_s;
-    if (fp) fprintf(fp, "%d,%.12g,%.4f\n", it->iter, it->obj, t);
-    r->t_hist[r->nhist] = t, r->J_hist[r->nhist++] = it->obj;
-    if (isnan(reach) && it->obj <= Jc * (1 + REACH_RTOL)) reach = t;
-  }
-  if (fp) fclose(fp);
-  return reach;
-}
-
-static const run *shoot(const ro_problem *p, ro_shoot_options o, const char *label, const char *dir,
-                 double Jc)
-{
-  static run r;
-  memset(&r, 0, sizeof r);
-  r.label = label, r.J = r.t_reach = NAN;
-  ro_design_result d;
-  ro_error err;
-  double c0 = cpu_now();
-  if (ro_shoot_solve(p, &o, NULL, NULL, &d, &err) != RO_OK) {
-    fprintf(stderr, "%s\n", err.msg);
-    snprintf(r.status, sizeof r.status, "error");
-    ro_design_result_clear(&d);
-    return &r;
-  }
-  r.cpu = cpu_now() - c0;
-  r.ok = 1, r.converged = d.converged, r.iters = d.info.iterations;
-  r.sims = d.n_sim, r.sens = d.n_sim_sens, r.wall = d.t_total, r.J = d.objective_sim;
-  snprintf(r.status, sizeof r.status, "%s", d.converged ? "converged" : ro_solve_status_name(d.info.status));
-  r.t_reach = history(dir, p, label, &d, Jc, &r);
-  ro_design_result_clear(&d);
-  return &r;
-}
-
 /* When a run first came within REACH_RTOL of the best objective of all runs. */
 static void best_table(const char *name, run *const *rs, int n)
 {
@@ -131,21 +47,12 @@ static void best_table(const char *name, run *const *rs, int n)
     if (rs[k]->ok) best = fmin(best, rs[k]->J);
   for (int k = 0; k < n; k++) {
     const run *r = rs[k];
-    double t = NAN;
-    for (int i = 0; i < r->nhist && isnan(t); i++)
-      if (r->J_hist[i] <= best * (1 + REACH_RTOL)) t = r->t_hist[i];
+    double t = bk_reach(r, best, REACH_RTOL);
     char reach[64] = "never";
     if (isfinite(t)) snprintf(reach, sizeof reach, "%.2f s", t);
     printf("| %s | %s | %.10f | %+.2e | %s | %.2f |\n", name, r->label, r->J, r->J / best - 1,
            reach, r->wall);
   }
-}
-
-static run *copy(const run *r)
-{
-  run *c = malloc(sizeof *c);
-  if (c) *c = *r;
-  return c;
 }
 
 static void bench_problem(const char *file, int quick, int mesh, const char *dir)
@@ -159,23 +66,23 @@ static void bench_problem(const char *file, int quick, int mesh, const char *dir
   p.solver.progress = 0;
   run *rs[8];
   int n = 0;
-  rs[n++] = copy(solve(&p, "collocation"));
+  rs[n++] = bk_copy(bk_solve(&p, "collocation"));
   const run *c = rs[0];
   row(p.name, c, c->J, 0);
   ro_shoot_options o = ro_shoot_options_default();
   if (quick) o.rtol = 1e-6;
-  rs[n++] = copy(shoot(&p, o, "gradient", dir, c->J));
+  rs[n++] = bk_copy(bk_shoot(&p, o, "gradient", dir, c->J, REACH_RTOL));
   o.sens_errcon = 1;
-  rs[n++] = copy(shoot(&p, o, "gradient-errcon", dir, c->J));
+  rs[n++] = bk_copy(bk_shoot(&p, o, "gradient-errcon", dir, c->J, REACH_RTOL));
   o.sens_errcon = 0;
   o.method = RO_SHOOT_NELDER_MEAD;
-  rs[n++] = copy(shoot(&p, o, "nelder-mead", dir, c->J));
+  rs[n++] = bk_copy(bk_shoot(&p, o, "nelder-mead", dir, c->J, REACH_RTOL));
   for (int k = 1; k < n; k++) row(p.name, rs[k], c->J, c->wall);
   static const char *const lab[] = {"collocation h/2", "collocation h/4"};
   for (int k = 0; mesh && k < 2; k++) {
     q = p;
     q.mesh.h_max = p.mesh.h_max * (k ? 0.25 : 0.5), q.mesh.h_min = p.mesh.h_min * (k ? 0.25 : 0.5);
-    rs[n] = copy(solve(&q, lab[k]));
+    rs[n] = bk_copy(bk_solve(&q, lab[k]));
     row(p.name, rs[n], c->J, 0);
     n++;
   }

@@ -8,6 +8,8 @@
  *   bench_solve --hessian [CASE.ini]  exact, differences, forward and limited-memory
  *                                     Hessians (exact falls back to differences for a
  *                                     model without second derivatives)
+ * The meshes of the second table and of --schemes are uniform, without refinement;
+ * bench_refine measures the default solve with refinement and its error estimates.
  * Each solve runs in a fresh child process so that peak memory is the solve's own. */
 #include <math.h>
 #include <stdio.h>
@@ -86,11 +88,14 @@ static void row(const ro_problem *p, const figures *f)
   fflush(stdout);
 }
 
+/* One uniform mesh of scheme s and width h, no refinement (the schemes' accuracy per
+ * cost; the default solve, with refinement, is bench_refine's first table). */
 static void with_mesh(ro_problem *q, const ro_problem *p, ro_scheme s, double h)
 {
   *q = *p;
   q->mesh.scheme = s;
   q->mesh.h_max = q->mesh.h_min = h;
+  q->mesh.tol = 0.0;
 }
 
 int main(int argc, char **argv)

@@ -11,9 +11,11 @@ executable('bench_sim', 'bench_sim.c',
   dependencies: [railopt_dep, m_dep])
 executable('bench_solve', 'bench_solve.c',
   dependencies: [railopt_dep, m_dep])
-executable('bench_shoot', 'bench_shoot.c',
+executable('bench_shoot', ['bench_shoot.c', 'shootkit.c'],
   dependencies: [railopt_dep, m_dep])
 executable('bench_sens', 'bench_sens.c',
   dependencies: [railopt_dep, gsl_dep, m_dep])
 executable('bench_hess', 'bench_hess.c',
+  dependencies: [railopt_dep, m_dep])
+executable('bench_refine', ['bench_refine.c', 'shootkit.c'],
   dependencies: [railopt_dep, m_dep])

@@ -42,6 +42,8 @@ ro_tests += [['vehicle_cli', ['test_vehicle_cli.c', 'pkit.c'], 'fast', 'public']
 # --- transcription and NLP (issue 4) ----------------------------------------
 ro_tests += [['colloc', ['test_colloc.c'], 'fast', 'internal']]
 ro_tests += [['design', ['test_design.c'], 'fast', 'public']]
+ro_tests += [['refine', ['test_refine.c'], 'fast', 'internal']]
+ro_tests += [['refine_case2', ['test_refine_case2.c'], 'slow', 'public']]
 ro_tests += [['hessian', ['test_hessian.c'], 'fast', 'public']]
 ro_tests += [['solve_cli', ['test_solve_cli.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['validate_cli', ['test_validate_cli.c', 'pkit.c'], 'fast', 'public']]

@@ -26,6 +26,7 @@ static int load_case2(ro_scheme sch, double h)
   }
   case2.mesh.scheme = sch;
   case2.mesh.h_max = case2.mesh.h_min = h;
+  case2.mesh.tol = 0.0; /* one mesh: these tests are about the transcription on it */
   case2.solver.progress = 0;
   return 0;
 }
@@ -39,7 +40,7 @@ static void test_derivatives(void)
 {
   for (int sc = 0; sc < RO_SCHEME_COUNT; sc++) {
     CU_ASSERT_EQUAL_FATAL(load_case2(sc, 8.0), 0);
-    ro_design_options opt = {1, 1e-9, 1};
+    ro_design_options opt = {1, 1e-9, 1, NULL, 0};
     ro_design_result r;
     ro_error err;
     TK_ASSERT_OR(ro_design_solve(&case2, &opt, NULL, NULL, &r, &err) == RO_OK, next);

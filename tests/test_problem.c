@@ -95,6 +95,7 @@ static const char full_text[] =
     "[objective]\nkind = max_abs\noutput = a_t\n"
     "[constraints]\nu_1 = -0.006, 0.006\nYQ_1p = -inf, 0.8\ndk = 0, +inf\n"
     "[collocation]\nscheme = hermite-simpson\nh_max = 2\nh_min = 0.25\ngrowth = 1.2\n"
+    "abs_quadrature = slacks\nmesh_tol = 1e-6\nmesh_max_refine = 3\n"
     "[solver]\ntol = 1e-8\nmax_iter = 50\ntime_limit = 60\nhessian = limited-memory\n"
     "print_level = 5\nprogress = 0\noption_file = my.opt\n"
     "[ipopt]\nmu_strategy = adaptive\nbound_push = 1e-6\n"
@@ -161,6 +162,9 @@ static void test_every_key(void)
   CU_ASSERT_DOUBLE_EQUAL(p.mesh.h_max, 2.0, 0.0);
   CU_ASSERT_DOUBLE_EQUAL(p.mesh.h_min, 0.25, 0.0);
   CU_ASSERT_DOUBLE_EQUAL(p.mesh.growth, 1.2, 0.0);
+  CU_ASSERT_EQUAL(p.mesh.abs_quad, RO_ABS_SLACKS);
+  CU_ASSERT_DOUBLE_EQUAL(p.mesh.tol, 1e-6, 0.0);
+  CU_ASSERT_EQUAL(p.mesh.max_refine, 3);
   CU_ASSERT_DOUBLE_EQUAL(p.solver.tol, 1e-8, 0.0);
   CU_ASSERT_EQUAL(p.solver.max_iter, 50);
   CU_ASSERT_DOUBLE_EQUAL(p.solver.time_limit, 60.0, 0.0);

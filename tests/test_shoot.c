@@ -237,6 +237,7 @@ static int load_case2(ro_problem *p)
     return 0;
   }
   p->mesh.h_max = p->mesh.h_min = 1.0;
+  p->mesh.scheme = RO_SCHEME_TRAPEZOIDAL, p->mesh.tol = 0.0; /* one cheap mesh */
   p->solver.progress = 0;
   return 1;
 }
@@ -279,7 +280,7 @@ static void test_nelder_mead_decreases(void)
   CU_ASSERT(r.info.nhist >= 2);
   for (int k = 1; k < r.info.nhist; k++) CU_ASSERT(r.info.hist[k].obj < r.info.hist[k - 1].obj);
   /* the same JSON keys as a collocation solve (here only set up: no_solve) */
-  ro_design_options dopt = {0, 0, 1};
+  ro_design_options dopt = {0, 0, 1, NULL, 0};
   TK_ASSERT_OR(ro_design_solve(&p, &dopt, NULL, NULL, &c, &err) == RO_OK, done);
   js = ro_design_json(&p, &r, NULL), jc = ro_design_json(&p, &c, NULL);
   a = js ? cJSON_Parse(js) : NULL, b = jc ? cJSON_Parse(jc) : NULL;

@@ -62,7 +62,7 @@ static cJSON *summary(const char *d)
 
 static void test_converged(void)
 {
-  const char *f = variant("c2coarse", "[collocation]\nh_max = 2\n");
+  const char *f = variant("c2coarse", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 2\n");
   CU_ASSERT_PTR_NOT_NULL_FATAL(f);
   char out[700];
   snprintf(out, sizeof out, "%s/out_ok", dir);
@@ -95,7 +95,7 @@ done:
  * marked not converged. */
 static void test_failed_keeps_iterate(void)
 {
-  const char *f = variant("c2fail", "[collocation]\nh_max = 2\n\n[solver]\nmax_iter = 2\n");
+  const char *f = variant("c2fail", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 2\n\n[solver]\nmax_iter = 2\n");
   CU_ASSERT_PTR_NOT_NULL_FATAL(f);
   char out[700];
   snprintf(out, sizeof out, "%s/out_fail", dir);
@@ -129,7 +129,7 @@ static void test_bad_bound(void)
 
 static void test_check_derivatives(void)
 {
-  const char *f = variant("c2check", "[collocation]\nh_max = 10\n");
+  const char *f = variant("c2check", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 10\n");
   CU_ASSERT_PTR_NOT_NULL_FATAL(f);
   const char *args[] = {"solve", f, "--check-derivatives", NULL};
   char *so = NULL, *se = NULL;
@@ -145,7 +145,7 @@ static void test_check_derivatives(void)
  * before anything is solved (exit 2, nothing written). */
 static void test_polish(void)
 {
-  const char *f = variant("c2polish", "[collocation]\nh_max = 2\n");
+  const char *f = variant("c2polish", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 2\n");
   CU_ASSERT_PTR_NOT_NULL_FATAL(f);
   char out[700];
   snprintf(out, sizeof out, "%s/out_polish", dir);
@@ -169,7 +169,7 @@ static void test_polish(void)
 done:
   cJSON_Delete(j);
   free(so), free(se);
-  const char *fb = variant("c2polishbound", "[collocation]\nh_max = 2\n[constraints]\nu_1 = -0.0066, 0.0066\n");
+  const char *fb = variant("c2polishbound", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 2\n[constraints]\nu_1 = -0.0066, 0.0066\n");
   CU_ASSERT_PTR_NOT_NULL_FATAL(fb);
   snprintf(out, sizeof out, "%s/out_polish_bound", dir);
   const char *a2[] = {"solve", fb, "--polish", "--quiet", "-o", out, NULL};
@@ -185,7 +185,7 @@ done:
  * the summary names it as the likely cause ("hint"); a converged solve has none. */
 static void test_bound_hint(void)
 {
-  const char *f = variant("c2hint", "[collocation]\nh_max = 2\n[solver]\nmax_iter = 2\n"
+  const char *f = variant("c2hint", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 2\n[solver]\nmax_iter = 2\n"
                                     "[constraints]\nu_1 = -0.0065, 0.0065\n");
   CU_ASSERT_PTR_NOT_NULL_FATAL(f);
   char out[700];
@@ -202,7 +202,7 @@ static void test_bound_hint(void)
 first:
   cJSON_Delete(j);
   free(so), free(se);
-  const char *g = variant("c2nohint", "[collocation]\nh_max = 2\n[solver]\nmax_iter = 2\n"
+  const char *g = variant("c2nohint", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 2\n[solver]\nmax_iter = 2\n"
                                       "[constraints]\nu_1 = -0.0070, 0.0070\n");
   CU_ASSERT_PTR_NOT_NULL_FATAL(g);
   const char *a2[] = {"solve", g, "--json", "--quiet", "-o", out, NULL};

@@ -228,7 +228,8 @@ static void test_record_roundtrip(void)
 
 static char probs[600], fails[600];
 
-/* The case file of the source tree with a coarse mesh (h_max = 2 m) appended. */
+/* The case file of the source tree with a coarse mesh (trapezoidal, h_max = 2 m, no
+ * refinement) appended. */
 static int coarse_copy(const char *dir, const char *name, const char *extra)
 {
   char from[600];
@@ -237,7 +238,8 @@ static int coarse_copy(const char *dir, const char *name, const char *extra)
   if (!text) return -1;
   size_t n = strlen(text) + strlen(extra) + 64;
   char *all = malloc(n);
-  snprintf(all, n, "%s\n[collocation]\nh_max = 2\n%s", text, extra);
+  snprintf(all, n, "%s\n[collocation]\nscheme = trapezoidal\nh_max = 2\nmesh_tol = 0\n%s", text,
+           extra);
   int rc = pk_write(dir, name, all) ? 0 : -1;
   free(text), free(all);
   return rc;

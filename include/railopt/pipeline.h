@@ -15,6 +15,7 @@
 #define RAILOPT_PIPELINE_H
 
 #include "railopt/bc.h"
+#include "railopt/ocp.h"
 #include "railopt/common.h"
 #include "railopt/problem.h"
 #include "railopt/sim.h"
@@ -37,6 +38,58 @@ typedef struct ro_colloc_traj {
   char **x_names;  /**< [nx] state names, owned copies */
   char **y_names;  /**< [ny] output names, owned copies */
 } ro_colloc_traj;
+
+/** A collocation solution kept to warm-start another solve (docs/collocation.md
+ *  section 14): a refined mesh, a mesh study's next level, or a neighbouring case on the
+ *  same route topology (same number of breakpoints).  Written as DIR/warm_start.json by
+ *  every collocation solve (ro_design_write) and read back by `railopt solve
+ *  --warm-start DIR`. */
+typedef struct ro_warm_start {
+  ro_scheme scheme;            /**< its scheme */
+  ro_int nx, np;               /**< states and parameters of its OCP */
+  ro_int nbreak;               /**< route breakpoints, s0 and s1 included */
+  double breaks[RO_OCP_MAX_BREAKS + 2]; /**< [nbreak] ascending */
+  ro_int ncoef;                /**< curve coefficients */
+  double A[RO_MAX_COEF];       /**< the curve, A_3 .. */
+  ro_int nnodes;               /**< mesh nodes */
+  double *nodes;               /**< [nnodes], owned */
+  double *X;                   /**< [(nnodes - 1) * npts * nx] states (ro_colloc_export), owned */
+  double *L;                   /**< [(nnodes - 1) * ndef * nx] defect multipliers, owned */
+} ro_warm_start;
+
+/** Free what a warm start owns and the struct (NULL allowed). */
+void ro_warm_start_free(ro_warm_start *w);
+
+/** Read DIR/warm_start.json (written by ro_design_write).  *out owned by the caller. */
+ro_status ro_warm_start_load(const char *dir, ro_warm_start **out, ro_error *err);
+
+/** Write w as DIR/warm_start.json, atomically (DIR must exist). */
+ro_status ro_warm_start_write(const char *dir, const ro_warm_start *w, ro_error *err);
+
+/** Largest number of meshes recorded for one solve. */
+#define RO_MAX_MESH_RECORDS 24
+
+/** How |y| was transcribed on one recorded mesh (docs/collocation.md section 5). */
+typedef enum ro_mesh_form {
+  RO_FORM_SLACKS = 0,  /**< slacks sigma >= +-y (the first solve, from the starting curve) */
+  RO_FORM_BAND,        /**< the interpolant with a Huber band (section 5.3) */
+  RO_FORM_EXACT        /**< the exact interpolant, or the objective as it is for other kinds */
+} ro_mesh_form;
+
+/** One NLP of a solve: the first mesh, the interpolant on it, a refined mesh
+ *  (docs/collocation.md section 13). */
+typedef struct ro_mesh_record {
+  ro_int nintervals;        /**< mesh intervals */
+  ro_int nvar;              /**< NLP variables */
+  ro_mesh_form form;        /**< transcription of |y| */
+  int warm;                 /**< 1: warm-started from the previous NLP */
+  ro_solve_status status;   /**< Ipopt's outcome */
+  int iterations;           /**< Ipopt iterations */
+  double objective;         /**< objective recomputed from the outputs */
+  double err_objective;     /**< estimated relative error of the objective (NaN: none) */
+  double err_state;         /**< estimated relative error of the states (NaN: none) */
+  double wall_s;            /**< wall time of this NLP (Ipopt and the estimate), s */
+} ro_mesh_record;
 
 /** Everything a solve produced (by collocation, ro_design_solve, or by shooting,
  *  ro_shoot_solve in shoot.h: then the collocation-only fields are empty or NaN). */
@@ -86,6 +139,18 @@ typedef struct ro_design_result {
                                     solve: a path bound violated at the end of the route,
                                     on the arc, where the state does not depend on the
                                     transition (docs/collocation.md section 12) */
+  int nmesh;                   /**< NLPs solved (collocation) */
+  ro_mesh_record mesh[RO_MAX_MESH_RECORDS]; /**< each of them, in order */
+  double mesh_tol;             /**< the refinement's target (0: none) */
+  int mesh_reached;            /**< 1 if the final estimates are within mesh_tol */
+  ro_colloc_estimate_info estimate; /**< error estimates of the final solution */
+  double err_objective;        /**< estimate.rel: estimated relative error of the
+                                    objective, beside objective_rel_diff, the true one
+                                    (NaN: no estimate) */
+  double err_state;            /**< estimate.state (NaN: no estimate) */
+  double *final_nodes;         /**< [sizes.nnodes] final mesh nodes, owned */
+  ro_warm_start *warm;         /**< the final solution for warm starts, owned (NULL if
+                                    none) */
 } ro_design_result;
 
 /** Options of a solve beyond the problem file. */
@@ -94,6 +159,12 @@ typedef struct ro_design_options {
                                     Hessian at the initial point before solving */
   double deriv_atol;           /**< entries below this absolute difference are not compared */
   int no_solve;                /**< 1: stop after the initial point (and the check) */
+  const ro_warm_start *warm;   /**< start from this solution (borrowed; NULL: from the
+                                    starting curve): its curve, its multipliers, and its
+                                    states when the route is the same */
+  int warm_mesh;               /**< 1: on the warm start's mesh if the route is the same
+                                    (a re-solve); 0, or another route: on the problem's
+                                    own first mesh */
 } ro_design_options;
 
 /** One level of a mesh study. */
@@ -126,6 +197,19 @@ void ro_design_result_bc(ro_design_result *res, const ro_bc *bc);
 ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
                           ro_progress_fn progress, void *progress_ctx, ro_design_result *res,
                           ro_error *err);
+
+/** The initial point v of the first transcription c of ro_ocp_solve. */
+typedef ro_status (*ro_ocp_init_fn)(void *ctx, ro_colloc *c, double *v, ro_error *err);
+
+/** Solve any OCP (a validation problem) by the same sequence of NLPs as ro_design_solve:
+ *  the first mesh from ms (|y| by slacks), the interpolant of |y|, refinement while the
+ *  estimates exceed ms->tol, each NLP warm-started (docs/collocation.md section 13).
+ *  res receives info, sizes, check (residuals and objective of the final point), objective,
+ *  the parameters in z[nz], the estimates and the records of every NLP (the design and
+ *  simulation fields stay empty). */
+ro_status ro_ocp_solve(ro_ocp *ocp, const ro_mesh_settings *ms, const ro_solver_settings *set,
+                       ro_objective_kind kind, ro_int obj, ro_ocp_init_fn init, void *init_ctx,
+                       ro_design_result *res, ro_error *err);
 
 /** Mesh study: solve at h, h/2, ..., h/2^(nlev-1) (h_max and h_min both halved) and
  *  fill lev[nlev] with the objective, coefficients and observed order. */

@@ -64,7 +64,18 @@ typedef struct ro_solver_settings {
   char option_file[256];      /**< Ipopt options file to read ("" : none, not even ./ipopt.opt) */
   ro_int nopt;                /**< number of extra options */
   ro_ipopt_option opt[RO_SOLVER_MAX_OPTIONS]; /**< extra Ipopt options, applied last */
+  int warm_start;             /**< 1: start from the multipliers passed in as well as x
+                                   (Ipopt's warm_start_init_point, section 14 of
+                                   docs/collocation.md); 0: Ipopt's own initialisation */
+  double warm_mu;             /**< barrier parameter a warm start begins with (mu_init) */
 } ro_solver_settings;
+
+/** Default barrier parameter of a warm start. */
+#define RO_SOLVER_WARM_MU_DEFAULT 1e-9
+/** Ipopt's warm_start_bound_push, _bound_frac, _slack_bound_push, _slack_bound_frac and
+ *  _mult_bound_push in a warm start: how far a starting point on a bound is moved inside
+ *  (docs/collocation.md section 14). */
+#define RO_SOLVER_WARM_PUSH 1e-9
 
 /** Defaults. */
 ro_solver_settings ro_solver_settings_default(void);

@@ -32,16 +32,46 @@ const char *ro_scheme_name(ro_scheme s);
 /** Scheme from its name, -1 if unknown. */
 int ro_scheme_from_name(const char *name);
 
-/** Default scheme, chosen from the accuracy-per-cost figures in docs/collocation.md: the
- *  kinks of |a_b| at its zero crossings limit every scheme to order 2 in QF1, so the
- *  cheapest second-order scheme wins. */
-#define RO_MESH_SCHEME_DEFAULT RO_SCHEME_TRAPEZOIDAL
-/** Default largest interval, m (docs/collocation.md, "Choice of the default"). */
-#define RO_MESH_HMAX_DEFAULT 0.5
+/** Default scheme: Radau IIA, whose order 5 the interpolant of |y| keeps, and the only
+ *  L-stable one, for which the error estimates hold on the stiff vehicle model
+ *  (docs/collocation.md sections 11.5 and 13). */
+#define RO_MESH_SCHEME_DEFAULT RO_SCHEME_RADAU3
+/** Default largest interval of the first mesh, m (docs/collocation.md section 11.5; Radau
+ *  IIA from the starting curve did not converge at 4 m). */
+#define RO_MESH_HMAX_DEFAULT 2.0
 /** Default first interval after a breakpoint, m (= h_max: uniform pieces). */
-#define RO_MESH_HMIN_DEFAULT 0.5
+#define RO_MESH_HMIN_DEFAULT 2.0
 /** Default growth ratio of graded intervals. */
 #define RO_MESH_GROWTH_DEFAULT 1.5
+
+/** How the integral of |y| (objective kind mean_abs) is transcribed
+ *  (docs/collocation.md section 5). */
+typedef enum ro_abs_quad {
+  RO_ABS_INTERPOLANT = 0, /**< exact int |p| of each interval's interpolating polynomial of
+                               y between its real roots: the scheme's order */
+  RO_ABS_SLACKS,          /**< slacks sigma >= +-y at the quadrature points: order 2 */
+  RO_ABS_AUTO,            /**< the interpolant for Hermite-Simpson and Radau IIA, slacks for
+                               the trapezoidal rule (whose linear interpolant gains no
+                               order) */
+  RO_ABS_COUNT
+} ro_abs_quad;
+
+/** The form auto stands for with scheme s (others unchanged). */
+ro_abs_quad ro_abs_quad_resolve(ro_abs_quad q, ro_scheme s);
+
+/** Name of an ro_abs_quad ("interpolant", "slacks", "auto"). */
+const char *ro_abs_quad_name(ro_abs_quad q);
+/** ro_abs_quad from its name, -1 if unknown. */
+int ro_abs_quad_from_name(const char *name);
+
+/** Default transcription of |y|. */
+#define RO_MESH_ABS_DEFAULT RO_ABS_AUTO
+/** Default target of the adaptive mesh refinement, mesh_tol: the curve's CVODES QF1 then
+ *  lands within 1e-7 of the integrator-exact optimum on cases 2, 4, 14 (0: no refinement;
+ *  docs/collocation.md sections 11.5 and 13). */
+#define RO_MESH_TOL_DEFAULT 1e-4
+/** Default largest number of refinements after the first mesh. */
+#define RO_MESH_MAX_REFINE_DEFAULT 8
 
 /** Mesh settings. */
 typedef struct ro_mesh_settings {
@@ -49,6 +79,10 @@ typedef struct ro_mesh_settings {
   double h_max;      /**< largest interval, in the units of s (m for routes) */
   double h_min;      /**< first interval after each breakpoint (h_min = h_max: uniform) */
   double growth;     /**< ratio of successive graded intervals, > 1 */
+  ro_abs_quad abs_quad; /**< transcription of the mean_abs objective */
+  double tol;        /**< mesh_tol: estimated relative error of the objective and of the
+                          states to refine the mesh to (0: no refinement, one mesh) */
+  int max_refine;    /**< largest number of refined meshes after the first */
 } ro_mesh_settings;
 
 /** Defaults (RO_MESH_*_DEFAULT). */
@@ -107,8 +141,27 @@ ro_status ro_colloc_create(const ro_ocp *ocp, const ro_mesh_settings *ms,
                            ro_objective_kind kind, ro_int obj_output, ro_colloc **out,
                            ro_error *err);
 
+/** The same on given mesh nodes[nnodes] (copied): strictly increasing from s0 to s1,
+ *  every breakpoint of the OCP among them (a refined or a neighbouring mesh).  ms gives
+ *  the scheme and the form of |y|; its widths are not used. */
+ro_status ro_colloc_create_on_nodes(const ro_ocp *ocp, const ro_mesh_settings *ms,
+                                    const double *nodes, ro_int nnodes,
+                                    ro_objective_kind kind, ro_int obj_output,
+                                    ro_colloc **out, ro_error *err);
+
 /** Free (NULL allowed). */
 void ro_colloc_free(ro_colloc *c);
+
+/** Warm start of `to` from a solution of `from`, another transcription of the same OCP
+ *  (a refined mesh, a neighbouring mesh, the other form of |y|; docs/collocation.md
+ *  section 14): v[nvar] the states of from's collocation polynomial at to's points, its
+ *  controls and parameters, slacks from the outputs; mg[ncon], ml[nvar], mu_x[nvar] the
+ *  multipliers (Ipopt's signs) transferred from from's mult_g mg0: defect rows through
+ *  the costate, path rows from the nearest point, the objective's rows exactly; bound
+ *  multipliers and the other inequality rows on the central path mu / gap. */
+ro_status ro_colloc_warm_start(ro_colloc *from, const double *v0, const double *mg0,
+                               ro_colloc *to, double mu, double *v, double *mg, double *ml,
+                               double *mu_x, ro_error *err);
 
 /** The NLP view of the transcription, for ro_solver_solve (borrowed). */
 const ro_nlp *ro_colloc_nlp(const ro_colloc *c);
@@ -141,6 +194,11 @@ ro_colloc_hessian ro_colloc_hessian_for(ro_hessian h);
  *  "model-differences" (the OCP's hess over a model differenced by ro_model_hess_diff),
  *  "differences" (central differences of the Jacobian) or "forward". */
 const char *ro_colloc_hessian_method(const ro_colloc *c);
+
+/** Huber band of the interpolant of |y| in the NLP, relative to the objective output's
+ *  scale (0: the exact int |p|, the default; docs/collocation.md section 5.3).  The
+ *  objective reported by ro_colloc_verify is the exact one. */
+void ro_colloc_set_abs_band(ro_colloc *c, double rel);
 
 /** Sizes. */
 void ro_colloc_get_sizes(const ro_colloc *c, ro_colloc_sizes *sz);
@@ -176,6 +234,66 @@ typedef struct ro_colloc_check {
 /** Recompute the constraint residuals and the objective of v from the OCP. */
 ro_status ro_colloc_verify(ro_colloc *c, const double *v, ro_colloc_check *chk,
                            ro_error *err);
+
+/** A posteriori error estimates of a solution (docs/collocation.md section 13). */
+typedef struct ro_colloc_estimate_info {
+  double objective;  /**< the objective recomputed from the outputs (exact int |p|) */
+  double error;      /**< estimated J_exact - J_collocation, units of the objective:
+                          quad + dwr */
+  double quad;       /**< its part from the objective's quadrature on each interval */
+  double dwr;        /**< its part from the dynamics: the defect rows' residual at the
+                          re-integrated states weighted by their multipliers */
+  double rel;        /**< |error| / |objective|: the estimated relative error of the
+                          objective */
+  double bound;      /**< sum over the intervals of |quad_k + dwr_k| (no cancellation
+                          between intervals) */
+  double rel_bound;  /**< bound / |objective| */
+  double state;      /**< max over intervals, points and states of |Xf - X| / x_scale, Xf
+                          the interval solved again on two half-steps: the estimated
+                          relative error of the states */
+  ro_int nfail;      /**< intervals whose local solution failed (estimates infinite) */
+} ro_colloc_estimate_info;
+
+/** Error estimates of the solution v with defect multipliers in mg (Ipopt's mult_g) into
+ *  est, and per interval (arrays [nintervals], may be NULL) eta_obj[k] = |quad_k +
+ *  dwr_k| (units of the objective; the two parts cancel where a stiff component's
+ *  boundary layer follows a breakpoint) and eta_state[k] (relative to x_scale).  Evaluates
+ *  the OCP at a few points inside every interval. */
+ro_status ro_colloc_estimate(ro_colloc *c, const double *v, const double *mg, double *eta_obj,
+                             double *eta_state, ro_colloc_estimate_info *est, ro_error *err);
+
+/** Refined mesh nodes for c from the per-interval estimates (docs/collocation.md section
+ *  13): interval k is split into m_k parts (equal, or growing by RO_REFINE_GRADE from a
+ *  breakpoint at its start), m_k = ceil(max((eta_obj_k / b_k)^(1/p),
+ *  (eta_state_k / tol_state)^(1/q))), at most RO_REFINE_MAX_SPLIT, with b_k = tol_obj h_k
+ *  / L the interval's share of the objective's tolerance (units of the objective), p the
+ *  scheme's order and q its interpolant's local order; two neighbours far below both
+ *  targets are merged (never across a breakpoint, never wider than h_cap).  *nodes
+ *  allocated (ro_free). */
+ro_status ro_colloc_refine(const ro_colloc *c, const double *eta_obj, const double *eta_state,
+                           double tol_obj, double tol_state, double h_cap, double **nodes,
+                           ro_int *nnodes, ro_error *err);
+
+/** Points (both ends included) and defect blocks of an interval of scheme s. */
+void ro_scheme_sizes(ro_scheme s, int *npts, int *ndef);
+
+/** A solution in portable form (warm starts, docs/collocation.md section 14):
+ *  X[nintervals * npts * nx] the states at every scheme point, interval by interval;
+ *  L[nintervals * ndef * nx] the defect rows' multipliers (the first rows of mult_g). */
+void ro_colloc_export(const ro_colloc *c, const double *v, const double *mg, double *X,
+                      double *L);
+
+/** The inverse: v from the parameters p[np] and X (slacks and eta from the outputs,
+ *  controls 0), mg from L (the other rows 0).  Errors if the OCP cannot be evaluated. */
+ro_status ro_colloc_import(ro_colloc *c, const double *p, const double *X, const double *L,
+                           double *v, double *mg, ro_error *err);
+
+/** Largest number of parts an interval is split into by one refinement. */
+#define RO_REFINE_MAX_SPLIT 8
+/** Fraction of mesh_tol that a refined mesh aims at (the loop stops below mesh_tol). */
+#define RO_REFINE_SAFETY 0.5
+/** Ratio of successive parts of an interval split after a breakpoint. */
+#define RO_REFINE_GRADE 2.0
 
 #ifdef __cplusplus
 }

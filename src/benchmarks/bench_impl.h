@@ -9,6 +9,7 @@ ro_status ro_bench_bryson_denham(ro_ocp **out, ro_benchmark *b, ro_error *err);
 ro_status ro_bench_min_energy(ro_ocp **out, ro_benchmark *b, ro_error *err);
 ro_status ro_bench_target_line(ro_ocp **out, ro_benchmark *b, ro_error *err);
 ro_status ro_bench_hypersensitive(ro_ocp **out, ro_benchmark *b, ro_error *err);
+ro_status ro_bench_abs_sine(ro_ocp **out, ro_benchmark *b, ro_error *err);
 
 /* Give o the second-order callback hess with a diagonal lower-triangle pattern over V:
  * the n entries (d[k], d[k]), d ascending (pattern.c).  RO_ERR_NOMEM on failure. */

@@ -1,5 +1,6 @@
 # Validation problems with known optima (docs/validation.md).
 ro_sources += files(
+  'abs_sine.c',
   'betts_huffman.c',
   'double_integrator.c',
   'hypersensitive.c',

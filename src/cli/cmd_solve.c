@@ -17,7 +17,7 @@
 
 static const char usage[] =
     "usage: railopt solve FILE [--vehicle FILE] [--json] [-o DIR] [--check-derivatives]\n"
-    "                     [--mesh-study] [--polish] [--quiet]\n"
+    "                     [--mesh-study] [--polish] [--warm-start DIR] [--quiet]\n"
     "\n"
     "Solves the problem by direct collocation and Ipopt, then verifies the optimum:\n"
     "residuals recomputed from the raw problem, boundary conditions, KKT residuals, and\n"
@@ -34,6 +34,9 @@ static const char usage[] =
     "  --polish             then gradient shooting from the optimum (docs/shooting.md\n"
     "                       section 9): the optimum of the CVODES objective itself, free of\n"
     "                       the mesh's error; its outputs in DIR/polish/\n"
+    "  --warm-start DIR     start from the solution in DIR (an earlier solve's output\n"
+    "                       folder: its curve, mesh and multipliers; a neighbouring case on\n"
+    "                       the same route topology will do; docs/collocation.md 14)\n"
     "  --quiet              no progress log\n"
     "Exit status: 0 converged (and polished), 1 not converged or verification failed,\n"
     "2 bad input (also a problem --polish cannot shoot: path bounds, other objectives),\n"
@@ -65,6 +68,30 @@ static void print_coeffs(const char *title, const double *A, ro_int n)
   for (ro_int i = n - 1; i >= 0; i--) printf("  A%-2d = %+.12f\n", (int)i + 3, A[i]);
 }
 
+static const char *const form_names[] = {"slacks", "band", "exact"}; /* ro_mesh_form */
+
+/* The estimated errors beside the true one and every NLP of the solve (docs/cli.md). */
+static void print_mesh(const ro_problem *p, const ro_design_result *r)
+{
+  if (r->nmesh == 0) return;
+  printf("            estimated error %.2e relative (collocation's own estimate, "
+          "docs/collocation.md 13), true %.2e (CVODES)\n", r->err_objective, r->objective_rel_diff);
+  printf("mesh        %s, %d intervals; mesh_tol %g: %s; estimated state error %.2e\n",
+          ro_scheme_name(p->mesh.scheme), r->sizes.nintervals, r->mesh_tol,
+          !(r->mesh_tol > 0) ? "no refinement" : r->mesh_reached ? "reached" : "NOT reached",
+          r->err_state);
+  printf("            %-3s %9s %8s %-6s %-4s %-10s %5s %16s %10s %10s %8s\n", "NLP",
+          "intervals", "vars", "|y|", "warm", "status", "iter", "objective", "est. error",
+          "est. state", "time/s");
+  for (int k = 0; k < r->nmesh; k++) {
+    const ro_mesh_record *m = &r->mesh[k];
+    printf("            %-3d %9d %8d %-6s %-4s %-10s %5d %16.10g %10.2e %10.2e %8.2f\n", k + 1,
+            m->nintervals, m->nvar, form_names[m->form], m->warm ? "yes" : "no",
+            ro_solve_status_name(m->status), m->iterations, m->objective, m->err_objective,
+            m->err_state, m->wall_s);
+  }
+}
+
 static void print_report(const ro_problem *p, const ro_design_result *r)
 {
   printf("\nstatus      %s (Ipopt: %s), %d iterations\n",
@@ -76,6 +103,7 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
   printf("            %.10g (CVODES, rtol %g), relative difference %.2e\n", r->objective_sim,
          p->verify_rtol, r->objective_rel_diff);
   printf("            starting curve: %.10g (CVODES)\n", r->objective_init_sim);
+  print_mesh(p, r);
   print_coeffs("coefficients", r->A, r->ncoef);
   printf("verification (recomputed from the raw problem)\n");
   printf("  max |defect| / state scale  %.2e\n", r->check.defect_max);
@@ -103,7 +131,7 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
 
 static int run_check(const ro_problem *p)
 {
-  ro_design_options opt = {1, 1e-9, 1};
+  ro_design_options opt = {1, 1e-9, 1, NULL, 0};
   ro_design_result r;
   ro_error err;
   ro_status st = ro_design_solve(p, &opt, NULL, NULL, &r, &err);
@@ -183,7 +211,7 @@ static int run_polish(const ro_problem *p, const ro_design_result *r, const char
 
 int cli_cmd_solve(int argc, char **argv)
 {
-  const char *pos[8], *out = NULL, *veh = NULL;
+  const char *pos[8], *out = NULL, *veh = NULL, *warm_dir = NULL;
   int npos = 0, json = 0, check = 0, study = 0, quiet = 0, polish = 0;
   const cli_opt opts[] = {{"json", 0, NULL, &json},
                           {"vehicle", 0, &veh, NULL},
@@ -191,8 +219,9 @@ int cli_cmd_solve(int argc, char **argv)
                           {"check-derivatives", 0, NULL, &check},
                           {"mesh-study", 0, NULL, &study},
                           {"polish", 0, NULL, &polish},
+                          {"warm-start", 0, &warm_dir, NULL},
                           {"quiet", 0, NULL, &quiet}};
-  const cli_spec spec = {"solve", usage, opts, 7, 1, 1};
+  const cli_spec spec = {"solve", usage, opts, 8, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   static ro_problem p;
@@ -201,12 +230,16 @@ int cli_cmd_solve(int argc, char **argv)
   if (check) return run_check(&p);
   if (study) return run_mesh_study(&p);
   if (polish && ro_shoot_check(&p, &err) != RO_OK) return cli_fail(&err);  /* before solving */
+  ro_warm_start *warm = NULL;
+  if (warm_dir && ro_warm_start_load(warm_dir, &warm, &err) != RO_OK) return cli_fail(&err);
+  ro_design_options dopt = {0, 0, 0, warm, 1};
   signal(SIGINT, on_sigint);
   ro_design_result r, pol;
   memset(&pol, 0, sizeof pol);
-  ro_status st = ro_design_solve(&p, NULL, quiet || !p.solver.progress ? NULL : progress, stderr,
-                                 &r, &err);
+  ro_status st = ro_design_solve(&p, &dopt, quiet || !p.solver.progress ? NULL : progress,
+                                 stderr, &r, &err);
   signal(SIGINT, SIG_DFL);
+  ro_warm_start_free(warm);
   if (st != RO_OK) {
     ro_design_result_clear(&r);
     return cli_fail(&err);

@@ -127,6 +127,20 @@ static int add_option(IpoptProblem p, const ro_ipopt_option *o)
   return AddIpoptStrOption(p, (char *)o->key, (char *)o->value);
 }
 
+/* A warm start: the point and every multiplier passed in, the barrier parameter small,
+ * and a point on a bound pushed inside by a little only (docs/collocation.md 14). */
+static int warm_options(IpoptProblem p, double mu)
+{
+  static const char *const push[] = {"warm_start_bound_push", "warm_start_bound_frac",
+                                      "warm_start_slack_bound_push",
+                                      "warm_start_slack_bound_frac",
+                                      "warm_start_mult_bound_push"};
+  int ok = AddIpoptStrOption(p, "warm_start_init_point", "yes");
+  ok &= AddIpoptNumOption(p, "mu_init", mu);
+  for (int k = 0; k < 5; k++) ok &= AddIpoptNumOption(p, (char *)push[k], RO_SOLVER_WARM_PUSH);
+  return ok;
+}
+
 static ro_status set_options(IpoptProblem p, const ro_nlp *nlp, const ro_solver_settings *s,
                              ro_error *err)
 {
@@ -151,6 +165,7 @@ static ro_status set_options(IpoptProblem p, const ro_nlp *nlp, const ro_solver_
   int lm = s->hessian == RO_HESSIAN_LIMITED_MEMORY || !nlp->eval_hess || nlp->nnz_hess == 0;
   ok &= AddIpoptStrOption(p, "hessian_approximation", lm ? "limited-memory" : "exact");
   if (nlp->scaling) ok &= AddIpoptStrOption(p, "nlp_scaling_method", "user-scaling");
+  if (s->warm_start) ok &= warm_options(p, s->warm_mu);
   if (!ok) return ro_error_set(err, RO_ERR_INTERNAL, "ipopt: a built-in option was rejected");
   for (ro_int k = 0; k < s->nopt; k++)
     if (!add_option(p, &s->opt[k]))

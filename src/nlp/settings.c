@@ -14,6 +14,8 @@ ro_solver_settings ro_solver_settings_default(void)
   s.hessian = RO_HESSIAN_EXACT;
   s.print_level = 0;
   s.progress = 1;
+  s.warm_start = 0;
+  s.warm_mu = RO_SOLVER_WARM_MU_DEFAULT;
   return s;
 }
 

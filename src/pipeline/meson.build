@@ -3,6 +3,9 @@
 ro_sources += files(
   'design_sim.c',
   'solve.c',
+  'solve_mesh.c',
+  'solve_ocp.c',
+  'warm.c',
   'shoot.c',
   'shoot_eval.c',
   'shoot_metric.c',

@@ -2,6 +2,7 @@
  * CVODES simulation (initial guess) -> design OCP -> collocation NLP -> Ipopt ->
  * independent verification. */
 #include "pipeline/pipeline_impl.h"
+#include "solve_impl.h"
 #include "railopt/alloc.h"
 #include "railopt/benchmarks.h"
 #include "railopt/design.h"
@@ -12,16 +13,6 @@
 #include <string.h>
 #include <sys/resource.h>
 #include <time.h>
-
-typedef struct solve_ctx {
-  const ro_problem *p;
-  ro_model *model;
-  ro_bc *bc;
-  ro_route route;     /* with the starting coefficients */
-  ro_ocp *ocp;
-  ro_colloc *col;
-  double *v, *mg, *ml, *mu;
-} solve_ctx;
 
 static double now(void)
 {
@@ -42,6 +33,10 @@ static ro_status start_curve(solve_ctx *c, ro_design_result *res, ro_error *err)
   if (p->initial == RO_INIT_STANDARD) st = ro_curve_standard(n, &c->route.curve, err);
   if (p->initial == RO_INIT_PARABOLA) st = ro_curve_parabola(n, &c->route.curve, err);
   if (st != RO_OK) return st;
+  if (c->warm && c->warm->ncoef != c->route.curve.ncoef)
+    return ro_error_set(err, RO_ERR_INPUT, "%s: the warm start's curve has %d coefficients, this "
+                        "problem's %d", p->path, c->warm->ncoef, c->route.curve.ncoef);
+  if (c->warm) memcpy(c->route.curve.A, c->warm->A, sizeof(double) * (size_t)c->warm->ncoef);
   st = ro_bc_setup(p->bc, p->nbc, n, p->route.R, p->route.l0, &c->bc, err);
   if (st != RO_OK) return st;
   res->ncoef = c->route.curve.ncoef;
@@ -118,15 +113,31 @@ static void bound_hint(const solve_ctx *c, ro_design_result *res)
   }
 }
 
-static ro_status alloc_point(solve_ctx *c, ro_error *err)
+ro_status ro_solve_alloc_point(solve_ctx *c, ro_error *err)
 {
   const ro_nlp *nlp = ro_colloc_nlp(c->col);
-  c->v = ro_malloc(sizeof(double) * (size_t)(3 * nlp->n + nlp->m + 1));
+  ro_free(c->v);
+  c->v = ro_calloc((size_t)(3 * nlp->n + nlp->m + 1), sizeof(double));
   if (!c->v) return ro_error_set(err, RO_ERR_NOMEM, "solve: out of memory (%d variables)", nlp->n);
   c->ml = c->v + nlp->n;
   c->mu = c->ml + nlp->n;
   c->mg = c->mu + nlp->n;
   return RO_OK;
+}
+
+/* The first NLP from the starting curve: |y| by slacks (docs/collocation.md 5.3), the
+ * point interpolated from the starting curve's simulation. */
+static ro_status first_nlp(solve_ctx *c, ro_design_result *res, ro_error *err)
+{
+  c->ms = c->p->mesh;
+  c->ms.abs_quad = ro_solve_first_abs(c->p);
+  c->ms.scheme = ro_solve_first_scheme(c->p);
+  ro_status st = ro_colloc_create(c->ocp, &c->ms, c->kind, c->obj, &c->col, err);
+  if (st == RO_OK) st = ro_solve_set_hessian(c, err);
+  if (st == RO_OK) st = ro_solve_alloc_point(c, err);
+  if (st != RO_OK) return st;
+  const ro_traj *t = &res->sim_init.traj;
+  return ro_colloc_guess(c->col, res->z, t->n, t->s, t->x, NULL, c->v, err);
 }
 
 static ro_status transcribe(solve_ctx *c, ro_design_result *res, ro_error *err)
@@ -139,18 +150,15 @@ static ro_status transcribe(solve_ctx *c, ro_design_result *res, ro_error *err)
   ro_int obj = ro_ocp_output_index(c->ocp, p->objective.output);
   output_scales(c, &res->sim_init.traj);
   bound_hint(c, res);
-  st = ro_colloc_create(c->ocp, &p->mesh, p->objective.kind, obj, &c->col, err);
-  if (st == RO_OK)
-    st = ro_colloc_set_hessian(c->col, ro_colloc_hessian_for(p->solver.hessian), err);
+  c->obj = obj;
+  if (c->warm) st = ro_solve_warm_setup(c, c->warm, c->warm_mesh, res, err);
+  else st = first_nlp(c, res, err);
   if (st == RO_OK) /* say which Hessian, the fallback included (docs/collocation.md 7.5) */
     snprintf(res->hessian_used, sizeof res->hessian_used, "%s",
              p->solver.hessian == RO_HESSIAN_LIMITED_MEMORY ? "limited-memory"
                                                            : ro_colloc_hessian_method(c->col));
-  if (st == RO_OK) st = alloc_point(c, err);
-  if (st != RO_OK) return st;
-  ro_colloc_get_sizes(c->col, &res->sizes);
-  const ro_traj *t = &res->sim_init.traj;
-  return ro_colloc_guess(c->col, res->z, t->n, t->s, t->x, NULL, c->v, err);
+  if (st == RO_OK) ro_colloc_get_sizes(c->col, &res->sizes);
+  return st;
 }
 
 /* The collocation solution point by point, for the report. */
@@ -228,6 +236,8 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
   solve_ctx c;
   memset(&c, 0, sizeof c);
   c.p = p;
+  c.mesh = &p->mesh, c.solver = &p->solver, c.kind = p->objective.kind;
+  c.warm = opt ? opt->warm : NULL, c.warm_mesh = opt ? opt->warm_mesh : 0;
   double t0 = now(), t = t0;
   ro_status st = setup(&c, res, err);
   res->t_setup = now() - t, t = now();
@@ -240,9 +250,8 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
     ctx_free(&c);
     return RO_OK;
   }
-  if (st == RO_OK)
-    st = ro_solver_solve(ro_colloc_nlp(c.col), &p->solver, c.v, c.mg, c.ml, c.mu, progress,
-                         progress_ctx, &res->info, err);
+  c.progress = progress, c.progress_ctx = progress_ctx;
+  if (st == RO_OK) st = ro_solve_mesh(&c, c.warm != NULL, res, err);
   res->t_solve = now() - t, t = now();
   if (st == RO_OK) {
     res->converged = res->info.status == RO_SOLVE_CONVERGED;
@@ -280,19 +289,28 @@ void ro_design_result_clear(ro_design_result *r)
   ro_free(r->traj.s);
   ro_free(r->traj.side);
   memset(&r->traj, 0, sizeof r->traj);
+  ro_free(r->final_nodes);
+  r->final_nodes = NULL;
+  ro_warm_start_free(r->warm);
+  r->warm = NULL;
 }
 
 ro_status ro_design_mesh_study(const ro_problem *p, int nlev, ro_mesh_level *lev,
                                ro_error *err)
 {
+  ro_warm_start *prev = NULL; /* each level from the last one's solution */
   for (int k = 0; k < nlev; k++) {
     ro_problem q = *p;
     double f = ldexp(1.0, -k);
     q.mesh.h_max = p->mesh.h_max * f;
     q.mesh.h_min = p->mesh.h_min * f;
+    q.mesh.tol = 0.0; /* uniform meshes: no refinement */
     q.solver.progress = 0;
     ro_design_result r;
-    ro_status st = ro_design_solve(&q, NULL, NULL, NULL, &r, err);
+    ro_design_options opt = {0, 0, 0, prev, 0};
+    ro_status st = ro_design_solve(&q, &opt, NULL, NULL, &r, err);
+    ro_warm_start_free(prev);
+    prev = r.warm, r.warm = NULL;
     ro_mesh_level *L = &lev[k];
     L->h_max = q.mesh.h_max, L->h_min = q.mesh.h_min;
     L->status = r.info.status, L->iterations = r.info.iterations;
@@ -304,7 +322,11 @@ ro_status ro_design_mesh_study(const ro_problem *p, int nlev, ro_mesh_level *lev
       L->order = ro_observed_order(lev[k - 2].objective - lev[k - 1].objective,
                                    lev[k - 1].objective - L->objective);
     ro_design_result_clear(&r);
-    if (st != RO_OK) return st;
+    if (st != RO_OK) {
+      ro_warm_start_free(prev);
+      return st;
+    }
   }
+  ro_warm_start_free(prev);
   return RO_OK;
 }

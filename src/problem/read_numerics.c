@@ -9,6 +9,24 @@
 
 static const char *const linsol_list[] = {"dense", "klu", NULL};
 
+/* abs_quadrature, mesh_tol and mesh_max_refine (docs/problem-file.md). */
+static ro_status read_refinement(ro_pb_reader *rd, ro_mesh_settings *m)
+{
+  const char *aq[RO_ABS_COUNT + 1];
+  for (int i = 0; i < RO_ABS_COUNT; i++) aq[i] = ro_abs_quad_name((ro_abs_quad)i);
+  aq[RO_ABS_COUNT] = NULL;
+  int a = (int)m->abs_quad;
+  ro_status st = ro_ini_get_choice(rd->ini, "collocation", "abs_quadrature", 0, a, aq, &a, rd->err);
+  m->abs_quad = (ro_abs_quad)a;
+  if (st == RO_OK)
+    st = ro_ini_get_double(rd->ini, "collocation", "mesh_tol", 0, m->tol,
+                           ro_range_closed(0.0, 1e-2), &m->tol, rd->err);
+  if (st == RO_OK)
+    st = ro_ini_get_int(rd->ini, "collocation", "mesh_max_refine", 0, m->max_refine, 0, 50,
+                        &m->max_refine, rd->err);
+  return st;
+}
+
 static ro_status read_collocation(ro_pb_reader *rd)
 {
   const ro_ini *ini = rd->ini;
@@ -28,6 +46,7 @@ static ro_status read_collocation(ro_pb_reader *rd)
   if (st == RO_OK)
     st = ro_ini_get_double(ini, "collocation", "growth", 0, m->growth,
                            ro_range_left_open(1.0, 10.0), &m->growth, rd->err);
+  if (st == RO_OK) st = read_refinement(rd, m);
   return st;
 }
 

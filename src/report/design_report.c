@@ -37,6 +37,43 @@ static void json_verification(cJSON *root, const ro_design_result *r)
   ro_json_add_num_(v, "kkt_complementarity", r->info.kkt_compl);
 }
 
+static const char *const form_names[] = {"slacks", "band", "exact"}; /* ro_mesh_form */
+
+static cJSON *mesh_item(const ro_mesh_record *m)
+{
+  cJSON *o = cJSON_CreateObject();
+  if (!o) return NULL;
+  cJSON_AddNumberToObject(o, "intervals", m->nintervals);
+  cJSON_AddNumberToObject(o, "variables", m->nvar);
+  cJSON_AddStringToObject(o, "abs_form", form_names[m->form]);
+  cJSON_AddBoolToObject(o, "warm_start", m->warm);
+  cJSON_AddStringToObject(o, "status", ro_solve_status_name(m->status));
+  cJSON_AddNumberToObject(o, "iterations", m->iterations);
+  ro_json_add_num_(o, "objective", m->objective);
+  ro_json_add_num_(o, "objective_error_estimate", m->err_objective);
+  ro_json_add_num_(o, "state_error_estimate", m->err_state);
+  ro_json_add_num_(o, "wall_s", m->wall_s);
+  return o;
+}
+
+/* The error estimates beside the true errors, and every NLP of the solve
+ * (docs/cli.md, "railopt solve"). */
+static void json_mesh(cJSON *root, const ro_design_result *r)
+{
+  ro_json_add_num_(root, "objective_error_estimate", r->err_objective);
+  ro_json_add_num_(root, "objective_error_true", r->objective_rel_diff);
+  ro_json_add_num_(root, "objective_estimated_exact",
+                   isfinite(r->err_objective) ? r->estimate.objective + r->estimate.error : NAN);
+  ro_json_add_num_(root, "state_error_estimate", r->err_state);
+  cJSON *m = cJSON_AddObjectToObject(root, "mesh_refinement");
+  if (!m) return;
+  cJSON_AddNumberToObject(m, "mesh_tol", r->mesh_tol);
+  cJSON_AddBoolToObject(m, "reached", r->mesh_reached);
+  cJSON_AddNumberToObject(m, "final_intervals", r->sizes.nintervals);
+  cJSON *a = cJSON_AddArrayToObject(m, "nlps");
+  for (int k = 0; a && k < r->nmesh; k++) cJSON_AddItemToArray(a, mesh_item(&r->mesh[k]));
+}
+
 static void json_times(cJSON *root, const ro_design_result *r)
 {
   cJSON *t = cJSON_AddObjectToObject(root, "timings_s");
@@ -108,6 +145,7 @@ static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
     cJSON_AddNumberToObject(sim, "with_sensitivities", (double)r->n_sim_sens);
     ro_json_add_num_(sim, "wall_s", r->t_sim);
   }
+  json_mesh(root, r);
   json_nlp(root, p, r);
   json_verification(root, r);
   json_times(root, r);
@@ -197,5 +235,6 @@ ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_
     st = ro_sim_write_csv(path, (const char *const *)r->traj.x_names,
                           (const char *const *)r->traj.y_names, &r->sim_opt, err);
   }
+  if (st == RO_OK && r->warm) st = ro_warm_start_write(dir, r->warm, err); /* --warm-start */
   return st;
 }

@@ -34,7 +34,8 @@ int ro_colloc_bounds_cb(void *d, double *xl, double *xu, double *gl, double *gu)
     }
   /* Slacks are free: sigma >= +-y already implies sigma >= 0, and a bound sigma >= 0
    * would make three constraints active with dependent gradients wherever y = 0 (the
-   * straight before the transition), breaking LICQ (docs/collocation.md). */
+   * straight before the transition), breaking LICQ (docs/collocation.md).  The eta of
+   * the interpolant are free too. */
   for (ro_int q = 0; q < c->npt; q++)
     if (c->pt[q].sv >= 0) xl[c->pt[q].sv] = -HUGE_VAL, xu[c->pt[q].sv] = HUGE_VAL;
   if (c->tau >= 0) xl[c->tau] = -HUGE_VAL, xu[c->tau] = HUGE_VAL;
@@ -43,7 +44,8 @@ int ro_colloc_bounds_cb(void *d, double *xl, double *xu, double *gl, double *gu)
     gl[c->row_path + r] = o->y_lo[c->path_out[r]];
     gu[c->row_path + r] = o->y_hi[c->path_out[r]];
   }
-  for (ro_int r = 0; r < c->n_slack_rows; r++) gl[c->row_slack + r] = 0.0, gu[c->row_slack + r] = HUGE_VAL;
+  for (ro_int r = 0; r < c->n_slack_rows; r++) /* sigma -+ y >= 0, or eta - y = 0 */
+    gl[c->row_slack + r] = 0.0, gu[c->row_slack + r] = c->interp ? 0.0 : HUGE_VAL;
   for (ro_int r = 0; r < o->nlinend; r++) gl[c->row_end + r] = o->e_lo[r], gu[c->row_end + r] = o->e_hi[r];
   return 0;
 }

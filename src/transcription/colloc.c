@@ -1,6 +1,7 @@
 /* Creation of a transcription and its NLP view, sizes, guesses and accessors
  * (transcription.h). */
 #include "colloc_impl.h"
+#include "polyabs.h"
 #include "railopt/alloc.h"
 
 #include <math.h>
@@ -81,6 +82,14 @@ ro_status ro_colloc_create(const ro_ocp *ocp, const ro_mesh_settings *ms,
                            ro_objective_kind kind, ro_int obj, ro_colloc **out,
                            ro_error *err)
 {
+  return ro_colloc_create_on_nodes(ocp, ms, NULL, 0, kind, obj, out, err);
+}
+
+ro_status ro_colloc_create_on_nodes(const ro_ocp *ocp, const ro_mesh_settings *ms,
+                                    const double *nodes, ro_int nnodes,
+                                    ro_objective_kind kind, ro_int obj, ro_colloc **out,
+                                    ro_error *err)
+{
   *out = NULL;
   ro_status st = check_args(ocp, ms, kind, obj, err);
   if (st != RO_OK) return st;
@@ -93,16 +102,23 @@ ro_status ro_colloc_create(const ro_ocp *ocp, const ro_mesh_settings *ms,
   c->kind = kind;
   c->obj = obj;
   c->L = ocp->s1 - ocp->s0;
+  c->given = nodes, c->ngiven = nnodes;
   c->hess_central = 1;
   c->hess_how = RO_COLLOC_HESS_EXACT;
   c->hess_ocp = ocp->hess && ocp->pat_hess && !ocp->hess_by_differences;
+  c->interp = kind == RO_OBJ_MEAN_ABS && obj >= 0 &&
+              ro_abs_quad_resolve(ms->abs_quad, ms->scheme) == RO_ABS_INTERPOLANT;
+  ro_poly_lagrange(c->sch->c, c->sch->npts, c->lagM);
+  ro_colloc_interp_setup(c);
   st = ro_colloc_layout(c, err);
   if (st == RO_OK) st = ro_colloc_patterns(c, err);
   if (st == RO_OK) st = alloc_buffers(c, err);
+  if (st == RO_OK) st = ro_colloc_obj_setup(c, err);
   if (st != RO_OK) {
     ro_colloc_free(c);
     return st;
   }
+  c->given = NULL;
   fill_nlp(c);
   *out = c;
   return RO_OK;

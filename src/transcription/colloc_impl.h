@@ -7,7 +7,8 @@
  * one interval, or a mesh node shared by two intervals when it is not a breakpoint.
  * Constraint rows, in this order:
  *   defects (interval by interval, ndef blocks of nx) | path bounds (point by point,
- *   bounded outputs in order) | objective slack rows (2 per quadrature point) |
+ *   bounded outputs in order) | objective rows (per objective point: 2 slack rows
+ *   sigma -+ y >= 0, or 1 row eta - y = 0 for the interpolant of |y|) |
  *   linear endpoint rows.
  */
 #ifndef RAILOPT_COLLOC_IMPL_H
@@ -113,6 +114,8 @@ struct ro_colloc {
 
   ro_int nnode, nint, npt;
   double *nodes;                  /* [nnode] */
+  const double *given;            /* nodes given by the caller (NULL: from ms), during setup */
+  ro_int ngiven;
   cinterval *iv;                  /* [nint] */
   cpoint *pt;                     /* [npt] */
   ro_int nslot;                   /* state slots */
@@ -124,9 +127,23 @@ struct ro_colloc {
   ro_int nbnd;                    /* bounded outputs */
   ro_int *bnd;                    /* [nbnd] their indices */
   ro_int *path_pt, *path_out;     /* [n_path_rows] point and output of each path row */
-  ro_int nq;                      /* quadrature points (points with w > 0) */
+  ro_int nq;                      /* objective points (w > 0, or every point for the
+                                     interpolant of |y|) */
   ro_int *qpt;                    /* [nq] their point indices */
   ro_int tau;                     /* max-abs slack variable, -1 if none */
+  int interp;                     /* mean_abs by the exact int |p| (objective.c): one
+                                     variable eta = y per objective point (in sv) */
+  int obj_rows;                   /* objective rows per objective point (2 or 1) */
+  double lagM[RO_SCHEME_MAXPTS * RO_SCHEME_MAXPTS]; /* Lagrange basis on the scheme's c */
+  int nf;                         /* scheme points where f is evaluated (interp.c) */
+  int fj[RO_SCHEME_MAXPTS];       /* their indices */
+  double fM[RO_SCHEME_MAXPTS * RO_SCHEME_MAXPTS]; /* Lagrange basis on their c (nf x nf) */
+  ro_int rest_iv;                 /* interval of a rest piece whose objective is a known
+                                     constant (fixed x(s0), no controls, no p): left out of
+                                     the interpolant objective, -1 if none */
+  double obj_const;               /* that constant part of the objective */
+  double band;                    /* Huber band delta of |y| in the NLP (units of y; 0: the
+                                     exact |p|); the reported objective is always exact */
 
   /* sparsity helpers */
   mpat dpat[4];                   /* merged alpha*I + beta*fx patterns, by PAT_* type */
@@ -143,6 +160,7 @@ struct ro_colloc {
   hpat hp;                        /* entries of one point */
   ro_colloc_hessian hess_how;     /* requested method */
   int hess_ocp;                   /* 1: values from the OCP's hess, 0: differences */
+  ro_int hess_obj;                /* first triplet of the objective's own block (obj_hess.c) */
 
   /* evaluation state */
   cbuf *buf;                      /* [npt] */
@@ -181,5 +199,44 @@ int ro_colloc_jac_cb(void *d, const double *v, int new_x, double *vals);
 int ro_colloc_hesss_cb(void *d, ro_int *irow, ro_int *jcol);
 int ro_colloc_hess_cb(void *d, const double *v, int new_x, double obj_factor,
                       const double *lambda, int new_lambda, double *vals);
+
+/* The collocation polynomial of a solution (interp.c; docs/collocation.md section 13):
+ * x(t) = X_0 + h sum_{j in F} f_j int_0^t l^F_j, F the points where f is evaluated; it
+ * takes the values X_j at every scheme point of the three schemes.  Needs the point
+ * buffers evaluated at v. */
+void ro_colloc_interp_setup(ro_colloc *c);
+/* Interval containing s, seen from side (+1: the one starting at a node s). */
+ro_int ro_colloc_find_interval(const ro_colloc *c, double s, int side);
+/* States x[nx] at t in [0, 1] of interval k. */
+void ro_colloc_interp_x(const ro_colloc *c, const double *v, ro_int k, double t, double *x);
+/* Its derivative dx/ds at t (the interpolant of f). */
+void ro_colloc_interp_dx(const ro_colloc *c, ro_int k, double t, double *dx);
+/* Controls u[nu] at t: the Lagrange polynomial through the interval's points. */
+void ro_colloc_interp_u(const ro_colloc *c, const double *v, ro_int k, double t, double *u);
+
+/* Slacks of v set consistently with the outputs in the point buffers: sigma = |y| +
+ * rel_margin y_scale, tau likewise, eta = y (guess.c). */
+void ro_colloc_set_slacks(ro_colloc *c, double *v, double rel_margin);
+
+/* The objective (objective.c, obj_hess.c; docs/collocation.md section 5). */
+/* Objective rows' sign of y in row r of an objective point: sigma - y, sigma + y, eta - y. */
+double ro_colloc_obj_row_sign(const ro_colloc *c, int r);
+/* The interval's objective values at its scheme points (interpolant of |y|): eta from
+ * v, or the outputs in the point buffers when v is NULL. */
+void ro_colloc_interval_y(const ro_colloc *c, const cinterval *I, const double *v, double *y);
+/* Objective recomputed from the outputs in the point buffers (no slacks). */
+double ro_colloc_obj_from_outputs(const ro_colloc *c);
+/* Constant part of the interpolant objective: a rest piece with a known state. */
+ro_status ro_colloc_obj_setup(ro_colloc *c, ro_error *err);
+/* Objective and its gradient at v (the points evaluated as needed). */
+int ro_colloc_obj_value(ro_colloc *c, const double *v, double *f);
+int ro_colloc_obj_grad(ro_colloc *c, const double *v, double *g);
+/* Hessian hook: the objective's and the objective rows' weights on y into c->wy. */
+void ro_colloc_obj_weights(ro_colloc *c, double obj_factor, const double *lam);
+/* Hessian hook: append the objective's own triplets from n on (count only when
+ * c->hrow is NULL); returns the new count. */
+ro_int ro_colloc_obj_hess_walk(ro_colloc *c, ro_int n);
+/* Hessian hook: the values of the objective's own triplets at v. */
+void ro_colloc_obj_hess(ro_colloc *c, const double *v, double obj_factor, double *vals);
 
 #endif

@@ -37,72 +37,16 @@ int ro_colloc_eval_points(ro_colloc *c, const double *v, int jac)
   return 0;
 }
 
-static double obj_y(const ro_colloc *c, ro_int q) { return c->buf[q].y[c->obj]; }
-
 int ro_colloc_f_cb(void *d, const double *v, int new_x, double *f)
 {
-  ro_colloc *c = d;
   (void)new_x;
-  *f = 0.0;
-  if (c->obj < 0) return 0;
-  if (c->kind == RO_OBJ_MAX_ABS) {
-    *f = v[c->tau];
-    return 0;
-  }
-  if (c->kind == RO_OBJ_MEAN_ABS) {
-    for (ro_int m = 0; m < c->nq; m++) *f += c->pt[c->qpt[m]].w * v[c->pt[c->qpt[m]].sv];
-    return 0;
-  }
-  if (ro_colloc_eval_points(c, v, 0)) return 1;
-  for (ro_int m = 0; m < c->nq; m++) {
-    ro_int q = c->qpt[m];
-    double y = obj_y(c, q);
-    *f += c->pt[q].w * (c->kind == RO_OBJ_MEAN_SQUARE ? y * y : y);
-  }
-  return 0;
-}
-
-/* Add a * (gradient of output k at point q) to g. */
-static void add_output_grad(const ro_colloc *c, ro_int q, ro_int k, double a, double *g)
-{
-  const ro_ocp *o = c->ocp;
-  const cpoint *P = &c->pt[q];
-  const cbuf *B = &c->buf[q];
-  for (ro_int e = c->yx_rows.ptr[k]; e < c->yx_rows.ptr[k + 1]; e++) {
-    ro_int cc = c->yx_rows.col[e];
-    g[P->xv + cc] += a * B->yx[k + o->ny * cc];
-  }
-  for (ro_int e = c->yu_rows.ptr[k]; o->nu && e < c->yu_rows.ptr[k + 1]; e++) {
-    ro_int cc = c->yu_rows.col[e];
-    g[P->uv + cc] += a * B->yu[k + o->ny * cc];
-  }
-  for (ro_int e = c->yp_rows.ptr[k]; P->pact && e < c->yp_rows.ptr[k + 1]; e++) {
-    ro_int cc = c->yp_rows.col[e];
-    g[cc] += a * B->yp[k + o->ny * cc];
-  }
+  return ro_colloc_obj_value(d, v, f);
 }
 
 int ro_colloc_grad_cb(void *d, const double *v, int new_x, double *g)
 {
-  ro_colloc *c = d;
   (void)new_x;
-  memset(g, 0, sizeof(double) * (size_t)c->nvar);
-  if (c->obj < 0) return 0;
-  if (c->kind == RO_OBJ_MAX_ABS) {
-    g[c->tau] = 1.0;
-    return 0;
-  }
-  if (c->kind == RO_OBJ_MEAN_ABS) {
-    for (ro_int m = 0; m < c->nq; m++) g[c->pt[c->qpt[m]].sv] = c->pt[c->qpt[m]].w;
-    return 0;
-  }
-  if (ro_colloc_eval_points(c, v, 1)) return 1;
-  for (ro_int m = 0; m < c->nq; m++) {
-    ro_int q = c->qpt[m];
-    double a = c->pt[q].w * (c->kind == RO_OBJ_MEAN_SQUARE ? 2.0 * obj_y(c, q) : 1.0);
-    add_output_grad(c, q, c->obj, a, g);
-  }
-  return 0;
+  return ro_colloc_obj_grad(d, v, g);
 }
 
 static void g_defects(const ro_colloc *c, const double *v, double *g)
@@ -136,11 +80,11 @@ int ro_colloc_g_cb(void *d, const double *v, int new_x, double *g)
   g_defects(c, v, g);
   for (ro_int r = 0; r < c->n_path_rows; r++)
     g[c->row_path + r] = c->buf[c->path_pt[r]].y[c->path_out[r]];
-  for (ro_int m = 0; c->n_slack_rows && m < c->nq; m++) {
+  for (ro_int m = 0; c->n_slack_rows && m < c->nq; m++) { /* objective rows */
     ro_int q = c->qpt[m];
-    double sl = v[c->tau >= 0 ? c->tau : c->pt[q].sv], y = obj_y(c, q);
-    g[c->row_slack + 2 * m] = sl - y;
-    g[c->row_slack + 2 * m + 1] = sl + y;
+    double sl = v[c->tau >= 0 ? c->tau : c->pt[q].sv], y = c->buf[q].y[c->obj];
+    for (int r = 0; r < c->obj_rows; r++)
+      g[c->row_slack + c->obj_rows * m + r] = sl + ro_colloc_obj_row_sign(c, r) * y;
   }
   const double *x0 = v + c->node_slot[0], *x1 = v + c->node_slot[c->nnode - 1];
   for (ro_int r = 0; r < o->nlinend; r++) {
@@ -222,9 +166,9 @@ int ro_colloc_jac_cb(void *d, const double *v, int new_x, double *val)
   for (ro_int r = 0; r < c->n_path_rows; r++)
     jv_output_row(c, val, &n, c->path_pt[r], c->path_out[r], 1.0);
   for (ro_int m = 0; c->n_slack_rows && m < c->nq; m++)
-    for (int sgn = 0; sgn < 2; sgn++) {
+    for (int r = 0; r < c->obj_rows; r++) {
       val[n++] = 1.0;
-      jv_output_row(c, val, &n, c->qpt[m], c->obj, sgn ? 1.0 : -1.0);
+      jv_output_row(c, val, &n, c->qpt[m], c->obj, ro_colloc_obj_row_sign(c, r));
     }
   for (ro_int r = 0; r < o->nlinend; r++)
     for (ro_int i = 0; i < o->nx; i++) {

@@ -1,5 +1,5 @@
-/* Initial guess: states and controls interpolated from a trajectory, slacks made
- * consistent (docs/collocation.md, "Initial guess"). */
+/* Initial guess: states and controls interpolated from a trajectory, slacks (or the
+ * eta of the interpolant objective) made consistent (docs/collocation.md, "Initial guess"). */
 #include "colloc_impl.h"
 
 #include <math.h>
@@ -35,16 +35,16 @@ static void interp(const double *s, ro_int n, const double *x, ro_int w, double 
     out[i] = (1 - a) * x[(size_t)w * (lo - 1) + i] + a * x[(size_t)w * lo + i];
 }
 
-static void guess_slacks(ro_colloc *c, double *v)
+void ro_colloc_set_slacks(ro_colloc *c, double *v, double rel_margin)
 {
   const ro_ocp *o = c->ocp;
   if (c->obj < 0) return;
-  double margin = 1e-3 * o->y_scale[c->obj], ymax = 0.0;
+  double margin = rel_margin * o->y_scale[c->obj], ymax = 0.0;
   for (ro_int m = 0; m < c->nq; m++) {
     ro_int q = c->qpt[m];
     double y = fabs(c->buf[q].y[c->obj]);
     ymax = fmax(ymax, y);
-    if (c->pt[q].sv >= 0) v[c->pt[q].sv] = y + margin;
+    if (c->pt[q].sv >= 0) v[c->pt[q].sv] = c->interp ? c->buf[q].y[c->obj] : y + margin;
   }
   if (c->tau >= 0) v[c->tau] = ymax + margin;
 }
@@ -70,6 +70,6 @@ ro_status ro_colloc_guess(ro_colloc *c, const double *p, ro_int n, const double 
     interp(s, n, u, o->nu, c->pt[q].s, c->pt[q].side, v + c->pt[q].uv);
   if (ro_colloc_eval_points(c, v, 0))
     return ro_error_set(err, RO_ERR_NUMERIC, "initial guess: the problem cannot be evaluated there (code %d)", c->eval_error);
-  guess_slacks(c, v);
+  ro_colloc_set_slacks(c, v, 1e-3);
   return RO_OK;
 }

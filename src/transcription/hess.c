@@ -35,14 +35,7 @@ static void collect_weights(ro_colloc *c, const double *v, double obj_factor,
   }
   for (ro_int r = 0; r < c->n_path_rows; r++)
     c->wy[c->path_pt[r] * o->ny + c->path_out[r]] += lam[c->row_path + r];
-  for (ro_int m = 0; c->n_slack_rows && m < c->nq; m++)
-    c->wy[c->qpt[m] * o->ny + c->obj] += lam[c->row_slack + 2 * m + 1] - lam[c->row_slack + 2 * m];
-  for (ro_int m = 0; c->obj >= 0 && m < c->nq; m++) {
-    ro_int q = c->qpt[m];
-    double y = c->buf[q].y[c->obj];
-    if (c->kind == RO_OBJ_MEAN_SQUARE) c->wy[q * o->ny + c->obj] += obj_factor * 2.0 * c->pt[q].w * y;
-    if (c->kind == RO_OBJ_INTEGRAL) c->wy[q * o->ny + c->obj] += obj_factor * c->pt[q].w;
-  }
+  ro_colloc_obj_weights(c, obj_factor, lam); /* objective rows and terms (obj_hess.c) */
   for (ro_int q = 0; q < c->npt; q++)
     for (ro_int k = 0; k < o->ny; k++)
       if (o->linear_p[k]) c->wy[q * o->ny + k] = 0.0;
@@ -290,5 +283,6 @@ int ro_colloc_hess_cb(void *d, const double *v, int new_x, double obj_factor,
     }
     scatter(c, q, S.L, val, &n, pp);
   }
+  ro_colloc_obj_hess(c, v, obj_factor, val); /* the objective's own block (obj_hess.c) */
   return n == c->hess_pp ? 0 : -1;
 }

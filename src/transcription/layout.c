@@ -79,7 +79,7 @@ static ro_status layout_points(ro_colloc *c, ro_error *err)
       else I->xv[j] = np + (slot++) * nx;
       I->pt[j] = -1;
       int nf = scheme_needs_f(t, j);
-      if (!nf && t->w[j] == 0.0) continue;
+      if (!nf && t->w[j] == 0.0 && !c->interp) continue; /* the interpolant needs all */
       ro_int q;
       if (j == 0) q = node_point(c, left, right, k, +1);
       else if (last) q = node_point(c, left, right, k + 1, -1);
@@ -121,7 +121,7 @@ static void layout_vars(ro_colloc *c)
   }
   for (ro_int q = 0; q < c->npt; q++) {
     c->pt[q].sv = -1;
-    if (c->pt[q].w <= 0.0 || c->obj < 0) continue;
+    if ((c->pt[q].w <= 0.0 && !c->interp) || c->obj < 0) continue;
     c->qpt[c->nq++] = q;
     if (c->kind == RO_OBJ_MEAN_ABS) c->pt[q].sv = v++;
   }
@@ -163,7 +163,8 @@ static ro_status layout_rows(ro_colloc *c, ro_error *err)
   c->n_path_rows = npath;
   c->row_slack = c->row_path + npath;
   int slacked = c->kind == RO_OBJ_MEAN_ABS || c->kind == RO_OBJ_MAX_ABS;
-  c->n_slack_rows = (slacked && c->obj >= 0) ? 2 * c->nq : 0;
+  c->obj_rows = c->interp ? 1 : 2;
+  c->n_slack_rows = (slacked && c->obj >= 0) ? c->obj_rows * c->nq : 0;
   c->row_end = c->row_slack + c->n_slack_rows;
   c->n_end_rows = o->nlinend;
   c->ncon = c->row_end + c->n_end_rows;
@@ -186,11 +187,34 @@ static ro_status layout_bounded(ro_colloc *c, ro_error *err)
   return RO_OK;
 }
 
+/* Given nodes: strictly increasing from s0 to s1 with every breakpoint. */
+static ro_status take_nodes(ro_colloc *c, ro_error *err)
+{
+  const ro_ocp *o = c->ocp;
+  ro_int n = c->ngiven;
+  if (n < 2 || c->given[0] != o->s0 || c->given[n - 1] != o->s1)
+    return ro_error_set(err, RO_ERR_INPUT, "mesh: %d given nodes do not span [%g, %g]", n, o->s0, o->s1);
+  for (ro_int k = 1; k < n; k++)
+    if (!(c->given[k] > c->given[k - 1]))
+      return ro_error_set(err, RO_ERR_INPUT, "mesh: given nodes not increasing at %g", c->given[k]);
+  for (ro_int b = 0, k = 0; b < o->nbreak; b++) {
+    while (k < n && c->given[k] < o->breaks[b]) k++;
+    if (k == n || c->given[k] != o->breaks[b])
+      return ro_error_set(err, RO_ERR_INPUT, "mesh: breakpoint %g is not a given node", o->breaks[b]);
+  }
+  c->nodes = ro_malloc(sizeof(double) * (size_t)n);
+  if (!c->nodes) return ro_error_set(err, RO_ERR_NOMEM, "mesh: out of memory (%d nodes)", n);
+  memcpy(c->nodes, c->given, sizeof(double) * (size_t)n);
+  c->nnode = n;
+  return RO_OK;
+}
+
 ro_status ro_colloc_layout(ro_colloc *c, ro_error *err)
 {
   const ro_ocp *o = c->ocp;
-  ro_status st = ro_mesh_build_rest(o->s0, o->s1, o->s_rest, o->breaks, o->nbreak, &c->ms,
-                                    &c->nodes, &c->nnode, err);
+  ro_status st = c->given ? take_nodes(c, err)
+                          : ro_mesh_build_rest(o->s0, o->s1, o->s_rest, o->breaks, o->nbreak,
+                                               &c->ms, &c->nodes, &c->nnode, err);
   if (st == RO_OK) st = layout_bounded(c, err);
   if (st == RO_OK) st = layout_points(c, err);
   if (st != RO_OK) return st;

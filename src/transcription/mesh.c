@@ -13,6 +13,9 @@ ro_mesh_settings ro_mesh_settings_default(void)
   m.h_max = RO_MESH_HMAX_DEFAULT;
   m.h_min = RO_MESH_HMIN_DEFAULT;
   m.growth = RO_MESH_GROWTH_DEFAULT;
+  m.abs_quad = RO_MESH_ABS_DEFAULT;
+  m.tol = RO_MESH_TOL_DEFAULT;
+  m.max_refine = RO_MESH_MAX_REFINE_DEFAULT;
   return m;
 }
 

@@ -1,10 +1,21 @@
-/* Names of the objective kinds (transcription.h). */
-#include "railopt/transcription.h"
+/* The objective of a transcription over one output y (docs/collocation.md section 5):
+ * names of the kinds, its value and gradient, and the value recomputed from the outputs.
+ *
+ *   mean_abs, interpolant: (1/L) sum_k h_k int_0^1 |p_k(t)| dt, p_k interpolating the
+ *                          variables eta_q = y(x_q) at the interval's scheme points;
+ *   mean_abs, slacks:      sum_q W_q sigma_q with sigma_q >= +-y_q;
+ *   max_abs:               tau >= +-y_q;
+ *   mean_square, integral: sum_q W_q y_q^2, sum_q W_q y_q. */
+#include "colloc_impl.h"
+#include "polyabs.h"
+#include "railopt/alloc.h"
 
+#include <math.h>
 #include <string.h>
 
 static const char *const names[RO_OBJ_COUNT] = {"mean_abs", "mean_square", "max_abs",
                                                 "integral"};
+static const char *const abs_names[RO_ABS_COUNT] = {"interpolant", "slacks", "auto"};
 
 const char *ro_objective_name(ro_objective_kind k)
 {
@@ -16,4 +27,180 @@ int ro_objective_from_name(const char *name)
   for (int k = 0; k < RO_OBJ_COUNT; k++)
     if (strcmp(name, names[k]) == 0) return k;
   return -1;
+}
+
+const char *ro_abs_quad_name(ro_abs_quad q)
+{
+  return (q >= 0 && q < RO_ABS_COUNT) ? abs_names[q] : NULL;
+}
+
+int ro_abs_quad_from_name(const char *name)
+{
+  for (int k = 0; k < RO_ABS_COUNT; k++)
+    if (strcmp(name, abs_names[k]) == 0) return k;
+  return -1;
+}
+
+void ro_colloc_set_abs_band(ro_colloc *c, double rel)
+{
+  c->band = c->obj >= 0 && rel > 0 ? rel * c->ocp->y_scale[c->obj] : 0.0;
+}
+
+ro_abs_quad ro_abs_quad_resolve(ro_abs_quad q, ro_scheme s)
+{
+  if (q != RO_ABS_AUTO) return q;
+  return s == RO_SCHEME_TRAPEZOIDAL ? RO_ABS_SLACKS : RO_ABS_INTERPOLANT;
+}
+
+double ro_colloc_obj_row_sign(const ro_colloc *c, int r)
+{
+  return (c->interp || r == 0) ? -1.0 : 1.0;
+}
+
+void ro_colloc_interval_y(const ro_colloc *c, const cinterval *I, const double *v, double *y)
+{
+  for (int j = 0; j < c->sch->npts; j++) {
+    const cpoint *P = &c->pt[I->pt[j]];
+    y[j] = v ? v[P->sv] : c->buf[I->pt[j]].y[c->obj];
+  }
+}
+
+/* The rest interval [s0, s_rest] when the state there is known (x(s0) fixed, f = 0, no
+ * controls) and y does not depend on p: its outputs are constants, and so is its part of
+ * the objective.  It is left out of the sum: y is often identically 0 there (the vehicle
+ * on the straight), where |p| has a kink in every direction. */
+static int rest_constant(const ro_colloc *c)
+{
+  const ro_ocp *o = c->ocp;
+  const cinterval *I = &c->iv[0];
+  if (!c->interp || !(o->s_rest > o->s0) || o->nu > 0 || c->nint < 2 || I->s + I->h != o->s_rest)
+    return 0;
+  for (ro_int i = 0; i < o->nx; i++)
+    if (o->x0_lo[i] != o->x0_hi[i]) return 0;
+  for (int j = 0; j < c->sch->npts; j++)
+    if (c->pt[I->pt[j]].pact) return 0;
+  return 1;
+}
+
+ro_status ro_colloc_obj_setup(ro_colloc *c, ro_error *err)
+{
+  const ro_ocp *o = c->ocp;
+  c->rest_iv = -1, c->obj_const = 0.0;
+  if (!rest_constant(c)) return RO_OK;
+  const cinterval *I = &c->iv[0];
+  double y[RO_SCHEME_MAXPTS], *p = ro_calloc((size_t)o->np + 1, sizeof(double));
+  if (!p) return ro_error_set(err, RO_ERR_NOMEM, "collocation: out of memory");
+  int bad = 0;
+  for (int j = 0; j < c->sch->npts && !bad; j++) { /* y does not depend on p here */
+    cbuf *B = &c->buf[I->pt[j]];
+    bad = o->eval(o->data, c->pt[I->pt[j]].s, c->pt[I->pt[j]].side, o->x0_lo, NULL, p, B->f,
+                  B->y, NULL, NULL, NULL, NULL, NULL, NULL);
+    y[j] = B->y[c->obj];
+  }
+  ro_free(p);
+  if (bad) return RO_OK; /* not evaluable: it stays in the sum */
+  c->rest_iv = 0;
+  c->obj_const = I->h / c->L * ro_poly_abs_integral(c->lagM, c->sch->npts, y, NULL, NULL);
+  return RO_OK;
+}
+
+/* (1/L) sum_k h_k int |p_k| (section 5.2), from eta (v) with the Huber band of the NLP
+ * (section 5.3), or exactly from the outputs (v NULL); gradient into g[eta] when g is not
+ * NULL. */
+static double interp_objective(const ro_colloc *c, const double *v, double *g)
+{
+  const int n = c->sch->npts;
+  double f = c->obj_const, y[RO_SCHEME_MAXPTS], gr[RO_SCHEME_MAXPTS];
+  for (ro_int k = c->rest_iv + 1; k < c->nint; k++) {
+    const cinterval *I = &c->iv[k];
+    double w = I->h / c->L;
+    ro_colloc_interval_y(c, I, v, y);
+    f += w * ro_poly_huber_integral(c->lagM, n, y, v ? c->band : 0.0, g ? gr : NULL, NULL);
+    for (int j = 0; g && j < n; j++) g[c->pt[I->pt[j]].sv] += w * gr[j];
+  }
+  return f;
+}
+
+double ro_colloc_obj_from_outputs(const ro_colloc *c)
+{
+  if (c->obj < 0) return 0.0;
+  if (c->interp) return interp_objective(c, NULL, NULL);
+  double f = 0.0;
+  for (ro_int m = 0; m < c->nq; m++) {
+    ro_int q = c->qpt[m];
+    double y = c->buf[q].y[c->obj], w = c->pt[q].w;
+    switch (c->kind) {
+    case RO_OBJ_MEAN_ABS: f += w * fabs(y); break;
+    case RO_OBJ_MEAN_SQUARE: f += w * y * y; break;
+    case RO_OBJ_MAX_ABS: f = fmax(f, fabs(y)); break;
+    default: f += w * y; break;
+    }
+  }
+  return f;
+}
+
+int ro_colloc_obj_value(ro_colloc *c, const double *v, double *f)
+{
+  *f = 0.0;
+  if (c->obj < 0) return 0;
+  if (c->kind == RO_OBJ_MAX_ABS) {
+    *f = v[c->tau];
+    return 0;
+  }
+  if (c->interp) {
+    *f = interp_objective(c, v, NULL);
+    return 0;
+  }
+  if (c->kind == RO_OBJ_MEAN_ABS) {
+    for (ro_int m = 0; m < c->nq; m++) *f += c->pt[c->qpt[m]].w * v[c->pt[c->qpt[m]].sv];
+    return 0;
+  }
+  if (ro_colloc_eval_points(c, v, 0)) return 1;
+  *f = ro_colloc_obj_from_outputs(c);
+  return 0;
+}
+
+/* Add a * (gradient of output k at point q) to g. */
+static void add_output_grad(const ro_colloc *c, ro_int q, ro_int k, double a, double *g)
+{
+  const ro_ocp *o = c->ocp;
+  const cpoint *P = &c->pt[q];
+  const cbuf *B = &c->buf[q];
+  for (ro_int e = c->yx_rows.ptr[k]; e < c->yx_rows.ptr[k + 1]; e++) {
+    ro_int cc = c->yx_rows.col[e];
+    g[P->xv + cc] += a * B->yx[k + o->ny * cc];
+  }
+  for (ro_int e = c->yu_rows.ptr[k]; o->nu && e < c->yu_rows.ptr[k + 1]; e++) {
+    ro_int cc = c->yu_rows.col[e];
+    g[P->uv + cc] += a * B->yu[k + o->ny * cc];
+  }
+  for (ro_int e = c->yp_rows.ptr[k]; P->pact && e < c->yp_rows.ptr[k + 1]; e++) {
+    ro_int cc = c->yp_rows.col[e];
+    g[cc] += a * B->yp[k + o->ny * cc];
+  }
+}
+
+int ro_colloc_obj_grad(ro_colloc *c, const double *v, double *g)
+{
+  memset(g, 0, sizeof(double) * (size_t)c->nvar);
+  if (c->obj < 0) return 0;
+  if (c->kind == RO_OBJ_MAX_ABS) {
+    g[c->tau] = 1.0;
+    return 0;
+  }
+  if (c->interp) {
+    interp_objective(c, v, g);
+    return 0;
+  }
+  if (c->kind == RO_OBJ_MEAN_ABS) {
+    for (ro_int m = 0; m < c->nq; m++) g[c->pt[c->qpt[m]].sv] = c->pt[c->qpt[m]].w;
+    return 0;
+  }
+  if (ro_colloc_eval_points(c, v, 1)) return 1;
+  for (ro_int m = 0; m < c->nq; m++) {
+    ro_int q = c->qpt[m];
+    double y = c->buf[q].y[c->obj];
+    add_output_grad(c, q, c->obj, c->pt[q].w * (c->kind == RO_OBJ_MEAN_SQUARE ? 2.0 * y : 1.0), g);
+  }
+  return 0;
 }

@@ -107,8 +107,8 @@ static void jac_rest(ro_colloc *c, ro_int *n)
     jac_output_row(c, n, c->row_path + r, c->path_pt[r], c->path_out[r]);
   for (ro_int m = 0; c->n_slack_rows && m < c->nq; m++) {
     ro_int q = c->qpt[m], sv = c->tau >= 0 ? c->tau : c->pt[q].sv;
-    for (int sgn = 0; sgn < 2; sgn++) {
-      ro_int row = c->row_slack + 2 * m + sgn;
+    for (int r = 0; r < c->obj_rows; r++) {
+      ro_int row = c->row_slack + c->obj_rows * m + r;
       put(c, n, row, sv);
       jac_output_row(c, n, row, q, c->obj);
     }
@@ -147,7 +147,7 @@ static ro_int hess_walk(ro_colloc *c)
   }
   c->hess_pp = n;
   for (ro_int e = nxp; e < hp->n; e++) hput(c, &n, &c->pt[0], e);
-  return n;
+  return ro_colloc_obj_hess_walk(c, n); /* the objective's own block (obj_hess.c) */
 }
 
 /* Mark the entries a point computes in the nv x nv lower mask: every one for

@@ -54,22 +54,6 @@ static double endpoint_viol(const ro_colloc *c, const double *v)
   return worst;
 }
 
-static double objective_raw(const ro_colloc *c)
-{
-  double f = 0.0;
-  for (ro_int m = 0; c->obj >= 0 && m < c->nq; m++) {
-    ro_int q = c->qpt[m];
-    double y = c->buf[q].y[c->obj], w = c->pt[q].w;
-    switch (c->kind) {
-    case RO_OBJ_MEAN_ABS: f += w * fabs(y); break;
-    case RO_OBJ_MEAN_SQUARE: f += w * y * y; break;
-    case RO_OBJ_MAX_ABS: f = fmax(f, fabs(y)); break;
-    default: f += w * y; break;
-    }
-  }
-  return f;
-}
-
 ro_status ro_colloc_verify(ro_colloc *c, const double *v, ro_colloc_check *chk,
                            ro_error *err)
 {
@@ -78,7 +62,7 @@ ro_status ro_colloc_verify(ro_colloc *c, const double *v, ro_colloc_check *chk,
   chk->defect_max = defect_max(c, v);
   chk->bound_viol = path_viol(c);
   chk->endpoint_viol = endpoint_viol(c, v);
-  chk->objective = objective_raw(c);
+  chk->objective = ro_colloc_obj_from_outputs(c);
   ro_colloc_f_cb(c, v, 1, &chk->objective_nlp);
   double *b = ro_malloc(sizeof(double) * (size_t)(2 * c->nvar + 2 * c->ncon + 1));
   if (!b) return ro_error_set(err, RO_ERR_NOMEM, "verification: out of memory");

@@ -1,0 +1,67 @@
+/* Private state of a design solve (solve.c, solve_mesh.c). */
+#ifndef RAILOPT_SOLVE_IMPL_H
+#define RAILOPT_SOLVE_IMPL_H
+
+#include "railopt/pipeline.h"
+#include "railopt/design.h"
+#include "railopt/model.h"
+
+typedef struct solve_ctx {
+  const ro_problem *p;  /* the design problem (NULL: another OCP, ro_ocp_solve) */
+  const ro_mesh_settings *mesh;     /* target mesh settings (p->mesh for a design) */
+  const ro_solver_settings *solver; /* Ipopt settings */
+  ro_objective_kind kind;           /* objective kind */
+  ro_model *model;
+  ro_bc *bc;
+  ro_route route;       /* with the starting coefficients */
+  ro_ocp *ocp;
+  ro_int obj;           /* objective output */
+  ro_mesh_settings ms;  /* settings of the current transcription */
+  ro_colloc *col;       /* the current transcription */
+  double *v, *mg, *ml, *mu; /* its point and multipliers (one block from v) */
+  ro_progress_fn progress;  /* per-iteration callback (NULL: none) */
+  void *progress_ctx;
+  const ro_warm_start *warm; /* start from this solution (NULL: the starting curve) */
+  int warm_mesh;            /* 1: on its mesh, mapped */
+  double band;              /* the current transcription's Huber band (relative; 0: none) */
+} solve_ctx;
+
+/* Huber bands of the interpolant of |y|, relative to the output's scale
+ * (docs/collocation.md section 5.3): the first NLP after the slacks, and the last one's,
+ * RO_SOLVE_ABS_BAND_LAST, or RO_SOLVE_ABS_BAND_TIGHT when mesh_tol <= RO_SOLVE_TIGHT_TOL;
+ * in between each NLP has a tenth of the last one's. */
+#define RO_SOLVE_ABS_BAND_FIRST 1e-3
+#define RO_SOLVE_ABS_BAND_LAST 1e-4
+#define RO_SOLVE_ABS_BAND_TIGHT 1e-5
+#define RO_SOLVE_TIGHT_TOL 1e-6
+
+/* The last NLP's band for the settings of c (solve_mesh.c). */
+double ro_solve_band_final(const solve_ctx *c);
+
+/* The Hessian of the current transcription as the solver settings ask (solve_mesh.c). */
+ro_status ro_solve_set_hessian(solve_ctx *c, ro_error *err);
+
+/* Point and multipliers for the current transcription (the old ones freed). */
+ro_status ro_solve_alloc_point(solve_ctx *c, ro_error *err);
+
+/* The form of |y| of the first solve: slacks, whose barrier copes with a start far from
+ * the optimum (docs/collocation.md section 5.3). */
+ro_abs_quad ro_solve_first_abs(const ro_problem *p);
+
+/* The scheme of the first solve (docs/collocation.md section 11). */
+ro_scheme ro_solve_first_scheme(const ro_problem *p);
+
+/* Solve on the first mesh from the initial point in c (warm: its multipliers too), then
+ * on the interpolant form and on refined meshes, each warm-started from the last
+ * (solve_mesh.c). */
+ro_status ro_solve_mesh(solve_ctx *c, int warm, ro_design_result *res, ro_error *err);
+
+/* The first NLP from a warm start: the old mesh mapped onto this route (warm_mesh) or the
+ * problem's, the point and multipliers transferred (warm.c). */
+ro_status ro_solve_warm_setup(solve_ctx *c, const ro_warm_start *w, int warm_mesh,
+                              ro_design_result *res, ro_error *err);
+
+/* The final solution kept in res->warm (warm.c). */
+ro_status ro_solve_keep_warm(solve_ctx *c, ro_design_result *res, ro_error *err);
+
+#endif

@@ -1,0 +1,43 @@
+/* Any OCP (a validation problem) through the same sequence of NLPs as a design solve:
+ * slacks first, the interpolant of |y|, refinement to mesh_tol with warm starts
+ * (pipeline.h; docs/collocation.md section 13). */
+#include "solve_impl.h"
+#include "railopt/alloc.h"
+
+#include <math.h>
+#include <string.h>
+
+static ro_status first_nlp(solve_ctx *c, const ro_mesh_settings *ms, ro_ocp_init_fn init,
+                           void *init_ctx, ro_error *err)
+{
+  c->ms = *ms;
+  c->ms.abs_quad = ro_solve_first_abs(NULL);
+  ro_status st = ro_colloc_create(c->ocp, &c->ms, c->kind, c->obj, &c->col, err);
+  if (st == RO_OK) st = ro_solve_set_hessian(c, err);
+  if (st == RO_OK) st = ro_solve_alloc_point(c, err);
+  if (st == RO_OK) st = init(init_ctx, c->col, c->v, err);
+  return st;
+}
+
+ro_status ro_ocp_solve(ro_ocp *ocp, const ro_mesh_settings *ms, const ro_solver_settings *set,
+                       ro_objective_kind kind, ro_int obj, ro_ocp_init_fn init, void *init_ctx,
+                       ro_design_result *res, ro_error *err)
+{
+  solve_ctx c;
+  memset(&c, 0, sizeof c);
+  memset(res, 0, sizeof *res);
+  res->objective_sim = res->objective_rel_diff = NAN;
+  c.ocp = ocp, c.mesh = ms, c.solver = set, c.kind = kind, c.obj = obj;
+  ro_status st = first_nlp(&c, ms, init, init_ctx, err);
+  if (st == RO_OK) st = ro_solve_mesh(&c, 0, res, err);
+  if (st == RO_OK) st = ro_colloc_verify(c.col, c.v, &res->check, err);
+  if (st == RO_OK) {
+    res->converged = res->info.status == RO_SOLVE_CONVERGED;
+    res->objective = res->check.objective;
+    res->nz = ocp->np < RO_MAX_COEF ? ocp->np : RO_MAX_COEF;
+    memcpy(res->z, c.v, sizeof(double) * (size_t)res->nz);
+  }
+  ro_free(c.v);
+  ro_colloc_free(c.col);
+  return st;
+}

@@ -1,0 +1,64 @@
+/* The objective's part of the Hessian of the Lagrangian (docs/collocation.md sections 5.2
+ * and 7), kept apart from hess.c, which calls it through three hooks:
+ *   - weights on the objective output: the multipliers of the objective rows, and the
+ *     first-order weights of mean_square (2 W y) and integral (W);
+ *   - for the interpolant of |y|, the objective's own block in the variables eta: per
+ *     interval sum over the sign changes r of p of (h/L) 2 l(r) l(r)^T / |p'(r)|.
+ * Triplets (lower triangle): the diagonal (eta_q, eta_q) of every objective point in
+ * order, then per interval its pairs of distinct points (j > i): no duplicates, since two
+ * intervals share at most one point. */
+#include "colloc_impl.h"
+#include "polyabs.h"
+
+#include <string.h>
+
+void ro_colloc_obj_weights(ro_colloc *c, double obj_factor, const double *lam)
+{
+  const ro_int ny = c->ocp->ny;
+  for (ro_int m = 0; c->obj >= 0 && m < c->nq; m++) {
+    ro_int q = c->qpt[m];
+    double *w = &c->wy[q * ny + c->obj], y = c->buf[q].y[c->obj];
+    for (int r = 0; c->n_slack_rows && r < c->obj_rows; r++)
+      *w += ro_colloc_obj_row_sign(c, r) * lam[c->row_slack + c->obj_rows * m + r];
+    if (c->kind == RO_OBJ_MEAN_SQUARE) *w += obj_factor * 2.0 * c->pt[q].w * y;
+    if (c->kind == RO_OBJ_INTEGRAL) *w += obj_factor * c->pt[q].w;
+  }
+}
+
+static void put(ro_colloc *c, ro_int n, ro_int a, ro_int b)
+{
+  if (!c->hrow) return;
+  c->hrow[n] = a > b ? a : b;
+  c->hcol[n] = a > b ? b : a;
+}
+
+ro_int ro_colloc_obj_hess_walk(ro_colloc *c, ro_int n)
+{
+  const int np = c->sch->npts;
+  c->hess_obj = n;
+  if (!c->interp) return n;
+  for (ro_int m = 0; m < c->nq; m++, n++) put(c, n, c->pt[c->qpt[m]].sv, c->pt[c->qpt[m]].sv);
+  for (ro_int k = 0; k < c->nint; k++)
+    for (int j = 1; j < np; j++)
+      for (int i = 0; i < j; i++, n++) put(c, n, c->pt[c->iv[k].pt[j]].sv, c->pt[c->iv[k].pt[i]].sv);
+  return n;
+}
+
+void ro_colloc_obj_hess(ro_colloc *c, const double *v, double obj_factor, double *val)
+{
+  const int np = c->sch->npts;
+  if (!c->interp) return;
+  double *diag = val + c->hess_obj, *off = diag + c->nq;
+  double y[RO_SCHEME_MAXPTS], H[RO_SCHEME_MAXPTS * RO_SCHEME_MAXPTS];
+  ro_int sv0 = c->pt[c->qpt[0]].sv; /* the eta variables are consecutive, in qpt order */
+  memset(diag, 0, sizeof(double) * (size_t)c->nq);
+  for (ro_int k = 0; k < c->nint; k++) {
+    const cinterval *I = &c->iv[k];
+    double w = k == c->rest_iv ? 0.0 : obj_factor * I->h / c->L; /* constant (objective.c) */
+    ro_colloc_interval_y(c, I, v, y);
+    ro_poly_huber_integral(c->lagM, np, y, c->band, NULL, H);
+    for (int j = 0; j < np; j++) diag[c->pt[I->pt[j]].sv - sv0] += w * H[j * np + j];
+    for (int j = 1; j < np; j++)
+      for (int i = 0; i < j; i++) *off++ = w * H[j * np + i];
+  }
+}
