@@ -332,7 +332,11 @@ static void design_points(const dcase *dc, int by_diff, double tol)
   CU_ASSERT_EQUAL(missing, 0);
 }
 
-static void test_design_points(void) { design_points(&D2, 1, 4e-6); }
+static void test_design_points(void)
+{
+  tk_seed(0); /* the kit's initial sequence, whatever the tests before drew */
+  design_points(&D2, 1, 4e-6);
+}
 
 /* The same with wagon2's exact second derivatives (its element assembly,
  * veh_contract.c): the only error left is the reference's, Richardson-extrapolated
@@ -435,6 +439,7 @@ static void test_nlp_bench(void)
   const char *const *names = ro_benchmark_names();
   const ro_objective_kind kinds[2] = {RO_OBJ_INTEGRAL, RO_OBJ_MEAN_SQUARE};
   double worst = 0.0;
+  tk_seed(0); /* the kit's initial sequence, whatever the tests before drew */
   for (int k = 0; names[k]; k++)
     for (int sc = 0; sc < RO_SCHEME_COUNT; sc++)
       for (int kk = 0; kk < 2; kk++) {

@@ -80,7 +80,7 @@ static double abs_sine_error(ro_scheme sch, double h, ro_abs_quad aq, int *iters
   ms.scheme = sch, ms.h_max = ms.h_min = h, ms.abs_quad = aq, ms.tol = 0.0;
   ro_benchmark_run r;
   ro_error err;
-  if (ro_benchmark_solve_mesh("abs-sine", &ms, NULL, 0, &r, &err) != RO_OK) return NAN;
+  if (ro_benchmark_solve_refined("abs-sine", &ms, NULL, &r, &err) != RO_OK) return NAN;
   CU_ASSERT_EQUAL(r.status, RO_SOLVE_CONVERGED);
   if (iters) *iters = r.iterations;
   return fabs(r.error);
@@ -154,7 +154,7 @@ static void test_estimates(void)
       ms.scheme = sc, ms.h_max = ms.h_min = hs[k], ms.tol = 0.0;
       ro_benchmark_run r;
       ro_error err;
-      CU_ASSERT_EQUAL_FATAL(ro_benchmark_solve_mesh(names[k], &ms, NULL, 0, &r, &err), RO_OK);
+      CU_ASSERT_EQUAL_FATAL(ro_benchmark_solve_refined(names[k], &ms, NULL, &r, &err), RO_OK);
       double ratio = r.estimate / -r.error; /* error = J_h - J*, estimate of J* - J_h */
       printf("\n    %s %s: true %.2e, estimated %.2e, ratio %.2f ", names[k],
              ro_scheme_name(sc), -r.error, r.estimate, ratio);
@@ -171,7 +171,7 @@ static void test_refinement(void)
     ms.scheme = sc, ms.h_max = ms.h_min = 2.0, ms.tol = 1e-8;
     ro_benchmark_run r;
     ro_error err;
-    CU_ASSERT_EQUAL_FATAL(ro_benchmark_solve_mesh("abs-sine", &ms, NULL, 0, &r, &err), RO_OK);
+    CU_ASSERT_EQUAL_FATAL(ro_benchmark_solve_refined("abs-sine", &ms, NULL, &r, &err), RO_OK);
     double J = r.objective - r.error, rel = fabs(r.error) / J, est = fabs(r.estimate) / J;
     printf("\n    %s: %d NLPs, %d intervals, true error %.2e, estimated %.2e ",
            ro_scheme_name(sc), r.nlps, r.nintervals, rel, est);

@@ -55,17 +55,11 @@ typedef struct ro_benchmark_run {
   int deriv_checked;       /**< 1 if the derivative check ran */
   ro_deriv_check deriv;    /**< derivative check at the starting guess */
   double estimate;         /**< the collocation's own estimate of J_exact - J
-                                (docs/collocation.md section 13) */
-  ro_int nintervals;       /**< final mesh intervals */
-  int nlps;                /**< NLPs solved (the forms of |y|, refined meshes) */
+                                (docs/collocation.md section 13; ro_benchmark_solve_refined
+                                in pipeline.h, 0 from ro_benchmark_solve) */
+  ro_int nintervals;       /**< final mesh intervals (ro_benchmark_solve_refined) */
+  int nlps;                /**< NLPs solved (ro_benchmark_solve_refined) */
 } ro_benchmark_run;
-
-/** Solve validation problem `name` from its starting guess by ro_ocp_solve (pipeline.h)
- *  on the first mesh of ms, refined to ms->tol when it is > 0 (set: NULL for the
- *  defaults; check: 1 to check the derivatives at the guess first). */
-ro_status ro_benchmark_solve_mesh(const char *name, const ro_mesh_settings *ms,
-                                  const ro_solver_settings *set, int check,
-                                  ro_benchmark_run *out, ro_error *err);
 
 /** Solve validation problem `name` with scheme sch on a uniform mesh of width h from its
  *  starting guess (set: NULL for the defaults; check: 1 to check the derivatives at the

@@ -15,6 +15,7 @@
 #define RAILOPT_PIPELINE_H
 
 #include "railopt/bc.h"
+#include "railopt/benchmarks.h"
 #include "railopt/ocp.h"
 #include "railopt/common.h"
 #include "railopt/problem.h"
@@ -55,6 +56,9 @@ typedef struct ro_warm_start {
   double *nodes;               /**< [nnodes], owned */
   double *X;                   /**< [(nnodes - 1) * npts * nx] states (ro_colloc_export), owned */
   double *L;                   /**< [(nnodes - 1) * ndef * nx] defect multipliers, owned */
+  ro_int ny;                   /**< OCP outputs */
+  double *y_scale;             /**< [ny] their scales (ocp.h), taken over on the same route
+                                    so that a re-solve is the same NLP, owned */
 } ro_warm_start;
 
 /** Free what a warm start owns and the struct (NULL allowed). */
@@ -210,6 +214,14 @@ typedef ro_status (*ro_ocp_init_fn)(void *ctx, ro_colloc *c, double *v, ro_error
 ro_status ro_ocp_solve(ro_ocp *ocp, const ro_mesh_settings *ms, const ro_solver_settings *set,
                        ro_objective_kind kind, ro_int obj, ro_ocp_init_fn init, void *init_ctx,
                        ro_design_result *res, ro_error *err);
+
+/** Solve validation problem `name` (benchmarks.h) from its starting guess by
+ *  ro_ocp_solve on the first mesh of ms, refined to ms->tol when it is > 0 (set: NULL for
+ *  the defaults): out as ro_benchmark_solve's, with the estimate, the final intervals and
+ *  the NLPs solved. */
+ro_status ro_benchmark_solve_refined(const char *name, const ro_mesh_settings *ms,
+                                     const ro_solver_settings *set, ro_benchmark_run *out,
+                                     ro_error *err);
 
 /** Mesh study: solve at h, h/2, ..., h/2^(nlev-1) (h_max and h_min both halved) and
  *  fill lev[nlev] with the objective, coefficients and observed order. */

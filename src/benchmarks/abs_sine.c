@@ -27,11 +27,21 @@ static int eval(void *d, double s, int side, const double *x, const double *u,
   return 0;
 }
 
+/* Hessian of wf^T f + wy^T y over V = (x, p): f and y are linear, so it is zero (the
+ * diagonal of x declared, as zeros). */
+static int hess(void *d, double s, int side, const double *x, const double *u,
+                const double *p, const double *wf, const double *wy, int with_p, double *H)
+{
+  (void)d, (void)s, (void)side, (void)x, (void)u, (void)p, (void)wf, (void)wy, (void)with_p;
+  H[0] = H[1] = 0.0;
+  return 0;
+}
+
 static void guess(double s, double *x, double *u, double *p)
 {
   (void)s, (void)u;
   if (x) x[0] = 0.0, x[1] = 1.0;
-  if (p) p[0] = 0.0;
+  if (p) p[0] = 0.5; /* y = x1 - p away from 0: no sign change to start from */
 }
 
 ro_status ro_bench_abs_sine(ro_ocp **out, ro_benchmark *b, ro_error *err)
@@ -44,6 +54,11 @@ ro_status ro_bench_abs_sine(ro_ocp **out, ro_benchmark *b, ro_error *err)
   o->x0_lo[0] = o->x0_hi[0] = 0.0;
   o->x0_lo[1] = o->x0_hi[1] = 1.0;
   o->eval = eval;
+  static const ro_int diag[] = {0, 1};
+  if (ro_bench_diag_hessian(o, hess, diag, 2, err) != RO_OK) {
+    ro_ocp_free(o);
+    return RO_ERR_NOMEM;
+  }
   *b = (ro_benchmark){"abs-sine",
                       "closed form: crossings of sin s = p by asin, p* by bisection on "
                       "measure{sin s > p} = 5 (src/benchmarks/abs_sine.c)",

@@ -1,7 +1,6 @@
 /* Solving a validation problem by collocation from its starting guess (benchmarks.h). */
 #include "bench_impl.h"
 #include "railopt/alloc.h"
-#include "railopt/pipeline.h"
 
 #include <string.h>
 
@@ -20,48 +19,34 @@ static ro_status guess(ro_colloc *c, const ro_ocp *o, const ro_benchmark *b, dou
   return ro_colloc_guess(c, p, NGUESS, s, x, o->nu ? u : NULL, v, err);
 }
 
-/* The starting guess, and the derivative check there when asked (ro_ocp_solve's init). */
-typedef struct init_ctx {
-  const ro_ocp *o;
-  const ro_benchmark *b;
-  int check;
-  ro_benchmark_run *out;
-} init_ctx;
-
-static ro_status init(void *ctx, ro_colloc *c, double *v, ro_error *err)
+static ro_status solve_on(ro_colloc *c, const ro_ocp *o, const ro_benchmark *b,
+                          const ro_solver_settings *set, int check, ro_benchmark_run *out,
+                          ro_error *err)
 {
-  init_ctx *ic = ctx;
-  ro_status st = guess(c, ic->o, ic->b, v, err);
-  if (st != RO_OK || !ic->check) return st;
-  ic->out->deriv_checked = 1;
-  return ro_nlp_check_derivatives(ro_colloc_nlp(c), v, NULL, 1e-9, &ic->out->deriv, err);
-}
-
-ro_status ro_benchmark_solve_mesh(const char *name, const ro_mesh_settings *ms,
-                                  const ro_solver_settings *set, int check,
-                                  ro_benchmark_run *out, ro_error *err)
-{
-  memset(out, 0, sizeof *out);
-  ro_ocp *o = NULL;
-  ro_benchmark b;
-  ro_design_result r;
-  memset(&r, 0, sizeof r);
-  ro_status st = ro_benchmark_create(name, &o, &b, err);
+  const ro_nlp *nlp = ro_colloc_nlp(c);
+  double *v = ro_malloc(sizeof(double) * (size_t)(nlp->n + 1));
+  if (!v) return ro_error_set(err, RO_ERR_NOMEM, "benchmark: out of memory");
+  ro_status st = guess(c, o, b, v, err);
+  if (st == RO_OK && check) {
+    out->deriv_checked = 1;
+    st = ro_nlp_check_derivatives(nlp, v, NULL, 1e-9, &out->deriv, err);
+  }
   ro_solver_settings s = set ? *set : ro_solver_settings_default();
   s.progress = 0;
-  init_ctx ic = {o, &b, check, out};
-  if (st == RO_OK) st = ro_ocp_solve(o, ms, &s, b.kind, b.obj_output, init, &ic, &r, err);
+  ro_solve_info info;
+  ro_colloc_check chk;
+  memset(&info, 0, sizeof info);
+  if (st == RO_OK) st = ro_solver_solve(nlp, &s, v, NULL, NULL, NULL, NULL, NULL, &info, err);
+  if (st == RO_OK) st = ro_colloc_verify(c, v, &chk, err);
   if (st == RO_OK) {
-    out->status = r.info.status, out->iterations = r.info.iterations;
-    out->objective = r.check.objective, out->defect = r.check.defect_max, out->kkt = r.info.kkt_error;
-    out->p0 = o->np ? r.z[0] : 0.0;
-    out->error = b.has_p_ref ? out->p0 - b.p_ref : out->objective - b.J_ref;
-    out->estimate = r.estimate.error;
-    out->nvar = r.sizes.nvar, out->wall_s = r.info.t_total;
-    out->nintervals = r.sizes.nintervals, out->nlps = r.nmesh;
+    out->status = info.status, out->iterations = info.iterations;
+    out->objective = chk.objective, out->defect = chk.defect_max, out->kkt = info.kkt_error;
+    out->p0 = o->np ? v[0] : 0.0;
+    out->error = b->has_p_ref ? out->p0 - b->p_ref : out->objective - b->J_ref;
+    out->nvar = nlp->n, out->wall_s = info.t_total;
   }
-  ro_design_result_clear(&r);
-  ro_ocp_free(o);
+  ro_solve_info_clear(&info);
+  ro_free(v);
   return st;
 }
 
@@ -69,8 +54,17 @@ ro_status ro_benchmark_solve(const char *name, ro_scheme sch, double h,
                              const ro_solver_settings *set, int check, ro_benchmark_run *out,
                              ro_error *err)
 {
+  memset(out, 0, sizeof *out);
+  ro_ocp *o = NULL;
+  ro_benchmark b;
+  ro_colloc *c = NULL;
+  ro_status st = ro_benchmark_create(name, &o, &b, err);
   ro_mesh_settings ms = ro_mesh_settings_default();
   ms.scheme = sch, ms.h_max = ms.h_min = h;
-  ms.tol = 0.0; /* one uniform mesh */
-  return ro_benchmark_solve_mesh(name, &ms, set, check, out, err);
+  if (st == RO_OK) st = ro_colloc_create(o, &ms, b.kind, b.obj_output, &c, err);
+  if (st == RO_OK && set) st = ro_colloc_set_hessian(c, ro_colloc_hessian_for(set->hessian), err);
+  if (st == RO_OK) st = solve_on(c, o, &b, set, check, out, err);
+  ro_colloc_free(c);
+  ro_ocp_free(o);
+  return st;
 }

@@ -246,6 +246,7 @@ int cli_cmd_solve(int argc, char **argv)
   }
   const char *dir = out ? out : p.output_dir;
   ro_status wst = ro_design_write(dir, &p, &r, &err);
+  if (wst == RO_OK && r.warm) wst = ro_warm_start_write(dir, r.warm, &err); /* --warm-start */
   int conv = r.converged && r.sim_opt.ok, prc = CLI_EXIT_OK, polished = 0;
   if (wst == RO_OK && polish && conv) {
     prc = run_polish(&p, &r, dir, quiet, &pol);

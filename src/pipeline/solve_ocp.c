@@ -3,6 +3,7 @@
  * (pipeline.h; docs/collocation.md section 13). */
 #include "solve_impl.h"
 #include "railopt/alloc.h"
+#include "railopt/benchmarks.h"
 
 #include <math.h>
 #include <string.h>
@@ -39,5 +40,53 @@ ro_status ro_ocp_solve(ro_ocp *ocp, const ro_mesh_settings *ms, const ro_solver_
   }
   ro_free(c.v);
   ro_colloc_free(c.col);
+  return st;
+}
+
+enum { NGUESS = 201 }; /* samples of a validation problem's starting guess */
+
+/* The starting guess of validation problem b sampled on [s0, s1], interpolated onto the
+ * first mesh (ro_ocp_solve's init). */
+static ro_status bench_guess(void *ctx, ro_colloc *c, double *v, ro_error *err)
+{
+  const ro_benchmark *b = ((const void *const *)ctx)[0];
+  const ro_ocp *o = ((const void *const *)ctx)[1];
+  double s[NGUESS], x[NGUESS * 4], u[NGUESS * 2], p[4] = {0};
+  if (o->nx > 4 || o->nu > 2) return ro_error_set(err, RO_ERR_UNSUPPORTED, "benchmark: too many states");
+  for (int k = 0; k < NGUESS; k++) {
+    s[k] = o->s0 + (o->s1 - o->s0) * k / (NGUESS - 1.0);
+    b->guess(s[k], x + k * o->nx, u + k * (o->nu ? o->nu : 1), p);
+  }
+  return ro_colloc_guess(c, p, NGUESS, s, x, o->nu ? u : NULL, v, err);
+}
+
+static void bench_result(const ro_design_result *r, const ro_ocp *o, const ro_benchmark *b,
+                         ro_benchmark_run *out)
+{
+  out->status = r->info.status, out->iterations = r->info.iterations;
+  out->objective = r->check.objective, out->defect = r->check.defect_max;
+  out->kkt = r->info.kkt_error, out->p0 = o->np ? r->z[0] : 0.0;
+  out->error = b->has_p_ref ? out->p0 - b->p_ref : out->objective - b->J_ref;
+  out->estimate = r->estimate.error, out->nvar = r->sizes.nvar, out->wall_s = r->info.t_total;
+  out->nintervals = r->sizes.nintervals, out->nlps = r->nmesh;
+}
+
+ro_status ro_benchmark_solve_refined(const char *name, const ro_mesh_settings *ms,
+                                     const ro_solver_settings *set, ro_benchmark_run *out,
+                                     ro_error *err)
+{
+  memset(out, 0, sizeof *out);
+  ro_ocp *o = NULL;
+  ro_benchmark b;
+  ro_design_result r;
+  memset(&r, 0, sizeof r);
+  ro_status st = ro_benchmark_create(name, &o, &b, err);
+  ro_solver_settings s = set ? *set : ro_solver_settings_default();
+  s.progress = 0;
+  const void *ctx[2] = {&b, o};
+  if (st == RO_OK) st = ro_ocp_solve(o, ms, &s, b.kind, b.obj_output, bench_guess, ctx, &r, err);
+  if (st == RO_OK) bench_result(&r, o, &b, out);
+  ro_design_result_clear(&r);
+  ro_ocp_free(o);
   return st;
 }

@@ -23,19 +23,20 @@ void ro_warm_start_free(ro_warm_start *w)
 }
 
 /* A warm start of the given sizes; its arrays in one block from nodes. */
-static ro_warm_start *warm_alloc(ro_scheme sch, ro_int nnodes, ro_int nx)
+static ro_warm_start *warm_alloc(ro_scheme sch, ro_int nnodes, ro_int nx, ro_int ny)
 {
   int npts, ndef;
   ro_scheme_sizes(sch, &npts, &ndef);
-  if (npts == 0 || nnodes < 2) return NULL;
+  if (npts == 0 || nnodes < 2 || ny < 0) return NULL;
   ro_warm_start *w = ro_calloc(1, sizeof *w);
-  size_t nint = (size_t)(nnodes - 1);
-  if (w) w->nodes = ro_calloc((size_t)nnodes + nint * (size_t)((npts + ndef) * nx) + 1, sizeof(double));
+  size_t nint = (size_t)(nnodes - 1), n = (size_t)nnodes + nint * (size_t)((npts + ndef) * nx);
+  if (w) w->nodes = ro_calloc(n + (size_t)ny + 1, sizeof(double));
   if (w && !w->nodes) ro_free(w), w = NULL;
   if (!w) return NULL;
-  w->scheme = sch, w->nnodes = nnodes, w->nx = nx;
+  w->scheme = sch, w->nnodes = nnodes, w->nx = nx, w->ny = ny;
   w->X = w->nodes + nnodes;
   w->L = w->X + nint * (size_t)(npts * nx);
+  w->y_scale = w->nodes + n;
   return w;
 }
 
@@ -52,7 +53,7 @@ ro_status ro_solve_keep_warm(solve_ctx *c, ro_design_result *res, ro_error *err)
   const ro_ocp *o = c->ocp;
   ro_colloc_sizes sz;
   ro_colloc_get_sizes(c->col, &sz);
-  ro_warm_start *w = warm_alloc(c->ms.scheme, sz.nnodes, o->nx);
+  ro_warm_start *w = warm_alloc(c->ms.scheme, sz.nnodes, o->nx, o->ny);
   if (!w) return ro_error_set(err, RO_ERR_NOMEM, "solve: out of memory (warm start)");
   w->np = o->np;
   w->breaks[0] = o->s0;
@@ -63,6 +64,7 @@ ro_status ro_solve_keep_warm(solve_ctx *c, ro_design_result *res, ro_error *err)
   ro_design_coeffs(o, c->v, w->A);
   memcpy(w->nodes, ro_colloc_nodes(c->col), sizeof(double) * (size_t)sz.nnodes);
   ro_colloc_export(c->col, c->v, c->mg, w->X, w->L);
+  memcpy(w->y_scale, o->y_scale, sizeof(double) * (size_t)o->ny);
   res->warm = w;
   return RO_OK;
 }
@@ -129,6 +131,8 @@ ro_status ro_solve_warm_setup(solve_ctx *c, const ro_warm_start *w, int warm_mes
   double *v0 = NULL, *mg0 = NULL;
   int same = same_route(w, c->ocp);
   warm_mesh = warm_mesh && same; /* a neighbour: this problem's own mesh */
+  if (same && w->ny == c->ocp->ny) /* a re-solve: the same scales, the same NLP */
+    memcpy(c->ocp->y_scale, w->y_scale, sizeof(double) * (size_t)w->ny);
   ro_status st = old_solution(c, w, res, &old, &v0, &mg0, err);
   c->ms = c->p->mesh;
   if (st == RO_OK && warm_mesh)
@@ -179,6 +183,7 @@ static char *warm_json(const ro_warm_start *w)
            cJSON_AddStringToObject(o, "scheme", ro_scheme_name(w->scheme)) &&
            cJSON_AddNumberToObject(o, "states", w->nx) &&
            cJSON_AddNumberToObject(o, "parameters", w->np) &&
+           add_array(o, "output_scales", w->y_scale, (size_t)w->ny) &&
            add_array(o, "breakpoints", w->breaks, (size_t)w->nbreak) &&
            add_array(o, "coefficients", w->A, (size_t)w->ncoef) &&
            add_array(o, "nodes", w->nodes, (size_t)w->nnodes) &&
@@ -243,19 +248,24 @@ static ro_status parse_warm(const char *path, const char *txt, const cJSON *o,
   const cJSON *nd = cJSON_GetObjectItemCaseSensitive(o, "nodes");
   const cJSON *br = cJSON_GetObjectItemCaseSensitive(o, "breakpoints");
   const cJSON *cf = cJSON_GetObjectItemCaseSensitive(o, "coefficients");
+  const cJSON *ys = cJSON_GetObjectItemCaseSensitive(o, "output_scales");
   if (!cJSON_IsString(fmt) || strcmp(fmt->valuestring, WARM_FORMAT) != 0)
     return bad_file(path, "format is not " WARM_FORMAT, err);
   int s = cJSON_IsString(sch) ? ro_scheme_from_name(sch->valuestring) : -1;
   if (s < 0 || !cJSON_IsNumber(nx) || !cJSON_IsNumber(np) || !cJSON_IsArray(nd) ||
-      !cJSON_IsArray(br) || !cJSON_IsArray(cf) || cJSON_GetArraySize(br) > RO_OCP_MAX_BREAKS + 2 ||
+      !cJSON_IsArray(br) || !cJSON_IsArray(cf) || !cJSON_IsArray(ys) ||
+      cJSON_GetArraySize(br) > RO_OCP_MAX_BREAKS + 2 ||
       cJSON_GetArraySize(cf) > RO_MAX_COEF)
-    return bad_file(path, "scheme, states, parameters, nodes, breakpoints or coefficients missing", err);
-  ro_warm_start *w = warm_alloc((ro_scheme)s, cJSON_GetArraySize(nd), nx->valueint);
+    return bad_file(path, "scheme, states, parameters, output_scales, nodes, breakpoints or "
+                    "coefficients missing", err);
+  ro_warm_start *w = warm_alloc((ro_scheme)s, cJSON_GetArraySize(nd), nx->valueint,
+                                cJSON_GetArraySize(ys));
   if (!w) return ro_error_set(err, RO_ERR_NOMEM, "%s: out of memory", path);
   w->np = np->valueint, w->nbreak = cJSON_GetArraySize(br), w->ncoef = cJSON_GetArraySize(cf);
   size_t nX, nL;
   sizes_of(w, &nX, &nL);
   if (!get_array(txt, "breakpoints", w->breaks, (size_t)w->nbreak) ||
+      !get_array(txt, "output_scales", w->y_scale, (size_t)w->ny) ||
       !get_array(txt, "coefficients", w->A, (size_t)w->ncoef) ||
       !get_array(txt, "nodes", w->nodes, (size_t)w->nnodes) ||
       !get_array(txt, "scheme_point_states", w->X, nX) ||

@@ -235,6 +235,5 @@ ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_
     st = ro_sim_write_csv(path, (const char *const *)r->traj.x_names,
                           (const char *const *)r->traj.y_names, &r->sim_opt, err);
   }
-  if (st == RO_OK && r->warm) st = ro_warm_start_write(dir, r->warm, err); /* --warm-start */
   return st;
 }

@@ -10,7 +10,6 @@
  * half's last point is the second's start); equations: both half-steps' defect rows.
  * Newton's method with the model's df/dx, dense Gaussian elimination. */
 #include "colloc_impl.h"
-#include "geometry/geometry_impl.h"
 #include "estimate_impl.h"
 #include "polyabs.h"
 
@@ -115,6 +114,34 @@ static void start_guess(const ro_colloc *c, const double *v, ro_int k, loc_work 
   }
 }
 
+/* J dx = R in place (J n x n column-major, destroyed; R overwritten by dx): LU with
+ * row pivoting, column by column.  Returns 0, or -1 for a zero pivot. */
+static int dense_solve(ro_int n, double *J, double *R)
+{
+  for (ro_int k = 0; k < n; k++) {
+    ro_int piv = k;
+    for (ro_int i = k + 1; i < n; i++)
+      if (fabs(J[i + n * k]) > fabs(J[piv + n * k])) piv = i;
+    if (J[piv + n * k] == 0.0) return -1;
+    for (ro_int j = k; j < n && piv != k; j++) {
+      double t = J[k + n * j];
+      J[k + n * j] = J[piv + n * j], J[piv + n * j] = t;
+    }
+    double t = R[k];
+    R[k] = R[piv], R[piv] = t;
+    for (ro_int i = k + 1; i < n; i++) {
+      double l = J[i + n * k] / J[k + n * k];
+      for (ro_int j = k + 1; j < n; j++) J[i + n * j] -= l * J[k + n * j];
+      R[i] -= l * R[k];
+    }
+  }
+  for (ro_int k = n - 1; k >= 0; k--) {
+    for (ro_int j = k + 1; j < n; j++) R[k] -= J[k + n * j] * R[j];
+    R[k] /= J[k + n * k];
+  }
+  return 0;
+}
+
 int ro_local_solve(ro_colloc *c, const double *v, ro_int k, loc_work *w)
 {
   const ro_int nx = c->ocp->nx, N = w->nb * nx;
@@ -124,7 +151,7 @@ int ro_local_solve(ro_colloc *c, const double *v, ro_int k, loc_work *w)
     if (eval_blocks(c, v, k, w, 1)) return -1;
     residual(c, v, I, w, 1);
     for (ro_int i = 0; i < N; i++) w->R[i] = -w->R[i];
-    if (ro_gepp_solve_(N, w->J, w->R)) return -1;
+    if (dense_solve(N, w->J, w->R)) return -1;
     double step = 0.0;
     for (ro_int i = 0; i < N; i++) {
       w->X[i] += w->R[i];
