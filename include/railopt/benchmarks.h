@@ -54,6 +54,11 @@ typedef struct ro_benchmark_run {
   double wall_s;           /**< Ipopt's wall time, s */
   int deriv_checked;       /**< 1 if the derivative check ran */
   ro_deriv_check deriv;    /**< derivative check at the starting guess */
+  double estimate;         /**< the collocation's own estimate of J_exact - J
+                                (docs/collocation.md section 13; ro_benchmark_solve_refined
+                                in pipeline.h, 0 from ro_benchmark_solve) */
+  ro_int nintervals;       /**< final mesh intervals (ro_benchmark_solve_refined) */
+  int nlps;                /**< NLPs solved (ro_benchmark_solve_refined) */
 } ro_benchmark_run;
 
 /** Solve validation problem `name` with scheme sch on a uniform mesh of width h from its
