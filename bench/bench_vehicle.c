@@ -1,7 +1,8 @@
 /* bench_vehicle: cost of one evaluation of the vehicle models (wagon2 and the
  * element-based wagon2c, coach4-soft, coach4-stiff) at a generic state on a canted
- * transition, f only, f + df/dx, f + y + all four Jacobians and the Hessian callback,
- * with ratios to wagon2 measured in the same run; then the CVODES simulation of case 2
+ * transition, f only, f + df/dx, f + y + all four Jacobians, the Hessian callback and
+ * the dyds callback (f, y and dy/ds in one tangent pass), with ratios to wagon2 measured
+ * in the same run; then the CVODES simulation of case 2
  * (problems/zboinski2021/case02.ini, the vehicle replaced) for each vehicle.
  * Times are process CPU times, best of 5 rounds; the load average is printed with them
  * (the machine's cores are shared: compare ratios, and counts from callgrind).
@@ -9,9 +10,11 @@
  * Usage (from the source root):
  *   build/bench/bench_vehicle                        the table and the simulations
  *   build/bench/bench_vehicle count VEHICLE WHAT N   N evaluations of one kind only
- *     VEHICLE: wagon2, wagon2c, coach4-soft, coach4-stiff; WHAT: f, fx, all, hess
- *   build/bench/bench_vehicle sim VEHICLE            one simulation of case 2 (its
- *     evaluations by kind, e.g. for callgrind)
+ *     VEHICLE: wagon2, wagon2c, coach4-soft, coach4-stiff; WHAT: f, fx, all, hess, dyds
+ *     (dyds: the optional callback of model.h, along f; wagon2 has none)
+ *   build/bench/bench_vehicle sim VEHICLE [nodyds]   one simulation of case 2 (its
+ *     evaluations by kind, e.g. for callgrind; nodyds: the model's dyds callback
+ *     removed, dy/ds by the Jacobians' chain rule)
  *
  * Instructions per evaluation (deterministic, unlike times): run the count mode under
  * callgrind with N evaluations and with 0, subtract the totals and divide by N:
@@ -32,18 +35,18 @@
 #include "railopt/vehicle.h"
 
 #define NVEH 4
-#define NKIND 4
+#define NKIND 5
 #define MAXV 512
 static const char *const veh_name[NVEH] = {"wagon2", "wagon2c", "coach4-soft", "coach4-stiff"};
-static const char *const kind_name[NKIND] = {"f", "fx", "all", "hess"};
+static const char *const kind_name[NKIND] = {"f", "fx", "all", "hess", "dyds"};
 static const char *const kind_label[NKIND] = {"f only", "f + df/dx", "f, y, all Jacobians",
-                                              "Hessian"};
+                                              "Hessian", "f, y, dy/ds (dyds)"};
 static const char *const problem_file = "problems/zboinski2021/case02.ini";
 
 /* A model and its evaluation point, weights and buffers. */
 typedef struct bench {
   ro_model *m;
-  double x[MAXV], g[MAXV], f[MAXV], y[MAXV], wf[MAXV], wy[MAXV];
+  double x[MAXV], g[MAXV], dg[MAXV], f[MAXV], y[MAXV], yd[MAXV], wf[MAXV], wy[MAXV];
   double *fx, *fg, *yx, *yg, *H;
 } bench;
 
@@ -72,16 +75,20 @@ static ro_status create(const char *name, double v, ro_model **m, ro_error *err)
 }
 
 /* Samples of a canted transition of R 600 m, H 150 mm at 60 % of its length: curvature,
- * cant and their rates all nonzero (a local cubic at every position). */
-static void transition_point(const ro_model *m, double *g)
+ * cant and their rates all nonzero (a local cubic at every position); their
+ * s-derivatives into dg. */
+static void transition_point(const ro_model *m, double *g, double *dg)
 {
   const double L = 142.0, k = 0.6 / 600.0, dk = 1.0 / (600.0 * L), ph = 0.06, dph = 0.1 / L;
   for (int j = 0; j < m->npos; j++) {
-    double o = m->offsets[j], *q = g + j * RO_GS_N;
+    double o = m->offsets[j], *q = g + j * RO_GS_N, *d = dg + j * RO_GS_N;
     q[RO_GS_K] = k + o * dk, q[RO_GS_DK] = dk, q[RO_GS_DDK] = 0.0;
     q[RO_GS_PSI] = 0.02 + o * k + o * o * dk / 2;
     q[RO_GS_Y] = 0.5 + o * 0.02 + o * o * k / 2 + o * o * o * dk / 6;
     q[RO_GS_PHI] = ph + o * dph, q[RO_GS_DPHI] = dph, q[RO_GS_DDPHI] = 0.0;
+    d[RO_GS_K] = dk, d[RO_GS_DK] = d[RO_GS_DDK] = 0.0;
+    d[RO_GS_PSI] = q[RO_GS_K], d[RO_GS_Y] = q[RO_GS_PSI];
+    d[RO_GS_PHI] = dph, d[RO_GS_DPHI] = d[RO_GS_DDPHI] = 0.0;
   }
 }
 
@@ -112,7 +119,7 @@ static int setup(bench *b, const char *name, ro_error *err)
   b->yx = malloc(sizeof(double) * ny * nx), b->yg = malloc(sizeof(double) * ny * ng);
   b->H = malloc(sizeof(double) * (size_t)(m->pat_hess ? m->pat_hess->p[nx + ng] : 1));
   if (!b->fx || !b->fg || !b->yx || !b->yg || !b->H || nx + ng > MAXV || ny > MAXV) return 1;
-  transition_point(m, b->g);
+  transition_point(m, b->g, b->dg);
   state_point(b);
   return 0;
 }
@@ -130,6 +137,8 @@ static int eval_one(bench *b, int kind)
   if (kind == 0) return m->eval(m->data, 0, b->x, b->g, b->f, NULL, NULL, NULL, NULL, NULL);
   if (kind == 1) return m->eval(m->data, 0, b->x, b->g, b->f, NULL, b->fx, NULL, NULL, NULL);
   if (kind == 2) return m->eval(m->data, 0, b->x, b->g, b->f, b->y, b->fx, b->fg, b->yx, b->yg);
+  if (kind == 4)  /* along f; NULL: the model has no dyds callback (wagon2) */
+    return m->dyds ? m->dyds(m->data, 0, b->x, b->g, b->dg, NULL, b->f, b->y, b->yd) : -1;
   return m->hess(m->data, 0, b->x, b->g, b->wf, b->wy, b->H);
 }
 
@@ -174,14 +183,15 @@ static void eval_table(void)
     }
     for (int k = 0; k < NKIND; k++) t[v][k] = time_kind(&b[v], k);
   }
-  printf("\nevaluation CPU time per call, us (ratio to wagon2); best of 5 rounds\n");
+  printf("\nevaluation CPU time per call, us (ratio to wagon2; the dyds row: to the same "
+         "vehicle's all-Jacobians call, wagon2 has no dyds); best of 5 rounds\n");
   printf("| %-20s |", "kind");
   for (int v = 0; v < NVEH; v++) printf(" %-19s |", veh_name[v]);
   printf("\n| --- |%s\n", " --- | --- | --- | --- |");
   for (int k = 0; k < NKIND; k++) {
     printf("| %-20s |", kind_label[k]);
     for (int v = 0; v < NVEH; v++)
-      printf(" %8.2f (%6.2fx)   |", 1e6 * t[v][k], t[v][k] / t[0][k]);
+      printf(" %8.2f (%6.2fx)   |", 1e6 * t[v][k], t[v][k] / (k == 4 ? t[v][2] : t[0][k]));
     printf("\n");
   }
   printf("| %-20s |", "states, Hessian nnz");
@@ -201,8 +211,19 @@ static int counting_eval(void *d, double s, const double *x, const double *g, do
   return counted_eval(d, s, x, g, f, y, fx, fg, yx, yg);
 }
 
-/* `sim VEHICLE`: one simulation of case 2, the evaluations counted by kind. */
-static int sim_mode(const char *name)
+/* The model's dyds callback, counting its calls by whether f was given. */
+static ro_model_dyds_fn counted_dyds;
+static long dyds_calls[2]; /* f computed by the callback; f given */
+static int counting_dyds(void *d, double s, const double *x, const double *g, const double *dg,
+                         const double *xd, double *f, double *y, double *yd)
+{
+  dyds_calls[xd != NULL]++;
+  return counted_dyds(d, s, x, g, dg, xd, f, y, yd);
+}
+
+/* `sim VEHICLE [nodyds]`: one simulation of case 2, the evaluations counted by kind
+ * (nodyds: without the model's dyds callback, as for a model that has none). */
+static int sim_mode(const char *name, int nodyds)
 {
   ro_problem p;
   ro_error err;
@@ -214,10 +235,17 @@ static int sim_mode(const char *name)
     return 1;
   }
   counted_eval = m->eval, m->eval = counting_eval;
+  counted_dyds = nodyds ? NULL : m->dyds, m->dyds = counted_dyds ? counting_dyds : NULL;
   ro_status st = ro_sim_run(m, &p.route, &p.sim, &r, &err);
   printf("%s: %s, %ld steps; evaluations: %ld values only, %ld with the output Jacobians, "
          "%ld with df/dx\n", name, st == RO_OK && r.ok ? "ok" : "failed", r.steps,
          eval_calls[0], eval_calls[1], eval_calls[2]);
+  printf("  dyds: %ld with f computed, %ld with f given\n", dyds_calls[0], dyds_calls[1]);
+  printf("  qf1 %.15g, qf1_at %.15g, ms_ab %.15g, n_zero_ab %ld\n"
+         "  max_abs_ab %.15g, max_abs_at %.15g, max_abs_jerk %.15g\n"
+         "  max_abs_u %.15g, min_wheel_load %.15g, max_yq %.15g\n",
+         r.qf1, r.qf1_at, r.ms_ab, (long)r.n_zero_ab, r.max_abs_ab, r.max_abs_at,
+         r.max_abs_jerk, r.max_abs_u, r.min_wheel_load, r.max_yq);
   ro_sim_result_clear(&r);
   ro_model_free(m);
   return st == RO_OK && r.ok ? 0 : 1;
@@ -268,7 +296,7 @@ static int count_mode(const char *name, const char *what, long n)
   for (int k = 0; k < NKIND; k++)
     if (strcmp(what, kind_name[k]) == 0) kind = k;
   if (kind < 0) {
-    printf("WHAT: f, fx, all or hess (got '%s')\n", what);
+    printf("WHAT: f, fx, all, hess or dyds (got '%s')\n", what);
     return 2;
   }
   if (setup(&b, name, &err)) {
@@ -285,10 +313,11 @@ int main(int argc, char **argv)
 {
   if (argc == 5 && strcmp(argv[1], "count") == 0)
     return count_mode(argv[2], argv[3], atol(argv[4]));
-  if (argc == 3 && strcmp(argv[1], "sim") == 0) return sim_mode(argv[2]);
+  if ((argc == 3 || (argc == 4 && strcmp(argv[3], "nodyds") == 0)) && strcmp(argv[1], "sim") == 0)
+    return sim_mode(argv[2], argc == 4);
   if (argc != 1) {
     printf("usage: bench_vehicle | bench_vehicle count VEHICLE WHAT N | bench_vehicle sim "
-           "VEHICLE\n");
+           "VEHICLE [nodyds]\n");
     return 2;
   }
   print_load("at start");

@@ -10,10 +10,11 @@ count() {
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" count "$1" "$2" "$3" 2>&1 |
     sed -n 's/.*Collected : *//p'
 }
-printf '%-14s %12s %12s %12s %12s\n' vehicle f fx all hess
+printf '%-14s %12s %12s %12s %12s %12s\n' vehicle f fx all hess dyds
 for v in $vehicles; do
   printf '%-14s' "$v"
-  for w in f fx all hess; do
+  for w in f fx all hess dyds; do
+    if [ "$v.$w" = wagon2.dyds ]; then printf ' %12s' -; continue; fi  # no dyds callback
     a=$(count "$v" "$w" "$n") b=$(count "$v" "$w" 0)
     printf ' %12d' $(( (a - b) / n ))
   done

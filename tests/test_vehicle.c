@@ -18,6 +18,8 @@
 #include "railopt/alloc.h"
 #include "railopt/geometry.h"
 #include "railopt/model.h"
+#include "railopt/problem.h"
+#include "railopt/sim.h"
 #include "railopt/vehicle.h"
 #include "railopt/wagon2.h"
 
@@ -101,18 +103,23 @@ static int fy_at(ro_model *m, const double *v, double *out)
   return m->eval(m->data, 0.0, v, v + m->nx, out, out + m->nx, NULL, NULL, NULL, NULL);
 }
 
-/* Richardson-extrapolated central difference of (f, y) in input k with step h:
- * (4 D(h/2) - D(h))/3, truncation O(h^4), into D[nr]; scratch a, b, c, d. */
-static void richardson(ro_model *m, double *v, int k, double h, double *D, double *a, double *b,
-                       double *c, double *d)
+/* v + t dir into w (dir NULL: v + t e_k). */
+static void step_to(int nv, const double *v, const double *dir, int k, double t, double *w)
 {
-  int nr = m->nx + m->ny;
-  double v0 = v[k];
-  v[k] = v0 + h, fy_at(m, v, a);
-  v[k] = v0 - h, fy_at(m, v, b);
-  v[k] = v0 + 0.5 * h, fy_at(m, v, c);
-  v[k] = v0 - 0.5 * h, fy_at(m, v, d);
-  v[k] = v0;
+  memcpy(w, v, sizeof(double) * (size_t)nv);
+  if (!dir) w[k] += t;
+  for (int i = 0; dir && i < nv; i++) w[i] += t * dir[i];
+}
+
+/* Richardson-extrapolated central difference of (f, y) along dir (NULL: in input k) with
+ * step h: (4 D(h/2) - D(h))/3, truncation O(h^4), into D[nr]; scratch a, b, c, d, and
+ * w[nx + ng]. */
+static void richardson(ro_model *m, const double *v, const double *dir, int k, double h,
+                       double *D, double *a, double *b, double *c, double *d, double *w)
+{
+  int nr = m->nx + m->ny, nv = m->nx + m->ng;
+  double *o[4] = {a, b, c, d}, t[4] = {h, -h, 0.5 * h, -0.5 * h};
+  for (int q = 0; q < 4; q++) step_to(nv, v, dir, k, t[q], w), fy_at(m, w, o[q]);
   for (int r = 0; r < nr; r++) D[r] = (4.0 * (c[r] - d[r]) / h - (a[r] - b[r]) / (2 * h)) / 3.0;
 }
 
@@ -128,11 +135,12 @@ static void richardson(ro_model *m, double *v, int k, double h, double *D, doubl
 static int check_jacobians(ro_model *m, const double *x, const double *g, double *worst)
 {
   int nx = m->nx, ny = m->ny, ng = m->ng, nv = nx + ng, nr = nx + ny, bad = 0;
-  double *v = ro_malloc(sizeof(double) * (size_t)(2 * nv + 7 * nr + nx * nv + ny * nv));
+  double *v = ro_malloc(sizeof(double) * (size_t)(3 * nv + 7 * nr + nx * nv + ny * nv));
   if (!v) return 1;
   double *sc = v + nv, *r0 = sc + nv, *a = r0 + nr, *b = a + nr, *c = b + nr, *d = c + nr;
   double *D1 = d + nr, *D2 = D1 + nr;
   double *fx = D2 + nr, *fg = fx + nx * nx, *yx = fg + nx * ng, *yg = yx + ny * nx;
+  double *w = yg + ny * ng;
   for (int i = 0; i < nx; i++) v[i] = x[i], sc[i] = m->state_scale[i];
   for (int i = 0; i < ng; i++) v[nx + i] = g[i], sc[nx + i] = gscale[i % RO_GS_N];
   int rc = m->eval(m->data, 0.0, x, g, r0, r0 + nx, fx, fg, yx, yg);
@@ -153,8 +161,8 @@ static int check_jacobians(ro_model *m, const double *x, const double *g, double
     if (!(rs[r] > 0)) rs[r] = 1.0;
   }
   for (int k = 0; k < nv; k++) {
-    richardson(m, v, k, 1e-3 * sc[k], D1, a, b, c, d);
-    richardson(m, v, k, 1e-4 * sc[k], D2, a, b, c, d);
+    richardson(m, v, NULL, k, 1e-3 * sc[k], D1, a, b, c, d, w);
+    richardson(m, v, NULL, k, 1e-4 * sc[k], D2, a, b, c, d, w);
     for (int r = 0; r < nr; r++) {
       double J = r < nx ? (k < nx ? fx[r + nx * k] : fg[r + nx * (k - nx)])
                         : (k < nx ? yx[r - nx + ny * k] : yg[r - nx + ny * (k - nx)]);
@@ -472,6 +480,172 @@ static void test_hessians(void)
   CU_ASSERT_EQUAL_FATAL(ro_wagon2_create(&p, 24.26, &w, &err), RO_OK);
   hessians_of(w, 3);  /* wagon2's own callback (its element twin) */
   ro_model_free(w);
+}
+
+/* ---- dy/ds along the trajectory: the tangent pass against the Jacobians and central
+ * differences ------------------------------------------------------------------------ */
+
+/* Worst figures of the dyds callback over the trials. */
+typedef struct dyds_stat {
+  double chain;  /* |yd - (y_x d + y_g dg)| relative to the sum of its terms' magnitudes */
+  double cd;     /* |yd - differences| relative to the row's scale (as check_jacobians) */
+  int bad;       /* rows outside the differences' bound */
+  int differ;    /* points where f or y differ from eval's in any bit */
+} dyds_stat;
+
+/* Row r of y_x d + y_g dg into *ref, the sum of the terms' magnitudes into *mag. */
+static void chain_row(const ro_model *m, const double *yx, const double *yg, const double *d,
+                      const double *dg, int r, double *ref, double *mag)
+{
+  size_t ny = (size_t)m->ny;
+  *ref = *mag = 0.0;
+  for (int c = 0; c < m->nx + m->ng; c++) {
+    double t = c < m->nx ? yx[r + ny * c] * d[c] : yg[r + ny * (c - m->nx)] * dg[c - m->nx];
+    *ref += t, *mag += fabs(t);
+  }
+}
+
+/* yd against Richardson central differences of y along dir = (d, dg) over (x, g) = v, at
+ * two steps that move the inputs by 1e-3 and 1e-4 of their scales (L: the step that
+ * moves them by their scale).  In units of L and of the row's scale rs = max(|y|, mag L),
+ * a row fails when it differs from the finer estimate by more than 1e-6 relative plus
+ * twice the two estimates' spread plus 1e-9 (the bound of check_jacobians). */
+static void dyds_differences(ro_model *m, const double *v, const double *dir, const double *y,
+                             const double *yd, const double *mag, double *wk, dyds_stat *st)
+{
+  int nx = m->nx, nr = nx + m->ny, nv = nx + m->ng;
+  double *D1 = wk, *D2 = D1 + nr, *a = D2 + nr, *b = a + nr, *c = b + nr, *d = c + nr;
+  double L = 0.0;
+  for (int i = 0; i < nv; i++)
+    L = fmax(L, fabs(dir[i]) / (i < nx ? m->state_scale[i] : gscale[(i - nx) % RO_GS_N]));
+  L = 1.0 / L;
+  richardson(m, v, dir, 0, 1e-3 * L, D1, a, b, c, d, d + nr);
+  richardson(m, v, dir, 0, 1e-4 * L, D2, a, b, c, d, d + nr);
+  for (int r = 0; r < m->ny; r++) {
+    double rs = fmax(fabs(y[r]), mag[r] * L), e = fabs(yd[r] - D2[nx + r]) * L / rs;
+    double big = fmax(fabs(yd[r]), fabs(D2[nx + r])) * L / rs;
+    st->cd = fmax(st->cd, e);
+    if (e <= 1e-6 * big + 2.0 * fabs(D1[nx + r] - D2[nx + r]) * L / rs + 1e-9) continue;
+    if (st->bad++ < 4)
+      printf("\n      %s: tangent %.10e, differences %.10e, %.10e", m->output_names[r], yd[r],
+             D1[nx + r], D2[nx + r]);
+  }
+}
+
+/* m's dyds callback at (x, g) with dg, along xd (NULL: along f), against the chain rule
+ * through eval's Jacobians and against central differences; f and y bit for bit. */
+static void dyds_check(ro_model *m, const double *x, const double *g, const double *dg,
+                       const double *xd, dyds_stat *st)
+{
+  int nx = m->nx, ny = m->ny, ng = m->ng, nv = nx + ng, nr = nx + ny;
+  double *w = ro_calloc((size_t)(2 * nx + 4 * ny + ny * nv + 2 * nv + 6 * nr + nv), sizeof(double));
+  TK_ASSERT_OR(w, done);
+  double *f = w, *f1 = f + nx, *y = f1 + nx, *y1 = y + ny, *yd = y1 + ny, *mag = yd + ny;
+  double *yx = mag + ny, *yg = yx + (size_t)ny * nx, *v = yg + (size_t)ny * ng, *dir = v + nv;
+  TK_ASSERT_OR(m->eval(m->data, 0.0, x, g, f, y, NULL, NULL, yx, yg) == 0, done);
+  TK_ASSERT_OR(m->dyds(m->data, 0.0, x, g, dg, xd, f1, y1, yd) == 0, done);
+  const double *d = xd ? xd : f;
+  st->differ += !(memcmp(y, y1, sizeof(double) * (size_t)ny) == 0 &&
+                  (xd || memcmp(f, f1, sizeof(double) * (size_t)nx) == 0));
+  for (int r = 0; r < ny; r++) {
+    double ref;
+    chain_row(m, yx, yg, d, dg, r, &ref, &mag[r]);
+    if (mag[r] > 0) st->chain = fmax(st->chain, fabs(yd[r] - ref) / mag[r]);
+  }
+  memcpy(v, x, sizeof(double) * (size_t)nx), memcpy(v + nx, g, sizeof(double) * (size_t)ng);
+  memcpy(dir, d, sizeof(double) * (size_t)nx), memcpy(dir + nx, dg, sizeof(double) * (size_t)ng);
+  dyds_differences(m, v, dir, y, yd, mag, dir + nv, st);
+done:
+  ro_free(w);
+}
+
+/* Random states and geometry, the samples' s-derivatives random of their scale; along
+ * f and along a random direction.  The chain rule and the tangent pass sum the same
+ * terms in another order: the bound 1e-12 of the terms' magnitude is rounding (the
+ * Y/Q and nadal quotients of differences of larger forces reach ~2e-13). */
+static void dyds_of(ro_model *m, int trials)
+{
+  dyds_stat st = {0.0, 0.0, 0, 0};
+  for (int t = 0; t < trials; t++) {
+    double x[128], g[256], dg[256], xd[128];
+    random_geometry(m, g);
+    random_state(m, 0.0085, x);
+    for (int k = 0; k < m->ng; k++) dg[k] = tk_rand(-1, 1) * gscale[k % RO_GS_N];
+    for (int i = 0; i < m->nx; i++) xd[i] = tk_rand(-1, 1) * m->state_scale[i];
+    dyds_check(m, x, g, dg, t % 2 ? xd : NULL, &st);
+  }
+  printf("\n    %s: chain rule: worst %.2e of the terms' magnitude; differences: worst %.2e "
+         "of the row's scale, %d failing; %d with f or y not bitwise eval's",
+         m->name, st.chain, st.cd, st.bad, st.differ);
+  CU_ASSERT(st.chain <= 1e-12);
+  CU_ASSERT_EQUAL(st.bad, 0);
+  CU_ASSERT_EQUAL(st.differ, 0);
+}
+
+static void test_dyds(void)
+{
+  for (int k = 0; k < 2; k++) {
+    ro_model *m = load(files[k], 24.26);
+    CU_ASSERT_PTR_NOT_NULL_FATAL(m);
+    CU_ASSERT_PTR_NOT_NULL_FATAL(m->dyds);
+    dyds_of(m, k ? 6 : 10);
+    ro_model_free(m);
+  }
+  ro_wagon2_params p = ro_wagon2_params_default();
+  ro_model *e = wagon_elements(&p, VP_CONTRACT, VT_FULL, 24.26);  /* no implicit unknowns */
+  CU_ASSERT_PTR_NOT_NULL_FATAL(e);
+  dyds_of(e, 10);
+  ro_model_free(e);
+}
+
+/* The case-2 simulation of m; 0 if it did not complete. */
+static int case2_sim(ro_model *m, const ro_problem *p, ro_sim_result *r)
+{
+  ro_error err;
+  if (ro_sim_run(m, &p->route, &p->sim, r, &err) != RO_OK) {
+    printf("\n      %s: %s", m->name, err.msg);
+    return 0;
+  }
+  return r->ok;
+}
+
+static double rel_diff(double a, double b)
+{
+  return fabs(a - b) / fmax(fabs(a), fabs(b));
+}
+
+/* The simulation's extrema and jerk by the dyds callback against the same simulation
+ * with the callback removed (dy/ds by the chain rule through eval's Jacobians): the
+ * figures agree to rounding (the root functions' zeros move by rounding; docs/simulation.md
+ * section 3). */
+static void test_sim_dyds(void)
+{
+  ro_problem p;
+  ro_error err;
+  ro_status st = ro_problem_load(tk_path("problems/zboinski2021/case02.ini"), &p, &err);
+  CU_ASSERT_EQUAL_FATAL(st, RO_OK);
+  for (int k = 0; k < 2; k++) {
+    ro_model *m = load(files[k], p.v);
+    CU_ASSERT_PTR_NOT_NULL_FATAL(m);
+    ro_sim_result a, b;
+    int ok = case2_sim(m, &p, &a);
+    ro_model_dyds_fn keep = m->dyds;
+    m->dyds = NULL;
+    ok = case2_sim(m, &p, &b) && ok;
+    m->dyds = keep;
+    CU_ASSERT(ok);
+    const double fa[] = {a.qf1, a.max_abs_ab, a.max_abs_jerk, a.min_wheel_load, a.max_yq,
+                         a.max_abs_u};
+    const double fb[] = {b.qf1, b.max_abs_ab, b.max_abs_jerk, b.min_wheel_load, b.max_yq,
+                         b.max_abs_u};
+    double worst = 0.0;
+    for (int q = 0; q < 6; q++) worst = fmax(worst, rel_diff(fa[q], fb[q]));
+    printf("\n    %s: QF1 %.15g, max |a_b| %.15g, max |jerk| %.15g; worst relative "
+           "difference without dyds %.1e", m->name, a.qf1, a.max_abs_ab, a.max_abs_jerk, worst);
+    CU_ASSERT(ok && worst <= 1e-12);
+    ro_sim_result_clear(&a), ro_sim_result_clear(&b);
+    ro_model_free(m);
+  }
 }
 
 /* ---- 6. the contract reproduces wagon2 ----------------------------------------------- */
@@ -876,6 +1050,8 @@ int main(void)
   CU_TestInfo der_t[] = {{"Jacobians vs central differences", test_jacobians},
                          {"Jacobians with bump stops engaged", test_jacobians_bumpstop},
                          {"Hessians vs differences of the Jacobians", test_hessians},
+                         {"dy/ds by the tangent pass vs the Jacobians and differences", test_dyds},
+                         {"case-2 simulations with and without the dyds callback", test_sim_dyds},
                          {"contract reproduces wagon2", test_contract}, CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"files", NULL, NULL, NULL, NULL, files_t},
                            {"physics", NULL, NULL, NULL, NULL, phys_t},

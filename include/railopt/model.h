@@ -54,6 +54,18 @@ typedef int (*ro_model_eval_fn)(void *data, double s, const double *x, const dou
 typedef int (*ro_model_hess_fn)(void *data, double s, const double *x, const double *g,
                                 const double *wf, const double *wy, double *H);
 
+/** Optional derivative along the trajectory (the simulation's extremum search and
+ *  jerk; docs/simulation.md section 3).  s, x[nx], g[ng] as for the evaluation callback;
+ *  dg[ng]: the samples' s-derivatives; xd[nx]: the states' s-derivative, or NULL: the
+ *  callback computes f = dX/ds at (s, x, g) first and uses it.  Writes f[nx] (when xd is
+ *  NULL: the f it used; else f is ignored; may be NULL), y[ny] (may be NULL) and
+ *  yd[ny] = (dy/dx) xd + (dy/dg) dg, exact up to rounding: with xd = f, dy/ds of every
+ *  output.  y and f are those of the evaluation callback to the last bit.  Returns 0,
+ *  > 0 recoverable (non-finite), < 0 fatal, as the evaluation callback. */
+typedef int (*ro_model_dyds_fn)(void *data, double s, const double *x, const double *g,
+                                const double *dg, const double *xd, double *f, double *y,
+                                double *yd);
+
 /** What an output is, for the verification and the reports of any model. */
 typedef enum ro_output_kind {
   RO_OUT_OTHER = 0,   /**< no special role */
@@ -95,6 +107,9 @@ typedef struct ro_model {
   ro_model_hess_fn hess;            /**< second-order callback (NULL: none; callers then
                                          difference the Jacobians) */
   ro_model_eval_fn eval;            /**< the evaluation callback */
+  ro_model_dyds_fn dyds;            /**< derivative of the outputs along the trajectory in
+                                         one tangent pass (NULL: none; callers then form
+                                         (dy/dx) f + (dy/dg) dg from eval's Jacobians) */
   void (*destroy)(void *data);      /**< frees data (NULL allowed) */
   void *data;                       /**< model-owned data */
 } ro_model;

@@ -67,6 +67,15 @@ void ro_ad_begin(ro_ad_tape *T, int mode, int n)
   for (int k = 0; mode == RO_AD_HESS && k < RO_AD_MAXN; k++) T->in[k] = -1;
 }
 
+void ro_ad_begin_tan(ro_ad_tape *T, int n, int nexp, const double *tin)
+{
+  ro_ad_begin(T, RO_AD_GRAD, n);
+  T->ld = RO_AD_TAN_LD;
+  T->nexp = nexp, T->tin = tin;
+  if (n - nexp > RO_AD_TAN_IMP) T->overflow = 1, T->mode = RO_AD_VAL;
+  else if (!T->overflow) T->mode = RO_AD_TAN;
+}
+
 /* A new node index, or -1 (and the overflow flag) when the tape is full. */
 static int take(ro_ad_tape *T)
 {
@@ -126,7 +135,8 @@ void ro_ad_grad(ro_ad_tape *T, ro_ad a, double *out)
 {
   double s;
   const double *g = ro_ad_gptr(T, a, &s);
-  for (int j = 0; j < T->n; j++) out[j] = g ? s * g[j] : 0.0;
+  int n = T->mode == RO_AD_TAN ? T->ld : T->n;
+  for (int j = 0; j < n; j++) out[j] = g ? s * g[j] : 0.0;
 }
 
 /* ---- recording --------------------------------------------------------------------- */
@@ -149,7 +159,9 @@ ro_ad ro_ad_in_slow(ro_ad_tape *T, double v, int k)
   if (i < 0) return ro_ad_c(v);
   double *o = T->g + (size_t)i * (size_t)T->ld;
   memset(o, 0, sizeof(double) * (size_t)T->ld);
-  o[k] = 1.0;
+  if (T->mode != RO_AD_TAN) o[k] = 1.0;
+  else if (k < T->nexp) o[0] = T->tin[k];
+  else o[1 + k - T->nexp] = 1.0;
   T->np[i] = T->nh[i] = 0;
   T->adj[i] = 0.0, T->gon[i] = 0;
   T->in[k] = i;

@@ -17,9 +17,12 @@
  * length-n axpy per edge and per second-partial term (docs/vehicle-model.md 14), where
  * rank-one updates per nonlinear node would cost the square of its support.  A node may
  * have up to RO_AD_MAXP parents: the sums of products of the kinematics (rotations,
- * cross products, product-rule rates) are one node each.  Three modes: values only
- * (CVODES right-hand sides), values and gradients (Jacobians), and the same with the
- * tape kept for the Hessian.  Nothing allocates after ro_ad_tape_alloc. */
+ * cross products, product-rule rates) are one node each.  Four modes: values only
+ * (CVODES right-hand sides), values and gradients (Jacobians), the same with the tape
+ * kept for the Hessian, and tangents: the same forward sweep over a stride of 4 instead
+ * of the n inputs, the inputs seeded with one given direction (their derivatives along
+ * the trajectory) and the implicit unknowns with unit directions 1, 2, 3
+ * (docs/vehicle-model.md 9).  Nothing allocates after ro_ad_tape_alloc. */
 #ifndef RAILOPT_AD_H
 #define RAILOPT_AD_H
 
@@ -33,7 +36,10 @@
 #define RO_AD_MAXH 4
 
 /* Modes of a pass. */
-enum { RO_AD_VAL = 0, RO_AD_GRAD = 1, RO_AD_HESS = 2 };
+enum { RO_AD_VAL = 0, RO_AD_GRAD = 1, RO_AD_HESS = 2, RO_AD_TAN = 3 };
+/* Stride of a tangent pass: the direction and up to RO_AD_TAN_IMP implicit unknowns. */
+#define RO_AD_TAN_LD 4
+#define RO_AD_TAN_IMP 3
 
 /* A value and its node: i >= 0 a node of the tape, i = -1 a constant (or any value in
  * RO_AD_VAL mode), i <= -2 an alias: s times node b of the alias table (al, at -2 - i).
@@ -75,14 +81,22 @@ typedef struct ro_ad_tape {
   int in[RO_AD_MAXN]; /* node of each input of the pass (-1: none yet) */
   ro_ad_alias *al;    /* [cap] aliases */
   int nal;            /* aliases used */
+  int nexp;           /* RO_AD_TAN: inputs 0..nexp-1 are seeded from tin, the others
+                         (implicit unknowns) with unit directions 1, 2, 3 */
+  const double *tin;  /* RO_AD_TAN: [nexp] the direction's component of each input */
 } ro_ad_tape;
 
 /* Allocate a tape of cap nodes; NULL without memory. */
 ro_ad_tape *ro_ad_tape_alloc(int cap);
 /* Free (NULL allowed). */
 void ro_ad_tape_free(ro_ad_tape *T);
-/* Start a pass of n local inputs in mode. */
+/* Start a pass of n local inputs in mode (RO_AD_VAL, RO_AD_GRAD or RO_AD_HESS). */
 void ro_ad_begin(ro_ad_tape *T, int mode, int n);
+/* Start a tangent pass (RO_AD_TAN) of n local inputs: the gradients have stride
+ * RO_AD_TAN_LD; entry 0 is the derivative along the direction whose component on input
+ * k < nexp is tin[k] (borrowed for the pass), entry 1 + j the derivative with respect to
+ * input nexp + j (n - nexp <= RO_AD_TAN_IMP). */
+void ro_ad_begin_tan(ro_ad_tape *T, int n, int nexp, const double *tin);
 /* The gradients of the nodes recorded since the last call. */
 void ro_ad_forward(ro_ad_tape *T);
 /* Reverse sweep from the adjoints set on the nodes (ro_ad_seed) and accumulation of the
@@ -121,7 +135,7 @@ static inline double ro_ad_dj(ro_ad_tape *T, ro_ad a, int j)
   const double *g = ro_ad_gptr(T, a, &s);
   return g ? s * g[j] : 0.0;
 }
-/* a's gradient into out[n] (zeros for a constant). */
+/* a's gradient into out[n] (zeros for a constant; out[RO_AD_TAN_LD] in a tangent pass). */
 void ro_ad_grad(ro_ad_tape *T, ro_ad a, double *out);
 
 /* ---- node construction ------------------------------------------------------------ */

@@ -28,6 +28,12 @@ int veh_eval_raw(veh_model *m, const double *x, const double *g, double *f, doub
                  double *fx, double *fg, double *yx, double *yg);
 int veh_hess_raw(veh_model *m, const double *x, const double *g, const double *wf,
                  const double *wy, double *H);
+/* One tangent pass (veh_eval.c, docs/vehicle-model.md 9): f (time rates, as
+ * veh_eval_raw), y and yd = (dy/dx) xd + (dy/dg) dg, each group's tangent on the tape
+ * with its inputs' components of (xd, dg); f and y may be NULL.  Returns as
+ * veh_eval_raw. */
+int veh_dyds_raw(veh_model *m, const double *x, const double *g, const double *xd,
+                 const double *dg, double *f, double *y, double *yd);
 
 /* Largest number of tape nodes or aliases of any group at a generic probe point (-1:
  * overflow of the current tape; veh_eval.c, probe point of veh_groups.c). */

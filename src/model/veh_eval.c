@@ -26,15 +26,17 @@ void veh_emit_row(veh_ctx *c, int r, ro_ad v)
   c->acc[r] = ro_ad_add(c->T, c->acc[r], v);
 }
 
-/* Run group gi at (x, g) in mode. */
+/* Run group gi at (x, g) in mode; tin[G->n]: the inputs' tangents of a RO_AD_TAN pass
+ * (NULL otherwise). */
 static int run_group(veh_model *m, int gi, int mode, const double *x, const double *g,
-                     veh_ctx *c)
+                     const double *tin, veh_ctx *c)
 {
   const veh_group *G = &m->grp[gi];
   c->m = m, c->G = G, c->T = m->T, c->err = 0, c->nrow = 0;
   c->acc = m->acc, c->touched = m->touched;
   c->res[0] = c->res[1] = ro_ad_c(0.0);
-  ro_ad_begin(m->T, mode, G->n + G->nimp);
+  if (mode == RO_AD_TAN) ro_ad_begin_tan(m->T, G->n + G->nimp, G->n, tin);
+  else ro_ad_begin(m->T, mode, G->n + G->nimp);
   for (int k = 0; k < G->n; k++) {
     int i = G->in[k];
     c->P[k] = ro_ad_in(m->T, i < m->nx ? x[i] : g[i - m->nx], k);
@@ -148,11 +150,67 @@ int veh_eval_raw(veh_model *m, const double *x, const double *g, double *f, doub
   veh_ctx c;
   double dN[2 * RO_AD_MAXN];
   for (int gi = 0; gi < m->ngroup; gi++) {
-    int rc = run_group(m, gi, mode, x, g, &c);
+    int rc = run_group(m, gi, mode, x, g, NULL, &c);
     if (rc) return rc;
     int imp = m->grp[gi].nimp > 0 && mode != RO_AD_VAL;
     if (imp && implicit_step(&c, dN)) return 1;
     if (scatter(m, &c, imp ? dN : NULL, f, y, fx, fg, yx, yg)) return 1;
+  }
+  return 0;
+}
+
+/* ---- tangents: dy/ds along the trajectory (docs/vehicle-model.md 9) ---------------- */
+
+/* dN/ds of an implicit group's unknowns from its residuals' tangents (entry 0: along
+ * the direction, 1 + a: with respect to N_a): dN/ds = -R_N^-1 dR/ds. */
+static int tan_implicit(const veh_ctx *c, double dN[2])
+{
+  double r0[RO_AD_TAN_LD], r1[RO_AD_TAN_LD];
+  if (ro_ad_const(c->res[0]) || ro_ad_const(c->res[1])) return 1;
+  ro_ad_grad(c->T, c->res[0], r0), ro_ad_grad(c->T, c->res[1], r1);
+  double det = r0[1] * r1[2] - r0[2] * r1[1];
+  if (!(det != 0.0) || !isfinite(det)) return 1;
+  dN[0] = -(r1[2] * r0[0] - r0[2] * r1[0]) / det;
+  dN[1] = -(r0[1] * r1[0] - r1[1] * r0[0]) / det;
+  return 0;
+}
+
+/* Add the group's rows into f and y and the outputs' tangents into yd (dN: the implicit
+ * unknowns' tangents, NULL: none). */
+static void tan_scatter(veh_model *m, const veh_ctx *c, const double *dN, double *f,
+                        double *y, double *yd)
+{
+  for (int k = 0; k < c->nrow; k++) {
+    int r = c->row[k];
+    ro_ad a = c->acc[r];
+    if (r < m->nx) {
+      if (f) f[r] += a.v;
+      continue;
+    }
+    if (y) y[r - m->nx] += a.v;
+    double s;
+    const double *t = ro_ad_gptr(c->T, a, &s);
+    if (t) yd[r - m->nx] += s * (dN ? t[0] + t[1] * dN[0] + t[2] * dN[1] : t[0]);
+  }
+}
+
+int veh_dyds_raw(veh_model *m, const double *x, const double *g, const double *xd,
+                 const double *dg, double *f, double *y, double *yd)
+{
+  zero(f, (size_t)m->nx), zero(y, (size_t)m->ny), zero(yd, (size_t)m->ny);
+  veh_ctx c;
+  double tin[RO_AD_MAXN], dN[2];
+  for (int gi = 0; gi < m->ngroup; gi++) {
+    const veh_group *G = &m->grp[gi];
+    for (int k = 0; k < G->n; k++) {
+      int i = G->in[k];
+      tin[k] = i < m->nx ? xd[i] : dg[i - m->nx];
+    }
+    int rc = run_group(m, gi, RO_AD_TAN, x, g, tin, &c);
+    if (rc) return rc;
+    int imp = G->nimp > 0;
+    if (imp && tan_implicit(&c, dN)) return 1;
+    tan_scatter(m, &c, imp ? dN : NULL, f, y, yd);
   }
   return 0;
 }
@@ -222,7 +280,7 @@ int veh_hess_raw(veh_model *m, const double *x, const double *g, const double *w
   double *Hf = m->H, *Hp = m->H + npk;
   for (int gi = 0; gi < m->ngroup; gi++) {
     const veh_group *G = &m->grp[gi];
-    int rc = run_group(m, gi, RO_AD_HESS, x, g, &c);
+    int rc = run_group(m, gi, RO_AD_HESS, x, g, NULL, &c);
     if (rc) return rc;
     int imp = G->nimp > 0;
     if (imp && implicit_step(&c, dN)) return 1;
@@ -246,7 +304,7 @@ int veh_tape_need(veh_model *m)
   veh_ctx c;
   int need = 0, rc = 0;
   for (int gi = 0; gi < m->ngroup && rc != -1; gi++) {
-    rc = run_group(m, gi, RO_AD_HESS, z, z + m->nx, &c);
+    rc = run_group(m, gi, RO_AD_HESS, z, z + m->nx, NULL, &c);
     /* nodes and aliases share the capacity */
     if (m->T->len > need) need = m->T->len;
     if (m->T->nal > need) need = m->T->nal;
@@ -259,5 +317,5 @@ int veh_tape_need(veh_model *m)
 int veh_debug_group(veh_model *m, int gi, int mode, const double *x, const double *g)
 {
   veh_ctx c;
-  return run_group(m, gi, mode, x, g, &c);
+  return run_group(m, gi, mode, x, g, NULL, &c);
 }

@@ -185,6 +185,7 @@ typedef struct veh_model {
   ro_ad *acc;               /* [VEH_MAX_ROWS] row sums of the context */
   unsigned char *touched;   /* [VEH_MAX_ROWS] */
   double *H;                /* [(RO_AD_MAXN + 2)^2] local Hessian scratch */
+  double *fd;               /* [nx] f of the dyds callback when not given */
 } veh_model;
 
 /* Largest number of rows (states + outputs) of a model. */

@@ -39,6 +39,27 @@ static int veh_eval(void *data, double s, const double *x, const double *g, doub
   return finite_all(f, (size_t)m->nx) && finite_all(y, (size_t)m->ny) ? 0 : 1;
 }
 
+/* The derivative along the trajectory: f by a value pass unless given, then one
+ * tangent pass (model.h; docs/vehicle-model.md 9). */
+static int veh_dyds(void *data, double s, const double *x, const double *g, const double *dg,
+                    const double *xd, double *f, double *y, double *yd)
+{
+  veh_model *m = data;
+  (void)s;
+  if (!xd) {
+    int rc = veh_eval_raw(m, x, g, m->fd, NULL, NULL, NULL, NULL, NULL);
+    if (rc) return rc;
+    double iv = 1.0 / m->v;  /* as veh_eval, to the last bit */
+    for (int i = 0; i < m->nx; i++) m->fd[i] *= iv;
+    if (!finite_all(m->fd, (size_t)m->nx)) return 1;
+    if (f) memcpy(f, m->fd, sizeof(double) * (size_t)m->nx);
+    xd = m->fd;
+  }
+  int rc = veh_dyds_raw(m, x, g, xd, dg, NULL, y, yd);
+  if (rc) return rc;
+  return finite_all(y, (size_t)m->ny) && finite_all(yd, (size_t)m->ny) ? 0 : 1;
+}
+
 static int veh_hess(void *data, double s, const double *x, const double *g, const double *wf,
                     const double *wy, double *H)
 {
@@ -60,7 +81,7 @@ static void veh_destroy(void *data)
   for (int i = 0; i < 5; i++) ro_csc_free(m->pat[i]);
   for (int k = 0; k < m->ngroup; k++) ro_free(m->grp[k].hmap);
   ro_ad_tape_free(m->T), ro_ad_tape_free(m->Ts);
-  ro_free(m->acc), ro_free(m->touched), ro_free(m->H);
+  ro_free(m->acc), ro_free(m->touched), ro_free(m->H), ro_free(m->fd);
   ro_free(m);
 }
 
@@ -74,7 +95,8 @@ static ro_status tapes(veh_model *m, ro_error *err)
   m->H = ro_malloc(sizeof(double) * (size_t)(2 * npk));
   m->Ts = ro_ad_tape_alloc(4096);
   m->T = ro_ad_tape_alloc(1 << 16);
-  if (!m->acc || !m->touched || !m->H || !m->Ts || !m->T)
+  m->fd = ro_malloc(sizeof(double) * (size_t)(m->nx + 1));
+  if (!m->acc || !m->touched || !m->H || !m->Ts || !m->T || !m->fd)
     return ro_error_set(err, RO_ERR_NOMEM, "vehicle: out of memory (tapes)");
   if (m->nx + m->ny > VEH_MAX_ROWS)
     return ro_error_set(err, RO_ERR_INPUT, "%s: %d states and outputs (allowed at most %d)",
@@ -101,6 +123,7 @@ static void fill_table(ro_model *t, veh_model *m)
   t->pat_hess = m->pat[4];
   t->hess = veh_hess;
   t->eval = veh_eval;
+  t->dyds = veh_dyds;
   t->destroy = veh_destroy;
   t->data = m;
 }
