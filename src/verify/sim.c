@@ -110,27 +110,35 @@ static ro_status setup_means(sim_run *R, ro_error *err)
   return RO_OK;
 }
 
-/* Extremum function for output i when its s-derivative is available. */
-static void add_ext(sim_ctx *c, ro_int i)
+/* Extremum function for output i when its s-derivative is available, for the extrema
+ * of direction dir only (CVodeSetRootDirection of d y_i/ds: +1 minima, -1 maxima, 0
+ * both; docs/simulation.md section 3). */
+static void add_ext(sim_ctx *c, ro_int i, int dir)
 {
-  if (!ro_sim_needs_third_(c->m, i)) c->roots.ext[c->roots.next++] = i;
+  sim_roots *R = &c->roots;
+  if (ro_sim_needs_third_(c->m, i)) return;
+  R->dir[R->ext0 + R->next] = dir;
+  R->ext[R->next++] = i;
 }
 
 static ro_status setup_roots(sim_ctx *c)
 {
   const sim_kinds *K = &c->kinds;
   sim_roots *R = &c->roots;
-  const int kinds[] = {RO_OUT_SHIFT, RO_OUT_WHEEL_LOAD, RO_OUT_YQ};
+  /* max |u| needs both extrema, min N only the minima, max Y/Q only the maxima */
+  const int kinds[] = {RO_OUT_SHIFT, RO_OUT_WHEEL_LOAD, RO_OUT_YQ}, dirs[] = {0, 1, -1};
   ro_int nload = K->first[RO_OUT_WHEEL_LOAD + 1] - K->first[RO_OUT_WHEEL_LOAD], cap = R->nmean;
   for (int q = 0; q < 3; q++) cap += K->first[kinds[q] + 1] - K->first[kinds[q]];
-  R->ext = ro_calloc((size_t)cap + 1, sizeof *R->ext);
-  if (!R->ext) return RO_ERR_NOMEM;
   R->lift0 = (int)R->nmean;
   R->ext0 = R->lift0 + (int)nload;
+  R->ext = ro_calloc((size_t)cap + 1, sizeof *R->ext);
+  R->dir = ro_calloc((size_t)(R->ext0 + cap) + 1, sizeof *R->dir);
+  if (!R->ext || !R->dir) return RO_ERR_NOMEM;
   R->next = 0;
-  for (ro_int k = 0; k < R->nmean; k++) add_ext(c, R->mean[k]);
+  for (ro_int k = 0; k < R->nmean; k++) add_ext(c, R->mean[k], 0);
   for (int q = 0; q < 3; q++)
-    for (ro_int j = K->first[kinds[q]]; j < K->first[kinds[q] + 1]; j++) add_ext(c, K->idx[j]);
+    for (ro_int j = K->first[kinds[q]]; j < K->first[kinds[q] + 1]; j++)
+      add_ext(c, K->idx[j], dirs[q]);
   R->n = R->ext0 + R->next;
   R->ab = ro_model_output_index(c->m, "a_b");
   R->ab_dyds = R->ab >= 0 && !ro_sim_needs_third_(c->m, R->ab);
@@ -227,6 +235,7 @@ static int cv_setup(sim_run *R)
   rc = rc ? rc : cv_linsol(R);
   rc = rc ? rc : CVodeSetMaxNumSteps(R->cv, R->set->max_steps);
   rc = rc ? rc : (R->c.roots.n ? CVodeRootInit(R->cv, R->c.roots.n, ro_sim_root) : 0);
+  rc = rc ? rc : (R->c.roots.n ? CVodeSetRootDirection(R->cv, R->c.roots.dir) : 0);
   rc = rc ? rc : CVodeSetNoInactiveRootWarn(R->cv);
   rc = rc ? rc : CVodeSetMaxOrd(R->cv, R->set->max_order ? R->set->max_order
                                                           : RO_SIM_MAX_ORDER_DEFAULT);

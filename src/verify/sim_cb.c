@@ -108,22 +108,62 @@ int ro_sim_jac_klu(double s, N_Vector x, N_Vector fx, SUNMatrix J, void *data,
   return 0;
 }
 
+/* 1 if the cache holds at least what for (s, side, x). */
+static int cached(const sim_ctx *c, double s, int side, const double *x, int what)
+{
+  const sim_cache *k = &c->cache;
+  return k->what >= what && k->s == s && k->side == side &&
+         memcmp(k->x, x, sizeof(double) * (size_t)c->m->nx) == 0;
+}
+
+static void cache_set(sim_ctx *c, double s, int side, const double *x, int what)
+{
+  sim_cache *k = &c->cache;
+  k->what = what, k->s = s, k->side = side;
+  memcpy(k->x, x, sizeof(double) * (size_t)c->m->nx);
+}
+
+/* yd = (dy/dx) f + (dy/dg) dg/ds (chain rule through the state and the geometry; the
+ * fallback for a model without the dyds callback). */
+static void chain_dyds(sim_ctx *c)
+{
+  const ro_model *m = c->m;
+  for (ro_int r = 0; r < m->ny; r++) {
+    double d = 0.0;
+    for (ro_int k = 0; k < m->nx; k++) d += c->yx[r + m->ny * k] * c->f[k];
+    for (ro_int k = 0; k < m->ng; k++) d += c->yg[r + m->ny * k] * c->dg[k];
+    c->yd[r] = d;
+  }
+}
+
+/* f, y and yd at (s, x) with the samples set: one tangent pass along f, f reused from
+ * the cache's value pass at the same point. */
+static int eval_dyds(sim_ctx *c, double s, const double *x, int have_f)
+{
+  const ro_model *m = c->m;
+  if (m->dyds)
+    return m->dyds(m->data, s, x, c->g, c->dg, have_f ? c->f : NULL, have_f ? NULL : c->f,
+                   c->y, c->yd);
+  int rc = m->eval(m->data, s, x, c->g, c->f, c->y, NULL, NULL, c->yx, c->yg);
+  if (rc == 0) chain_dyds(c);
+  return rc;
+}
+
 int ro_sim_outputs(sim_ctx *c, double s, const double *x, int side)
 {
+  if (cached(c, s, side, x, SIM_CACHE_FYD)) return 0;
   if (!ro_sim_finite_(x, c->m->nx)) return ro_sim_checked_(c, s, 1);
+  int have_f = cached(c, s, side, x, SIM_CACHE_FY);
+  c->cache.what = SIM_CACHE_NONE;
   ro_sim_samples(c, s, side);
-  return ro_sim_checked_(c, s, c->m->eval(c->m->data, s, x, c->g, c->f, c->y, NULL, NULL, c->yx,
-                                  c->yg));
+  int rc = eval_dyds(c, s, x, have_f);
+  if (rc == 0) cache_set(c, s, side, x, SIM_CACHE_FYD);
+  return ro_sim_checked_(c, s, rc);
 }
 
 double ro_sim_dyds(const sim_ctx *c, ro_int r)
 {
-  const ro_model *m = c->m;
-  double d = 0.0;
-  /* dy/ds = dy/dx f + dy/dg dg/ds (chain rule through the state and the geometry) */
-  for (ro_int k = 0; k < m->nx; k++) d += c->yx[r + m->ny * k] * c->f[k];
-  for (ro_int k = 0; k < m->ng; k++) d += c->yg[r + m->ny * k] * c->dg[k];
-  return d;
+  return c->yd[r];
 }
 
 int ro_sim_quad(double s, N_Vector x, N_Vector q, void *data)
@@ -131,10 +171,16 @@ int ro_sim_quad(double s, N_Vector x, N_Vector q, void *data)
   sim_ctx *c = data;
   const double *xs = N_VGetArrayPointer(x);
   double *qd = N_VGetArrayPointer(q);
-  if (!ro_sim_finite_(xs, c->m->nx)) return ro_sim_checked_(c, s, 1);
-  ro_sim_samples(c, s, ro_sim_side(c, s));
-  int rc = c->m->eval(c->m->data, s, xs, c->g, NULL, c->y, NULL, NULL, NULL, NULL);
-  if (rc) return ro_sim_checked_(c, s, rc);
+  int side = ro_sim_side(c, s);
+  if (!cached(c, s, side, xs, SIM_CACHE_FY)) {
+    if (!ro_sim_finite_(xs, c->m->nx)) return ro_sim_checked_(c, s, 1);
+    c->cache.what = SIM_CACHE_NONE;
+    ro_sim_samples(c, s, side);
+    /* f too (no extra cost): the root functions at this point reuse it */
+    int rc = c->m->eval(c->m->data, s, xs, c->g, c->f, c->y, NULL, NULL, NULL, NULL);
+    if (rc) return ro_sim_checked_(c, s, rc);
+    cache_set(c, s, side, xs, SIM_CACHE_FY);
+  }
   for (ro_int k = 0; k < c->roots.nmean; k++) {
     double y = c->y[c->roots.mean[k]];
     qd[2 * k] = y, qd[2 * k + 1] = y * y;  /* int y ds, int y^2 ds */

@@ -77,14 +77,20 @@ ro_status ro_sim_ctx_alloc_(sim_ctx *c)
   c->fx = ro_calloc(nx * nx, sizeof(double));
   c->yx = ro_calloc(ny * nx, sizeof(double));
   c->yg = ro_calloc(ny * ng, sizeof(double));
-  if (!c->g || !c->dg || !c->f || !c->y || !c->fx || !c->yx || !c->yg) return RO_ERR_NOMEM;
+  c->yd = ro_calloc(ny, sizeof(double));
+  c->cache.x = ro_calloc(nx, sizeof(double));
+  c->cache.what = SIM_CACHE_NONE;
+  if (!c->g || !c->dg || !c->f || !c->y || !c->fx || !c->yx || !c->yg || !c->yd ||
+      !c->cache.x)
+    return RO_ERR_NOMEM;
   return kinds_setup(m, &c->kinds);
 }
 
 void ro_sim_ctx_free_(sim_ctx *c)
 {
   ro_free(c->g), ro_free(c->dg), ro_free(c->f), ro_free(c->y), ro_free(c->fx);
-  ro_free(c->yx), ro_free(c->yg), ro_free(c->kinds.idx), ro_free(c->roots.ext);
+  ro_free(c->yx), ro_free(c->yg), ro_free(c->yd), ro_free(c->cache.x);
+  ro_free(c->kinds.idx), ro_free(c->roots.ext), ro_free(c->roots.dir);
   ro_csc_free(c->klu);
 }
 

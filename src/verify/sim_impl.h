@@ -42,9 +42,22 @@ typedef struct sim_roots {
   int ext0;                     /* first extremum function */
   int next;                     /* their number */
   ro_int *ext;                  /* [next] output index of each extremum function */
+  int *dir;                     /* [n] CVodeSetRootDirection: +1 only minima (wheel
+                                   loads), -1 only maxima (Y/Q), 0 both */
   ro_int ab;                    /* output a_b (-1: none): the jerk */
   int ab_dyds;                  /* 1 when d a_b/ds is available (no k'' or phi_t'') */
 } sim_roots;
+
+/* What c->f, c->y and c->yd hold for the point (s, side, x) of the cache
+ * (docs/simulation.md section 3): CVODES calls the quadrature, the root functions and
+ * the caller's output visit at the same (s, x). */
+enum { SIM_CACHE_NONE = 0, SIM_CACHE_FY = 1, SIM_CACHE_FYD = 2 };
+typedef struct sim_cache {
+  int what;      /* SIM_CACHE_* */
+  int side;
+  double s;
+  double *x;     /* [nx] */
+} sim_cache;
 
 /* Everything the CVODES callbacks need; allocated once at setup. */
 typedef struct sim_ctx {
@@ -53,6 +66,8 @@ typedef struct sim_ctx {
   double lo, hi;             /* current integration segment */
   double *g, *dg;            /* [ng] samples and their s-derivatives */
   double *f, *y, *fx, *yx, *yg;
+  double *yd;                /* [ny] dy/ds of every output (ro_sim_outputs) */
+  sim_cache cache;           /* the point of f, y and yd */
   ro_geom geo[RO_MODEL_MAX_POS];
   sim_kinds kinds;           /* outputs by kind */
   sim_roots roots;           /* ro_sim_run only */
@@ -113,9 +128,11 @@ int ro_sim_needs_third_(const ro_model *m, ro_int r);
 void ro_sim_samples(sim_ctx *c, double s, int side);
 /* Side that selects the current segment's piece at s. */
 int ro_sim_side(const sim_ctx *c, double s);
-/* Model outputs y, dy/dx, dy/dg and dy/ds at (s, x); returns the eval code. */
+/* Model rates f, outputs y and their s-derivatives yd at (s, x): by the model's dyds
+ * callback when it has one, else yd = (dy/dx) f + (dy/dg) dg/ds from eval's Jacobians;
+ * once per point (the cache).  Returns the eval code. */
 int ro_sim_outputs(sim_ctx *c, double s, const double *x, int side);
-/* s-derivative of output r after ro_sim_outputs (needs f, yx, yg, dg). */
+/* s-derivative of output r after ro_sim_outputs. */
 double ro_sim_dyds(const sim_ctx *c, ro_int r);
 /* A callback's return code rc at s: 0 stays 0; a failure is flagged for the message and
  * stays recoverable (rc > 0) up to RO_SIM_MAX_BAD times per run, then fatal (-1). */
