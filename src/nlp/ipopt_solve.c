@@ -162,6 +162,10 @@ static ro_status set_options(IpoptProblem p, const ro_nlp *nlp, const ro_solver_
   /* MUMPS workspace 200 % of its estimate (Ipopt's default 1000 % costs page faults on
    * every factorisation; Ipopt raises it by itself when MUMPS asks) */
   ok &= AddIpoptIntOption(p, "mumps_mem_percent", 200);
+  /* no MUMPS scaling: its default (77, automatic) made Radau IIA's KKT factorisations 3x
+   * slower, case 2 take 83 iterations instead of 37 and case 14 fail at 500 (docs/
+   * collocation.md section 9, measured) */
+  ok &= AddIpoptIntOption(p, "mumps_scaling", 0);
   int lm = s->hessian == RO_HESSIAN_LIMITED_MEMORY || !nlp->eval_hess || nlp->nnz_hess == 0;
   ok &= AddIpoptStrOption(p, "hessian_approximation", lm ? "limited-memory" : "exact");
   if (nlp->scaling) ok &= AddIpoptStrOption(p, "nlp_scaling_method", "user-scaling");
