@@ -61,6 +61,12 @@ typedef struct ro_benchmark_run {
   int nlps;                /**< NLPs solved (ro_benchmark_solve_refined) */
 } ro_benchmark_run;
 
+/** The starting guess of validation problem b (from ro_benchmark_create with o), sampled
+ *  at 201 points of [s0, s1] and interpolated onto c's mesh into v[n of c's NLP].
+ *  RO_ERR_UNSUPPORTED for more than 4 states or 2 controls. */
+ro_status ro_benchmark_guess(ro_colloc *c, const ro_ocp *o, const ro_benchmark *b, double *v,
+                             ro_error *err);
+
 /** Solve validation problem `name` with scheme sch on a uniform mesh of width h from its
  *  starting guess (set: NULL for the defaults; check: 1 to check the derivatives at the
  *  guess first). */

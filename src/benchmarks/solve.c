@@ -6,9 +6,8 @@
 
 enum { NGUESS = 201 }; /* samples of the starting guess */
 
-/* Starting guess sampled on [s0, s1], interpolated onto the mesh into v. */
-static ro_status guess(ro_colloc *c, const ro_ocp *o, const ro_benchmark *b, double *v,
-                       ro_error *err)
+ro_status ro_benchmark_guess(ro_colloc *c, const ro_ocp *o, const ro_benchmark *b, double *v,
+                             ro_error *err)
 {
   double s[NGUESS], x[NGUESS * 4], u[NGUESS * 2], p[4] = {0};
   if (o->nx > 4 || o->nu > 2) return ro_error_set(err, RO_ERR_UNSUPPORTED, "benchmark: too many states");
@@ -26,7 +25,7 @@ static ro_status solve_on(ro_colloc *c, const ro_ocp *o, const ro_benchmark *b,
   const ro_nlp *nlp = ro_colloc_nlp(c);
   double *v = ro_malloc(sizeof(double) * (size_t)(nlp->n + 1));
   if (!v) return ro_error_set(err, RO_ERR_NOMEM, "benchmark: out of memory");
-  ro_status st = guess(c, o, b, v, err);
+  ro_status st = ro_benchmark_guess(c, o, b, v, err);
   if (st == RO_OK && check) {
     out->deriv_checked = 1;
     st = ro_nlp_check_derivatives(nlp, v, NULL, 1e-9, &out->deriv, err);

@@ -43,21 +43,12 @@ ro_status ro_ocp_solve(ro_ocp *ocp, const ro_mesh_settings *ms, const ro_solver_
   return st;
 }
 
-enum { NGUESS = 201 }; /* samples of a validation problem's starting guess */
-
-/* The starting guess of validation problem b sampled on [s0, s1], interpolated onto the
- * first mesh (ro_ocp_solve's init). */
+/* The starting guess of validation problem b on the first mesh (ro_ocp_solve's init). */
 static ro_status bench_guess(void *ctx, ro_colloc *c, double *v, ro_error *err)
 {
   const ro_benchmark *b = ((const void *const *)ctx)[0];
   const ro_ocp *o = ((const void *const *)ctx)[1];
-  double s[NGUESS], x[NGUESS * 4], u[NGUESS * 2], p[4] = {0};
-  if (o->nx > 4 || o->nu > 2) return ro_error_set(err, RO_ERR_UNSUPPORTED, "benchmark: too many states");
-  for (int k = 0; k < NGUESS; k++) {
-    s[k] = o->s0 + (o->s1 - o->s0) * k / (NGUESS - 1.0);
-    b->guess(s[k], x + k * o->nx, u + k * (o->nu ? o->nu : 1), p);
-  }
-  return ro_colloc_guess(c, p, NGUESS, s, x, o->nu ? u : NULL, v, err);
+  return ro_benchmark_guess(c, o, b, v, err);
 }
 
 static void bench_result(const ro_design_result *r, const ro_ocp *o, const ro_benchmark *b,
