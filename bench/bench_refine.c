@@ -7,8 +7,8 @@
  *    optimum, is the CVODES QF1 (verify_rtol 1e-10) of a shooting polish at rtol 1e-10
  *    from a collocation solve at mesh_tol 1e-5; then the wall time until within 1e-6 and
  *    within 1e-8 (relative) of it:
- *      collocation with refinement at mesh_tol 1e-3 ... 1e-6 (the cheapest solve whose
- *      curve's CVODES QF1 is within),
+ *      collocation with refinement at mesh_tol 1e-3 ... 1e-6 (the loosest mesh_tol whose
+ *      curve's CVODES QF1 is within: the choice a user makes in advance),
  *      gradient shooting and Nelder-Mead (first accepted iterate within; at the problem's
  *      rtol 1e-8 for 1e-6, at rtol 1e-10 for 1e-8, since a simulation at 1e-8 is itself
  *      good to ~1e-7 only, docs/simulation.md section 5),
@@ -139,7 +139,7 @@ static void print_time(double t, double base)
   else printf(" never |");
 }
 
-/* Collocation at every mesh_tol: the cheapest within rel of Jref. */
+/* Collocation at every mesh_tol: the time of the loosest one within rel of Jref. */
 static void colloc_rows(const ro_problem *p, double Jref, double *t6, double *t8)
 {
   *t6 = *t8 = NAN;
