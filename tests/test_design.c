@@ -40,7 +40,7 @@ static void test_derivatives(void)
 {
   for (int sc = 0; sc < RO_SCHEME_COUNT; sc++) {
     CU_ASSERT_EQUAL_FATAL(load_case2(sc, 8.0), 0);
-    ro_design_options opt = {1, 1e-9, 1, NULL, 0};
+    ro_design_options opt = {.check_derivatives = 1, .deriv_atol = 1e-9, .no_solve = 1};
     ro_design_result r;
     ro_error err;
     TK_ASSERT_OR(ro_design_solve(&case2, &opt, NULL, NULL, &r, &err) == RO_OK, next);

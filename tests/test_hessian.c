@@ -575,7 +575,7 @@ static void test_solve_report(void)
     ro_problem p = D2.p;
     p.solver.hessian = h[k];
     p.mesh.h_max = p.mesh.h_min = 8.0;
-    ro_design_options opt = {0, 0.0, 1, NULL, 0};
+    ro_design_options opt = {.no_solve = 1};
     ro_design_result r;
     ro_error err;
     char *js = NULL;

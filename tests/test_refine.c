@@ -215,7 +215,7 @@ static void test_warm_same(void)
   CU_ASSERT_EQUAL_FATAL(ro_warm_start_load(dir, &back, &err), RO_OK);
   CU_ASSERT_EQUAL(back->nnodes, r.warm->nnodes);
   CU_ASSERT_EQUAL(memcmp(back->nodes, r.warm->nodes, sizeof(double) * (size_t)back->nnodes), 0);
-  ro_design_options opt = {0, 0, 0, back, 1};
+  ro_design_options opt = {.warm = back, .warm_mesh = 1};
   CU_ASSERT_EQUAL_FATAL(ro_design_solve(&case2, &opt, NULL, NULL, &w, &err), RO_OK);
   printf("\n    cold %d iterations, warm %d; objective %.12f, %.12f ", r.info.iterations,
          w.info.iterations, r.objective, w.objective);
@@ -241,7 +241,7 @@ static void test_warm_neighbour(void)
   ro_error err;
   CU_ASSERT_EQUAL_FATAL(ro_design_solve(&case2, NULL, NULL, NULL, &r2, &err), RO_OK);
   CU_ASSERT_EQUAL_FATAL(ro_design_solve(&case4, NULL, NULL, NULL, &cold, &err), RO_OK);
-  ro_design_options opt = {0, 0, 0, r2.warm, 1}; /* another route: case 4's own mesh */
+  ro_design_options opt = {.warm = r2.warm, .warm_mesh = 1}; /* another route: case 4's own mesh */
   CU_ASSERT_EQUAL_FATAL(ro_design_solve(&case4, &opt, NULL, NULL, &warm, &err), RO_OK);
   printf("\n    case 4 cold %d iterations, from case 2 %d; objective %.12f, %.12f ",
          cold.info.iterations, warm.info.iterations, cold.objective, warm.objective);

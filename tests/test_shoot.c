@@ -280,7 +280,7 @@ static void test_nelder_mead_decreases(void)
   CU_ASSERT(r.info.nhist >= 2);
   for (int k = 1; k < r.info.nhist; k++) CU_ASSERT(r.info.hist[k].obj < r.info.hist[k - 1].obj);
   /* the same JSON keys as a collocation solve (here only set up: no_solve) */
-  ro_design_options dopt = {0, 0, 1, NULL, 0};
+  ro_design_options dopt = {.no_solve = 1};
   TK_ASSERT_OR(ro_design_solve(&p, &dopt, NULL, NULL, &c, &err) == RO_OK, done);
   js = ro_design_json(&p, &r, NULL), jc = ro_design_json(&p, &c, NULL);
   a = js ? cJSON_Parse(js) : NULL, b = jc ? cJSON_Parse(jc) : NULL;

@@ -3,6 +3,7 @@
  * converged, a bad bound name, and --check-derivatives. */
 #include "pkit.h"
 #include "testkit.h"
+#include "railopt/nlp.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -127,16 +128,147 @@ static void test_bad_bound(void)
   free(so), free(se);
 }
 
+/* --check-derivatives: the default sample (the parameters' columns and a fixed-seed draw)
+ * passes with progress on stderr, the worst entries named by state, node and defect;
+ * --all differences every column; --quiet silences the progress; --all alone is refused. */
 static void test_check_derivatives(void)
 {
-  const char *f = variant("c2check", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 10\n");
+  const char *f = variant("c2check", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 20\n");
   CU_ASSERT_PTR_NOT_NULL_FATAL(f);
-  const char *args[] = {"solve", f, "--check-derivatives", NULL};
+  const char *args[] = {"solve", f, "--check-derivatives", "--columns", "50", NULL};
   char *so = NULL, *se = NULL;
   CU_ASSERT_EQUAL(pk_run(args, &so, &se), 0);
-  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, "Jacobian:"));
-  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, "Hessian:"));
+  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, "Jacobian  PASS"));
+  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, "Hessian   PASS"));
+  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, "verdict   PASS"));
+  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, "drawn with seed"));
+  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, "defect "));          /* a row named */
+  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, " m\n           column")); /* its node */
+  CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "derivative check: 56 of 56 columns"));
+  int n = 0, k = 0;
+  CU_ASSERT(so && sscanf(strstr(so, ": ") + 2, "%d of %d", &k, &n) == 2 && k == 56 && n > 56);
   free(so), free(se);
+  const char *a2[] = {"solve", f, "--check-derivatives", "--all", "--quiet", NULL};
+  so = se = NULL;
+  CU_ASSERT_EQUAL(pk_run(a2, &so, &se), 0);
+  char want[64];
+  snprintf(want, sizeof want, "%d of %d columns", n, n);
+  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, want));
+  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, "verdict   PASS"));
+  CU_ASSERT_PTR_NULL(se && strstr(se, "derivative check:"));
+  free(so), free(se);
+  const char *a3[] = {"solve", f, "--all", NULL};
+  so = se = NULL;
+  CU_ASSERT_EQUAL(pk_run(a3, &so, &se), 2);
+  CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "--check-derivatives"));
+  free(so), free(se);
+}
+
+/* A toy NLP for the check itself: g_i = x_i^2 x_{i+1} + sin x_i (i < n - 1), f = sum
+ * x_i^3 / 3; its Jacobian with one entry wrong (bad_entry) or one left out of the
+ * pattern (drop_entry).  Hessian of the Lagrangian: diagonal 2 x_i + lam_i (2 x_{i+1} -
+ * sin x_i), off-diagonal (i + 1, i) 2 lam_i x_i. */
+enum { TOY_N = 40, TOY_BAD = 10 };
+static int bad_entry, drop_entry;
+
+static int toy_f(void *d, const double *x, int nx, double *f)
+{
+  (void)d, (void)nx;
+  *f = 0.0;
+  for (int i = 0; i < TOY_N; i++) *f += x[i] * x[i] * x[i] / 3.0;
+  return 0;
+}
+
+static int toy_grad(void *d, const double *x, int nx, double *g)
+{
+  (void)d, (void)nx;
+  for (int i = 0; i < TOY_N; i++) g[i] = x[i] * x[i];
+  return 0;
+}
+
+static int toy_g(void *d, const double *x, int nx, double *g)
+{
+  (void)d, (void)nx;
+  for (int i = 0; i + 1 < TOY_N; i++) g[i] = x[i] * x[i] * x[i + 1] + sin(x[i]);
+  return 0;
+}
+
+static int toy_jac_s(void *d, ro_int *r, ro_int *c)
+{
+  (void)d;
+  int k = 0;
+  for (int i = 0; i + 1 < TOY_N; i++) {
+    r[k] = i, c[k++] = i;
+    r[k] = i, c[k++] = (drop_entry && i == TOY_BAD) ? i : i + 1; /* a duplicate: dropped */
+  }
+  return 0;
+}
+
+static int toy_jac(void *d, const double *x, int nx, double *v)
+{
+  (void)d, (void)nx;
+  int k = 0;
+  for (int i = 0; i + 1 < TOY_N; i++) {
+    v[k++] = 2 * x[i] * x[i + 1] + cos(x[i]);
+    v[k++] = (drop_entry && i == TOY_BAD) ? 0.0 : x[i] * x[i] * (bad_entry && i == TOY_BAD ? 1.001 : 1.0);
+  }
+  return 0;
+}
+
+static int toy_hess_s(void *d, ro_int *r, ro_int *c)
+{
+  (void)d;
+  int k = 0;
+  for (int i = 0; i < TOY_N; i++) r[k] = i, c[k++] = i;
+  for (int i = 0; i + 1 < TOY_N; i++) r[k] = i + 1, c[k++] = i;
+  return 0;
+}
+
+static int toy_hess(void *d, const double *x, int nx, double of, const double *lam, int nl,
+                    double *v)
+{
+  (void)d, (void)nx, (void)nl;
+  int k = 0;
+  for (int i = 0; i < TOY_N; i++) {
+    v[k] = of * 2 * x[i];
+    if (i + 1 < TOY_N) v[k] += lam[i] * (2 * x[i + 1] - sin(x[i]));
+    k++;
+  }
+  for (int i = 0; i + 1 < TOY_N; i++) v[k++] = lam[i] * 2 * x[i];
+  return 0;
+}
+
+/* Sampled columns differenced in groups: the correct toy passes with fewer groups than
+ * columns; a wrong entry is found at its position, in a group as alone; an entry left
+ * out of the pattern is counted. */
+static void test_check_groups(void)
+{
+  ro_nlp nlp = {TOY_N, TOY_N - 1, 2 * (TOY_N - 1), 2 * TOY_N - 1, NULL, toy_f, toy_grad, toy_g,
+                toy_jac_s, toy_jac, toy_hess_s, toy_hess, NULL, NULL};
+  double x[TOY_N];
+  for (int i = 0; i < TOY_N; i++) x[i] = 0.3 + 0.05 * i;
+  const ro_int cols[] = {2, 3, 5, TOY_BAD + 1, 20, 30, 33}; /* 2 and 3 share rows */
+  ro_error err;
+  for (int group = 0; group < 2; group++) {
+    ro_deriv_options o = {1e-12, 1e-9, cols, 7, group, NULL, NULL};
+    ro_deriv_check c;
+    bad_entry = drop_entry = 0;
+    CU_ASSERT_EQUAL_FATAL(ro_nlp_check_derivatives_opt(&nlp, x, NULL, &o, &c, &err), RO_OK);
+    CU_ASSERT(ro_deriv_check_passed(&c));
+    CU_ASSERT_EQUAL(c.ncols, 7);
+    CU_ASSERT(group ? c.ngroups == 2 : c.ngroups == 7);
+    CU_ASSERT(c.jac_checked == 14 && c.hess_checked == 21);
+    bad_entry = 1;
+    CU_ASSERT_EQUAL_FATAL(ro_nlp_check_derivatives_opt(&nlp, x, NULL, &o, &c, &err), RO_OK);
+    CU_ASSERT_FALSE(ro_deriv_check_passed(&c));
+    CU_ASSERT(c.njac_top >= 1 && c.jac_top[0].row == TOY_BAD && c.jac_top[0].col == TOY_BAD + 1);
+    CU_ASSERT(c.jac_failed == 1 && fabs(c.jac_top[0].rel - 1e-3) < 1e-5);
+    bad_entry = 0, drop_entry = 1;
+    CU_ASSERT_EQUAL_FATAL(ro_nlp_check_derivatives_opt(&nlp, x, NULL, &o, &c, &err), RO_OK);
+    CU_ASSERT_FALSE(ro_deriv_check_passed(&c));
+    CU_ASSERT_EQUAL(c.jac_missing, 1);
+  }
+  drop_entry = 0;
 }
 
 /* --polish on a coarse mesh: the shooting from the collocation optimum converges, its
@@ -221,6 +353,7 @@ int main(void)
                          {"iteration limit: exit 1, last iterate written", test_failed_keeps_iterate},
                          {"unknown bound quantity: exit 2, one line", test_bad_bound},
                          {"--check-derivatives", test_check_derivatives},
+                         {"derivative check in groups of columns", test_check_groups},
                          {"--polish: shooting from the optimum", test_polish},
                          {"a bound infeasible on the arc: hint", test_bound_hint},
                          CU_TEST_INFO_NULL};

@@ -48,6 +48,22 @@ typedef struct ro_nlp {
   void *data;       /**< passed to every callback */
 } ro_nlp;
 
+/** Entries kept in a check's lists of worst entries. */
+#define RO_DERIV_TOP 5
+/** Longest name of an NLP row or column (ro_colloc_var_name, ro_colloc_con_name). */
+#define RO_DERIV_NAME_LEN 96
+
+/** One compared entry of a derivative check. */
+typedef struct ro_deriv_entry {
+  ro_int row, col;             /**< position: constraint row (Hessian: variable) and
+                                    variable column */
+  double analytic, fd;         /**< the analytic value and the central difference */
+  double rel;                  /**< relative error |a - d| / max(|a|, |d|) */
+  char row_name[RO_DERIV_NAME_LEN]; /**< what the row is ("" unless the caller names it:
+                                    ro_design_solve does, through the transcription) */
+  char col_name[RO_DERIV_NAME_LEN]; /**< what the column is ("" unless named) */
+} ro_deriv_entry;
+
 /** Result of a central-difference check of an NLP's derivatives. */
 typedef struct ro_deriv_check {
   double jac_worst;            /**< worst relative error of a Jacobian entry */
@@ -60,7 +76,36 @@ typedef struct ro_deriv_check {
   double hess_analytic, hess_fd; /**< its two values */
   ro_int hess_checked;         /**< entries compared */
   ro_int hess_missing;         /**< difference entries above atol outside the pattern */
+  ro_int ncols;                /**< columns (variables) differenced */
+  ro_int ngroups;              /**< sets of evaluations: groups of columns differenced
+                                    together (ro_deriv_options.group; else ncols) */
+  ro_int n;                    /**< columns of the NLP */
+  ro_int jac_failed;           /**< Jacobian entries whose error exceeds RO_DERIV_JAC_TOL */
+  ro_int hess_failed;          /**< Hessian entries whose error exceeds RO_DERIV_HESS_TOL */
+  int njac_top, nhess_top;     /**< entries in jac_top and hess_top */
+  ro_deriv_entry jac_top[RO_DERIV_TOP];  /**< worst Jacobian entries, worst first */
+  ro_deriv_entry hess_top[RO_DERIV_TOP]; /**< worst Hessian entries, worst first */
 } ro_deriv_check;
+
+/** Progress of a derivative check: done of total columns differenced, elapsed wall
+ *  seconds.  Called after every column. */
+typedef void (*ro_deriv_progress_fn)(void *ctx, ro_int done, ro_int total, double elapsed_s);
+
+/** Options of ro_nlp_check_derivatives_opt. */
+typedef struct ro_deriv_options {
+  double atol;                 /**< absolute floor of a compared difference */
+  double hess_row_rel;         /**< Hessian entries' row-relative floor (<= 0: 1e-6) */
+  const ro_int *cols;          /**< the columns to difference, each in full (NULL: all) */
+  ro_int ncols;                /**< their number */
+  int group;                   /**< 1: difference structurally independent columns together
+                                    (no shared row in the Jacobian's pattern nor in the
+                                    Hessian's): one set of evaluations per group instead
+                                    of per column; a wrong entry outside a pattern may
+                                    then show in another column of its group (still a
+                                    failure).  0: each column alone */
+  ro_deriv_progress_fn progress; /**< NULL: none */
+  void *progress_ctx;          /**< passed to progress */
+} ro_deriv_options;
 
 /** Check the Jacobian (every entry) and, when the NLP has one, the Hessian of the
  *  Lagrangian with multipliers lambda (NULL: pseudo-random in [-1, 1]) and objective
@@ -83,6 +128,14 @@ ro_status ro_nlp_check_derivatives_tol(const ro_nlp *nlp, const double *x,
                                        const double *lambda, double atol,
                                        double hess_row_rel, ro_deriv_check *chk,
                                        ro_error *err);
+
+/** ro_nlp_check_derivatives_tol on the columns opt->cols only (every row of each: a
+ *  sample of the entries, ro_design_options.deriv_columns), with progress; lists the
+ *  worst entries (jac_top, hess_top).  Cost: 4 evaluations of g and 4 of the Lagrangian
+ *  gradient per group of columns (ngroups; opt->group). */
+ro_status ro_nlp_check_derivatives_opt(const ro_nlp *nlp, const double *x,
+                                       const double *lambda, const ro_deriv_options *opt,
+                                       ro_deriv_check *chk, ro_error *err);
 
 /** Acceptance thresholds of a derivative check (docs/collocation.md section 6): worst
  *  relative error of a Jacobian entry, and of a Hessian entry (a differenced Hessian). */

@@ -169,7 +169,18 @@ typedef struct ro_design_options {
   int warm_mesh;               /**< 1: on the warm start's mesh if the route is the same
                                     (a re-solve); 0, or another route: on the problem's
                                     own first mesh */
+  ro_int deriv_columns;        /**< check_derivatives on a sample: the parameters' columns
+                                    and this many others drawn with the fixed seed
+                                    RO_DERIV_SEED, each column's every entry (0, or at
+                                    least the NLP's size: every column) */
+  ro_deriv_progress_fn deriv_progress; /**< progress of the check (NULL: none) */
+  void *deriv_progress_ctx;    /**< passed to deriv_progress */
 } ro_design_options;
+
+/** Seed of the derivative check's sample of columns (ro_design_options.deriv_columns). */
+#define RO_DERIV_SEED 20261217ull
+/** Columns of `railopt solve --check-derivatives` without --all (docs/cli.md). */
+#define RO_DERIV_SAMPLE 300
 
 /** One level of a mesh study. */
 typedef struct ro_mesh_level {

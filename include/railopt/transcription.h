@@ -163,6 +163,14 @@ ro_status ro_colloc_warm_start(ro_colloc *from, const double *v0, const double *
                                ro_colloc *to, double mu, double *v, double *mg, double *ml,
                                double *mu_x, ro_error *err);
 
+/** What NLP variable j is, into buf[len]: "parameter z2", "state y_b at s = 12.5 m",
+ *  "control u at s = ...", "objective slack at s = ...", "max-abs bound tau". */
+void ro_colloc_var_name(const ro_colloc *c, ro_int j, char *buf, size_t len);
+
+/** What NLP row i is, into buf[len]: "defect 1 of state y_b on [10, 12.5] m", "path
+ *  bound on u_1 at s = ...", "objective row 2 at s = ...", "endpoint condition 1". */
+void ro_colloc_con_name(const ro_colloc *c, ro_int i, char *buf, size_t len);
+
 /** The NLP view of the transcription, for ro_solver_solve (borrowed). */
 const ro_nlp *ro_colloc_nlp(const ro_colloc *c);
 

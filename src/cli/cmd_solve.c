@@ -16,7 +16,8 @@
 #include "railopt/solver.h"
 
 static const char usage[] =
-    "usage: railopt solve FILE [--vehicle FILE] [--json] [-o DIR] [--check-derivatives]\n"
+    "usage: railopt solve FILE [--vehicle FILE] [--json] [-o DIR]\n"
+    "                     [--check-derivatives [--all | --columns N]]\n"
     "                     [--mesh-study] [--polish] [--warm-start DIR] [--quiet]\n"
     "\n"
     "Solves the problem by direct collocation and Ipopt, then verifies the optimum:\n"
@@ -28,7 +29,13 @@ static const char usage[] =
     "  --json               print the JSON summary on stdout instead of the text report\n"
     "  -o, --output DIR     output folder (default: [output] dir of the problem)\n"
     "  --check-derivatives  compare the NLP Jacobian and Hessian with central differences\n"
-    "                       at the initial point (every entry; slow on big meshes) and stop\n"
+    "                       at the initial point and stop: PASS (exit 0) if every entry is\n"
+    "                       within 1e-6 (Jacobian) and 1e-4 (Hessian) relative, else FAIL\n"
+    "                       (exit 1), with the worst entries named; by default on the\n"
+    "                       parameters' columns and 300 others drawn with a fixed seed,\n"
+    "                       every entry of each; progress on stderr\n"
+    "  --all                with --check-derivatives: every column (slow on big meshes)\n"
+    "  --columns N          with --check-derivatives: N sampled columns instead of 300\n"
     "  --mesh-study         solve at h, h/2, h/4 and print objective, coefficients and the\n"
     "                       observed order of convergence\n"
     "  --polish             then gradient shooting from the optimum (docs/shooting.md\n"
@@ -129,9 +136,39 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
          r->info.t_hess, r->info.t_solver, r->t_verify, r->t_total, r->peak_rss_kb / 1024.0);
 }
 
-static int run_check(const ro_problem *p)
+/* Progress of the derivative check on stderr: a line every 2 s and at the end. */
+static void check_progress(void *ctx, ro_int done, ro_int total, double t)
 {
-  ro_design_options opt = {1, 1e-9, 1, NULL, 0};
+  double *next = ctx;
+  if (t < *next && done < total) return;
+  *next = t + 2.0;
+  fprintf(stderr, "derivative check: %d of %d columns, %.1f s", (int)done, (int)total, t);
+  if (done < total) fprintf(stderr, " (about %.0f s left)", t / done * (total - done));
+  fprintf(stderr, "\n");
+}
+
+/* One matrix's block of the check's report: counts, verdict and worst entries. */
+static void print_check_part(const char *what, const char *rows, ro_int checked,
+                             ro_int failed, ro_int missing, double worst, double tol,
+                             const ro_deriv_entry *top, int ntop)
+{
+  int ok = worst <= tol && missing == 0;
+  printf("%-9s %s: %d entries compared, worst relative error %.2e (tolerance %.0e); "
+         "%d above it, %d difference entries outside the pattern\n", what, ok ? "PASS" : "FAIL",
+         (int)checked, worst, tol, (int)failed, (int)missing);
+  for (int k = 0; k < ntop; k++)
+    printf("  %.2e  %s %d: %s\n           column %d: %s\n           analytic %+.10e, "
+           "difference %+.10e\n", top[k].rel, rows, (int)top[k].row, top[k].row_name,
+           (int)top[k].col, top[k].col_name, top[k].analytic, top[k].fd);
+}
+
+static int run_check(const ro_problem *p, int all, ro_int ncols, int quiet)
+{
+  double next = 0.0;
+  ro_design_options opt = {.check_derivatives = 1, .deriv_atol = 1e-9, .no_solve = 1,
+                           .deriv_columns = all ? 0 : ncols,
+                           .deriv_progress = quiet ? NULL : check_progress,
+                           .deriv_progress_ctx = &next};
   ro_design_result r;
   ro_error err;
   ro_status st = ro_design_solve(p, &opt, NULL, NULL, &r, &err);
@@ -140,15 +177,18 @@ static int run_check(const ro_problem *p)
     return cli_fail(&err);
   }
   const ro_deriv_check *d = &r.deriv;
-  printf("Jacobian: %d entries compared, worst relative error %.2e at (%d, %d): %.10e vs %.10e;"
-         " %d difference entries outside the pattern\n",
-         d->jac_checked, d->jac_worst, d->jac_row, d->jac_col, d->jac_analytic, d->jac_fd,
-         d->jac_missing);
-  printf("Hessian:  %d entries compared, worst relative error %.2e at (%d, %d): %.10e vs %.10e;"
-         " %d difference entries outside the pattern\n",
-         d->hess_checked, d->hess_worst, d->hess_row, d->hess_col, d->hess_analytic, d->hess_fd,
-         d->hess_missing);
+  printf("derivative check at the initial point (docs/collocation.md section 6): %d of %d "
+         "columns differenced, each in full", (int)d->ncols, (int)d->n);
+  if (d->ncols < d->n)
+    printf(" (the parameters' and %d drawn with seed %llu; --all: every column)",
+           (int)ncols, RO_DERIV_SEED);
+  printf("\n");
+  print_check_part("Jacobian", "row", d->jac_checked, d->jac_failed, d->jac_missing,
+                   d->jac_worst, RO_DERIV_JAC_TOL, d->jac_top, d->njac_top);
+  print_check_part("Hessian", "variable", d->hess_checked, d->hess_failed, d->hess_missing,
+                   d->hess_worst, RO_DERIV_HESS_TOL, d->hess_top, d->nhess_top);
   int ok = ro_deriv_check_passed(d);
+  printf("verdict   %s\n", ok ? "PASS" : "FAIL");
   ro_design_result_clear(&r);
   return ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
 }
@@ -211,8 +251,8 @@ static int run_polish(const ro_problem *p, const ro_design_result *r, const char
 
 int cli_cmd_solve(int argc, char **argv)
 {
-  const char *pos[8], *out = NULL, *veh = NULL, *warm_dir = NULL;
-  int npos = 0, json = 0, check = 0, study = 0, quiet = 0, polish = 0;
+  const char *pos[8], *out = NULL, *veh = NULL, *warm_dir = NULL, *cols_text = NULL;
+  int npos = 0, json = 0, check = 0, study = 0, quiet = 0, polish = 0, all = 0;
   const cli_opt opts[] = {{"json", 0, NULL, &json},
                           {"vehicle", 0, &veh, NULL},
                           {"output", 'o', &out, NULL},
@@ -220,19 +260,29 @@ int cli_cmd_solve(int argc, char **argv)
                           {"mesh-study", 0, NULL, &study},
                           {"polish", 0, NULL, &polish},
                           {"warm-start", 0, &warm_dir, NULL},
-                          {"quiet", 0, NULL, &quiet}};
-  const cli_spec spec = {"solve", usage, opts, 8, 1, 1};
+                          {"quiet", 0, NULL, &quiet},
+                          {"all", 0, NULL, &all},
+                          {"columns", 0, &cols_text, NULL}};
+  const cli_spec spec = {"solve", usage, opts, 10, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
+  double ncols = RO_DERIV_SAMPLE;
+  if ((all || cols_text) && !check)
+    return cli_usage_error("solve", "--all and --columns belong to --check-derivatives");
+  if (cols_text && (rc = cli_number("solve", "columns", cols_text, (ro_range){1, 1e7, 0, 0},
+                                    &ncols)) != CLI_GO)
+    return rc;
+  if (ncols != floor(ncols))
+    return cli_usage_error("solve", "--columns: %s is not an integer (allowed [1, 1e+07])", cols_text);
   static ro_problem p;
   ro_error err;
   if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
-  if (check) return run_check(&p);
+  if (check) return run_check(&p, all, (ro_int)ncols, quiet);
   if (study) return run_mesh_study(&p);
   if (polish && ro_shoot_check(&p, &err) != RO_OK) return cli_fail(&err);  /* before solving */
   ro_warm_start *warm = NULL;
   if (warm_dir && ro_warm_start_load(warm_dir, &warm, &err) != RO_OK) return cli_fail(&err);
-  ro_design_options dopt = {0, 0, 0, warm, 1};
+  ro_design_options dopt = {.warm = warm, .warm_mesh = 1};
   signal(SIGINT, on_sigint);
   ro_design_result r, pol;
   memset(&pol, 0, sizeof pol);

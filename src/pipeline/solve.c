@@ -216,16 +216,6 @@ static void ctx_free(solve_ctx *c)
   ro_model_free(c->model);
 }
 
-/* Derivative check of the NLP at the initial point. */
-static ro_status check_derivs(solve_ctx *c, const ro_design_options *opt,
-                              ro_design_result *res, ro_error *err)
-{
-  if (!opt || !opt->check_derivatives) return RO_OK;
-  res->deriv_checked = 1;
-  double atol = opt->deriv_atol > 0 ? opt->deriv_atol : 1e-9;
-  return ro_nlp_check_derivatives(ro_colloc_nlp(c->col), c->v, NULL, atol, &res->deriv, err);
-}
-
 ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
                           ro_progress_fn progress, void *progress_ctx, ro_design_result *res,
                           ro_error *err)
@@ -244,7 +234,7 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
   if (st == RO_OK) st = guess_sim(&c, res, err);
   res->t_guess = now() - t, t = now();
   if (st == RO_OK) st = transcribe(&c, res, err);
-  if (st == RO_OK) st = check_derivs(&c, opt, res, err);
+  if (st == RO_OK) st = ro_solve_check_derivs(&c, opt, res, err);
   res->t_transcription = now() - t, t = now();
   if (st == RO_OK && opt && opt->no_solve) {
     ctx_free(&c);
@@ -307,7 +297,7 @@ ro_status ro_design_mesh_study(const ro_problem *p, int nlev, ro_mesh_level *lev
     q.mesh.tol = 0.0; /* uniform meshes: no refinement */
     q.solver.progress = 0;
     ro_design_result r;
-    ro_design_options opt = {0, 0, 0, prev, 0};
+    ro_design_options opt = {.warm = prev};
     ro_status st = ro_design_solve(&q, &opt, NULL, NULL, &r, err);
     ro_warm_start_free(prev);
     prev = r.warm, r.warm = NULL;

@@ -41,6 +41,10 @@ double ro_solve_band_final(const solve_ctx *c);
 /* The Hessian of the current transcription as the solver settings ask (solve_mesh.c). */
 ro_status ro_solve_set_hessian(solve_ctx *c, ro_error *err);
 
+/* The derivative check of opt at the current point, if it asks for one (solve_check.c). */
+ro_status ro_solve_check_derivs(solve_ctx *c, const ro_design_options *opt,
+                                ro_design_result *res, ro_error *err);
+
 /* Point and multipliers for the current transcription (the old ones freed). */
 ro_status ro_solve_alloc_point(solve_ctx *c, ro_error *err);
 

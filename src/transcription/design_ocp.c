@@ -11,6 +11,9 @@
 
 static const char *const geom_names[RO_DG_N] = {"k", "dk", "ddk", "psi", "y",
                                                 "h", "dh", "phi", "dphi"};
+/* The parameters: coordinates z of the free coefficients, A = A_p + N z (bc.h). */
+static const char *const z_names[RO_MAX_COEF] = {"z1", "z2", "z3", "z4", "z5", "z6", "z7",
+                                                 "z8", "z9", "z10", "z11", "z12", "z13"};
 static const unsigned char geom_linear[RO_DG_N] = {1, 1, 1, 1, 1, 1, 1, 0, 0};
 
 static void design_free(void *d)
@@ -275,6 +278,7 @@ static ro_status fill_ocp(ro_ocp *o, design *D, const ro_route *route)
                                                       the transition (MODEL.md 8) */
   o->x_names = m->state_names;
   o->y_names = D->names;
+  o->p_names = z_names;
   for (ro_int i = 0; i < m->nx; i++) {
     o->x0_lo[i] = o->x0_hi[i] = 0.0; /* straight-track equilibrium (MODEL.md 8) */
     o->x_scale[i] = m->state_scale[i];

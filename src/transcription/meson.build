@@ -12,6 +12,7 @@ ro_sources += files(
   'layout.c',
   'local_solve.c',
   'mesh.c',
+  'names.c',
   'obj_hess.c',
   'objective.c',
   'ocp.c',
