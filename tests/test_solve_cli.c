@@ -271,6 +271,34 @@ static void test_check_groups(void)
   drop_entry = 0;
 }
 
+/* --mesh-study on a coarse trapezoidal mesh: both orders labelled, '-' and never "nan"
+ * where none can be computed, and the printed orders are those of the printed
+ * objectives. */
+static void test_mesh_study(void)
+{
+  const char *f = variant("c2study", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 20\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  const char *args[] = {"solve", f, "--mesh-study", NULL};
+  char *so = NULL, *se = NULL;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 0);
+  TK_ASSERT_OR(so && strstr(so, "order(coll)") && strstr(so, "order(CVODES)"), done);
+  CU_ASSERT_PTR_NULL(strstr(so, "nan"));
+  double J[3], S[3], q = 0, qs = 0;
+  char o1[16], o2[16];
+  const char *line = strchr(so, '\n') + 1;
+  for (int k = 0; k < 3 && line; k++) {
+    CU_ASSERT_EQUAL(sscanf(line, "%*g %*g %*d %*s %*d %lg %lg %15s %15s", &J[k], &S[k], o1, o2), 4);
+    if (k < 2) CU_ASSERT(strcmp(o1, "-") == 0 && strcmp(o2, "-") == 0);
+    line = strchr(line, '\n');
+    line = line ? line + 1 : NULL;
+  }
+  CU_ASSERT(sscanf(o1, "%lg", &q) == 1 && sscanf(o2, "%lg", &qs) == 1);
+  CU_ASSERT_DOUBLE_EQUAL(q, log2(fabs(J[0] - J[1]) / fabs(J[1] - J[2])), 0.006);
+  CU_ASSERT_DOUBLE_EQUAL(qs, log2(fabs(S[0] - S[1]) / fabs(S[1] - S[2])), 0.006);
+done:
+  free(so), free(se);
+}
+
 /* --polish on a coarse mesh: the shooting from the collocation optimum converges, its
  * QF1 by CVODES is not above the collocation optimum's (it starts there and only accepts
  * decreases), its outputs are in DIR/polish; with a path bound --polish is refused
@@ -354,6 +382,7 @@ int main(void)
                          {"unknown bound quantity: exit 2, one line", test_bad_bound},
                          {"--check-derivatives", test_check_derivatives},
                          {"derivative check in groups of columns", test_check_groups},
+                         {"--mesh-study: both orders, '-' where none", test_mesh_study},
                          {"--polish: shooting from the optimum", test_polish},
                          {"a bound infeasible on the arc: hint", test_bound_hint},
                          CU_TEST_INFO_NULL};

@@ -190,10 +190,13 @@ typedef struct ro_mesh_level {
   double objective;            /**< collocation objective */
   double objective_sim;        /**< CVODES objective of the level's optimum */
   double A[RO_MAX_COEF];       /**< coefficients */
-  double order;                /**< observed order log2(|J(h)-J(h/2)| / |J(h/2)-J(h/4)|),
-                                    at the finest three levels (NaN before, and when a
-                                    difference is at the rounding floor:
-                                    ro_observed_order, benchmarks.h) */
+  double order;                /**< observed order log2(|J(h)-J(h/2)| / |J(h/2)-J(h/4)|)
+                                    of the collocation objective J (objective) at the
+                                    level and the two before it (NaN on the first two
+                                    levels, and when a difference is at the rounding
+                                    floor: ro_observed_order, benchmarks.h) */
+  double order_sim;            /**< the same of objective_sim, the CVODES objective of
+                                    each level's curve (docs/collocation.md 5.4) */
   ro_int nvar;                 /**< NLP size */
   double wall_s;               /**< wall time, s */
 } ro_mesh_level;

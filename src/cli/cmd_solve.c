@@ -193,17 +193,31 @@ static int run_check(const ro_problem *p, int all, ro_int ncols, int quiet)
   return ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
 }
 
+/* An observed order in a column of width w, "-" where none could be computed. */
+static void print_order(double q, int w)
+{
+  if (isnan(q)) printf(" %*s", w, "-");
+  else printf(" %*.2f", w, q);
+}
+
 static int run_mesh_study(const ro_problem *p)
 {
   ro_mesh_level lev[3];
   ro_error err;
   if (ro_design_mesh_study(p, 3, lev, &err) != RO_OK) return cli_fail(&err);
-  printf("%8s %8s %8s %-10s %5s %16s %16s %7s %8s\n", "h_max", "h_min", "vars", "status", "iter",
-         "objective", "CVODES", "order", "time/s");
-  for (int k = 0; k < 3; k++)
-    printf("%8.4g %8.4g %8d %-10s %5d %16.10g %16.10g %7.2f %8.2f\n", lev[k].h_max, lev[k].h_min,
+  printf("%8s %8s %8s %-10s %5s %16s %16s %11s %13s %8s\n", "h_max", "h_min", "vars", "status",
+         "iter", "objective", "CVODES", "order(coll)", "order(CVODES)", "time/s");
+  for (int k = 0; k < 3; k++) {
+    printf("%8.4g %8.4g %8d %-10s %5d %16.10g %16.10g", lev[k].h_max, lev[k].h_min,
            lev[k].nvar, ro_solve_status_name(lev[k].status), lev[k].iterations, lev[k].objective,
-           lev[k].objective_sim, lev[k].order, lev[k].wall_s);
+           lev[k].objective_sim);
+    print_order(lev[k].order, 11), print_order(lev[k].order_sim, 13);
+    printf(" %8.2f\n", lev[k].wall_s);
+  }
+  printf("order(coll): log2(|J(h) - J(h/2)| / |J(h/2) - J(h/4)|) of the collocation objective;"
+         "\norder(CVODES): the same of the CVODES objective of each level's curve (verify_rtol);"
+         "\n'-': not computable (fewer than three levels, or a difference at the rounding floor;"
+         "\ndocs/collocation.md section 5.4)\n");
   for (int k = 0; k < 3; k++) {
     char t[64];
     snprintf(t, sizeof t, "coefficients at h_max = %g", lev[k].h_max);

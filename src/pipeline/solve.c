@@ -307,10 +307,13 @@ ro_status ro_design_mesh_study(const ro_problem *p, int nlev, ro_mesh_level *lev
     L->objective = r.objective, L->objective_sim = r.objective_sim;
     memcpy(L->A, r.A, sizeof L->A);
     L->nvar = r.sizes.nvar, L->wall_s = r.t_total;
-    L->order = NAN;
-    if (k >= 2)
+    L->order = L->order_sim = NAN;
+    if (k >= 2) {
       L->order = ro_observed_order(lev[k - 2].objective - lev[k - 1].objective,
                                    lev[k - 1].objective - L->objective);
+      L->order_sim = ro_observed_order(lev[k - 2].objective_sim - lev[k - 1].objective_sim,
+                                       lev[k - 1].objective_sim - L->objective_sim);
+    }
     ro_design_result_clear(&r);
     if (st != RO_OK) {
       ro_warm_start_free(prev);
