@@ -79,6 +79,21 @@ static void test_usage(void)
   CU_ASSERT_EQUAL(run((const char *[]){"geometry", case2, case2, NULL}, NULL, NULL), 2);
 }
 
+/* Every command's --help is printed as written: no printf escape left in it. */
+static void test_help_text(void)
+{
+  const char *cmds[] = {"geometry", "cases", "validate", "simulate", "vehicle", "solve",
+                        "shoot", "compare", "sweep", "merge", "plot"};
+  for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+    char *out = NULL;
+    CU_ASSERT_EQUAL(run((const char *[]){cmds[i], "--help", NULL}, &out, NULL), 0);
+    CU_ASSERT_TRUE(out && strncmp(out, "usage: railopt ", 15) == 0);
+    if (out && strstr(out, "%%")) printf("\n    %s --help prints %%%%", cmds[i]);
+    CU_ASSERT_PTR_NULL(out ? strstr(out, "%%") : "");
+    free(out);
+  }
+}
+
 /* Every bad-input class through the CLI: exit 2, nothing on stdout, one line on
  * stderr that starts with `file:line: key:`. */
 static void test_bad_files(void)
@@ -289,6 +304,7 @@ int main(void)
 {
   static CU_TestInfo tests[] = {
       {"usage and exit codes", test_usage},
+      {"--help texts", test_help_text},
       {"every class of bad input: exit 2, one line", test_bad_files},
       {"input/output errors: exit 3", test_io_errors},
       {"cases --json vs Table 1", test_cases_json},

@@ -101,7 +101,8 @@ done:
   free(err);
 }
 
-/* A coefficients file holding the parabola gives the parabola's QF1. */
+/* A coefficients file holding the parabola gives the parabola's QF1; --curve clothoid,
+ * the same curve (docs/geometry.md), too. */
 static void test_coefficients(void)
 {
   char *err = NULL;
@@ -115,13 +116,18 @@ static void test_coefficients(void)
   cJSON *j1 = run_json(a1, &rc1, &err);
   free(err), err = NULL;
   cJSON *j2 = run_json(a2, &rc2, &err);
-  CU_ASSERT(rc1 == 0 && rc2 == 0);
-  TK_ASSERT_OR(j1 && j2, done);
-  double q1 = num(j1, "qf1"), q2 = num(j2, "qf1");
-  printf("\n    parabola %.12f, coefficients A3 = 1/6 %.12f", q1, q2);
+  free(err), err = NULL;
+  const char *a3[] = {"simulate", case_file(), "--json", "--curve", "clothoid", "-o", dir, NULL};
+  int rc3;
+  cJSON *j3 = run_json(a3, &rc3, &err);
+  CU_ASSERT(rc1 == 0 && rc2 == 0 && rc3 == 0);
+  TK_ASSERT_OR(j1 && j2 && j3, done);
+  double q1 = num(j1, "qf1"), q2 = num(j2, "qf1"), q3 = num(j3, "qf1");
+  printf("\n    parabola %.12f, coefficients A3 = 1/6 %.12f, clothoid %.12f", q1, q2, q3);
   CU_ASSERT(fabs(q1 - q2) <= 1e-9 * q1);
+  CU_ASSERT_EQUAL(q1, q3);
 done:
-  cJSON_Delete(j1), cJSON_Delete(j2);
+  cJSON_Delete(j1), cJSON_Delete(j2), cJSON_Delete(j3);
   free(err);
 }
 

@@ -115,7 +115,8 @@ ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err);
 int ro_problem_l0_flagged(const ro_problem *p);
 
 /** A curve by name, of degree n (n < 3: 9): "standard" (the standard curve of degree
- *  n), "parabola" (the 3rd-degree parabola written with n - 2 coefficients), or a family
+ *  n), "parabola" or "clothoid" (the same curve: the 3rd-degree parabola, whose
+ *  curvature is linear in l, written with n - 2 coefficients), or a family
  *  without coefficients ("bloss", "cosine", "sine", "helmert", "viennese").
  *  RO_ERR_INPUT for any other name, naming the allowed ones. */
 ro_status ro_curve_by_name(const char *name, int n, ro_curve *c, ro_error *err);

@@ -13,7 +13,7 @@ static const char usage[] =
     "Loads every DIR/*.ini problem file (in name order) and prints one row per file:\n"
     "case, degree n, R (m), H (m), v (m/s), a_unb = v^2/R - g H/(2 b0) (m/s^2), the\n"
     "length by the rule c_n H v / f_adm (m), the printed length l0_printed (m), their\n"
-    "difference (m), and FLAG where they differ by more than 0.1 %% of the rule.\n"
+    "difference (m), and FLAG where they differ by more than 0.1 % of the rule.\n"
     "  --json   one JSON array instead, one object per file with the keys case, file,\n"
     "           name, degree, R, H, v, a_unb, l0_rule, l0_printed, l0_diff, flagged\n"
     "Exit status: 0 ok, 2 a bad problem file or usage, 3 input/output error.\n";

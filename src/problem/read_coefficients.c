@@ -10,11 +10,13 @@ ro_status ro_curve_by_name(const char *name, int n, ro_curve *c, ro_error *err)
 {
   if (n < 3) n = 9;
   if (strcmp(name, "standard") == 0) return ro_curve_standard(n, c, err);
-  if (strcmp(name, "parabola") == 0) return ro_curve_parabola(n, c, err);
+  /* the parabola's curvature is linear in l: the clothoid (docs/geometry.md) */
+  if (strcmp(name, "parabola") == 0 || strcmp(name, "clothoid") == 0)
+    return ro_curve_parabola(n, c, err);
   int f = ro_family_from_name(name);
   if (f < 0 || f == RO_FAM_POLY || f == RO_FAM_STANDARD)
     return ro_error_set(err, RO_ERR_INPUT, "%s: unknown curve (allowed standard, "
-                        "parabola, bloss, cosine, sine, helmert, viennese)", name);
+                        "parabola or clothoid, bloss, cosine, sine, helmert, viennese)", name);
   memset(c, 0, sizeof *c);
   c->family = (ro_family)f, c->degree = n, c->h_cg = RO_HCG_DEFAULT;
   return RO_OK;
