@@ -299,6 +299,38 @@ done:
   free(so), free(se);
 }
 
+/* The text report of a mean_square solve echoes the problem, names the comfort measure
+ * and its frame, and shows QF1 (mean |a_b| by CVODES) beside the objective. */
+static void test_report_text(void)
+{
+  const char *f = variant("c2ms", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 20\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  char *text = pk_read(f), *k = text ? strstr(text, "kind = mean_abs") : NULL;
+  TK_ASSERT_OR(k, none);
+  FILE *fp = fopen(f, "w");
+  TK_ASSERT_OR(fp, none);
+  fprintf(fp, "%.*skind = mean_square%s", (int)(k - text), text, k + strlen("kind = mean_abs"));
+  fclose(fp);
+  char out[700];
+  snprintf(out, sizeof out, "%s/out_ms", dir);
+  const char *args[] = {"solve", f, "--quiet", "-o", out, NULL};
+  char *so = NULL, *se = NULL;
+  pk_run(args, &so, &se);
+  TK_ASSERT_OR(so, done);
+  CU_ASSERT_PTR_NOT_NULL(strstr(so, "problem     "));
+  CU_ASSERT_PTR_NOT_NULL(strstr(so, "R = 600 m, H = 0.15 m, v = 24.26 m/s, l0 = "));
+  CU_ASSERT_PTR_NOT_NULL(strstr(so, "polynomial of degree 9"));
+  CU_ASSERT_PTR_NOT_NULL(strstr(so, "comfort     measure a_b: car-body lateral acceleration"));
+  CU_ASSERT_PTR_NOT_NULL(strstr(so, "objective   mean_square of a_b"));
+  const char *q = strstr(so, "\nQF1         ");
+  double qf1 = 0;
+  CU_ASSERT(q && sscanf(q, "\nQF1 %lg m/s^2 = mean |a_b| (CVODES", &qf1) == 1 && qf1 > 0.005 && qf1 < 0.01);
+done:
+  free(so), free(se);
+none:
+  free(text);
+}
+
 /* --polish on a coarse mesh: the shooting from the collocation optimum converges, its
  * QF1 by CVODES is not above the collocation optimum's (it starts there and only accepts
  * decreases), its outputs are in DIR/polish; with a path bound --polish is refused
@@ -317,6 +349,8 @@ static void test_polish(void)
   TK_ASSERT_OR(j && pol, done);
   CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(pol, "status")->valuestring, "converged");
   CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(pol, "method")->valuestring, "shooting-gradient");
+  const cJSON *ist = cJSON_GetObjectItem(pol, "ipopt_status"); /* no "stalled" word */
+  CU_ASSERT_PTR_NULL(cJSON_IsString(ist) ? strstr(ist->valuestring, "stalled") : "none");
   double jc = cJSON_GetObjectItem(j, "qf1_simulated")->valuedouble;
   double jp = cJSON_GetObjectItem(pol, "qf1_simulated")->valuedouble;
   CU_ASSERT(jp <= jc * (1 + 1e-9));
@@ -383,6 +417,7 @@ int main(void)
                          {"--check-derivatives", test_check_derivatives},
                          {"derivative check in groups of columns", test_check_groups},
                          {"--mesh-study: both orders, '-' where none", test_mesh_study},
+                         {"text report: problem, comfort measure, QF1", test_report_text},
                          {"--polish: shooting from the optimum", test_polish},
                          {"a bound infeasible on the arc: hint", test_bound_hint},
                          CU_TEST_INFO_NULL};

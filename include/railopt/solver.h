@@ -105,7 +105,7 @@ typedef void (*ro_progress_fn)(void *ctx, const ro_iter *it);
 typedef struct ro_solve_info {
   ro_solve_status status;     /**< railopt's status */
   int ipopt_status;           /**< Ipopt's ApplicationReturnStatus as a number */
-  char ipopt_status_name[48]; /**< its name, e.g. "Solve_Succeeded" */
+  char ipopt_status_name[128]; /**< its name, e.g. "Solve_Succeeded", or what stopped it */
   int iterations;             /**< Ipopt iterations */
   double obj;                 /**< final objective */
   double inf_pr;              /**< final primal infeasibility (Ipopt, scaled) */

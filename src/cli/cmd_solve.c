@@ -99,9 +99,37 @@ static void print_mesh(const ro_problem *p, const ro_design_result *r)
   }
 }
 
+/* The problem solved: file, route, speed, transition and its family. */
+static void print_problem(const ro_problem *p)
+{
+  const ro_route *rt = &p->route;
+  printf("problem     %s (%s): R = %g m, H = %g m, v = %g m/s, l0 = %g m, %s", p->path,
+         p->name, rt->R, rt->H, p->v, rt->l0, ro_family_name(rt->curve.family));
+  if (rt->curve.family == RO_FAM_POLY || rt->curve.family == RO_FAM_STANDARD)
+    printf(" of degree %d", rt->curve.degree);
+  printf(", vehicle %s\n", p->model);
+}
+
+/* What the objective's output measures, and in which frame (docs/model.md section 10). */
+static void print_measure(const ro_problem *p)
+{
+  static const char *const what[][2] = {
+      {"a_b", "car-body lateral acceleration y_b'' relative to the track frame F(s), "
+              "which follows the heading but not the cant"},
+      {"a_t", "car-body lateral acceleration in the canted track plane"},
+      {"a_p", "lateral specific force felt by passengers, in the rolled body axes"}};
+  const char *o = p->objective.output, *d = "a model output";
+  for (size_t k = 0; k < sizeof what / sizeof what[0]; k++)
+    if (strcmp(o, what[k][0]) == 0) d = what[k][1];
+  printf("comfort     measure %s: %s (docs/model.md 10); QF1 is mean |a_b|\n", o, d);
+}
+
 static void print_report(const ro_problem *p, const ro_design_result *r)
 {
-  printf("\nstatus      %s (Ipopt: %s), %d iterations\n",
+  printf("\n");
+  print_problem(p);
+  print_measure(p);
+  printf("status      %s (Ipopt: %s), %d iterations\n",
          r->converged ? "converged" : ro_solve_status_name(r->info.status),
          r->info.ipopt_status_name, r->info.iterations);
   if (r->hint[0]) printf("hint        %s\n", r->hint);
@@ -110,6 +138,10 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
   printf("            %.10g (CVODES, rtol %g), relative difference %.2e\n", r->objective_sim,
          p->verify_rtol, r->objective_rel_diff);
   printf("            starting curve: %.10g (CVODES)\n", r->objective_init_sim);
+  if (!(p->objective.kind == RO_OBJ_MEAN_ABS && strcmp(p->objective.output, "a_b") == 0))
+    printf("QF1         %.10g m/s^2 = mean |a_b| (CVODES, rtol %g); starting curve %.10g\n",
+           r->sim_opt.ok ? r->sim_opt.qf1 : NAN, p->verify_rtol,
+           r->sim_init.ok ? r->sim_init.qf1 : NAN);
   print_mesh(p, r);
   print_coeffs("coefficients", r->A, r->ncoef);
   printf("verification (recomputed from the raw problem)\n");

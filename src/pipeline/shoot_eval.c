@@ -156,8 +156,10 @@ ro_status ro_shoot_ipopt(shoot_ctx *c, double *w, ro_progress_fn progress, void 
              "simulation limit: %ld >= %ld", c->n_eval, c->opt.max_evals);
   } else if (st == RO_OK && c->stalled && info->status == RO_SOLVE_INTERRUPTED) {
     info->status = RO_SOLVE_CONVERGED;
-    snprintf(info->ipopt_status_name, sizeof info->ipopt_status_name, "stalled: %.1e < %g rtol",
-             c->stall_dec, (double)RO_SHOOT_STALL_FACTOR);
+    snprintf(info->ipopt_status_name, sizeof info->ipopt_status_name,
+             "interrupted by the stall test: relative decrease %.1e over %d iterations < %g "
+             "rtol, the simulation's accuracy", c->stall_dec, RO_SHOOT_STALL_ITER,
+             (double)RO_SHOOT_STALL_FACTOR);
   }
   return st;
 }
