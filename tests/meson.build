@@ -72,6 +72,10 @@ test('exports', find_program(meson.project_source_root() / 'tools' / 'check-expo
          meson.project_build_root() / 'include'],
   suite: 'fast', workdir: meson.project_source_root())
 
+# --- doc-refs: every docs/<name>.md that a source comment cites exists ------------
+test('doc-refs', find_program(meson.project_source_root() / 'tools' / 'check-doc-refs'),
+  args: [meson.project_source_root()], suite: 'fast', workdir: meson.project_source_root())
+
 # --- layers: the folders of src/ call each other one way only; each public header ---
 # --- declares the functions of one folder ---------------------------------------
 test('layers', find_program(meson.project_source_root() / 'tools' / 'check-layers'),

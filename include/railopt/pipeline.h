@@ -1,7 +1,7 @@
 /**
  * @file pipeline.h
  * @brief The whole pipeline on one problem file: geometry -> model -> transcription ->
- *        NLP -> verification, as used by `railopt solve` (docs/solve.md).
+ *        NLP -> verification, as used by `railopt solve` (docs/collocation.md, docs/cli.md).
  *
  * ro_design_solve() builds the model, the boundary-condition parametrization and the
  * route from a problem, simulates the starting curve with CVODES for the initial guess,

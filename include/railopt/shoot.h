@@ -115,6 +115,12 @@ ro_status ro_shoot_polish(const ro_problem *p, const ro_design_result *colloc,
                           const ro_shoot_options *opt, ro_progress_fn progress,
                           void *progress_ctx, ro_design_result *res, ro_error *err);
 
+/** What a polish changed (docs/shooting.md section 9): the largest |A_i| difference of
+ *  the coefficients of pol and colloc into *dA, the relative change of the CVODES
+ *  objective pol->objective_sim / colloc->objective_sim - 1 into *rel. */
+void ro_shoot_polish_change(const ro_design_result *colloc, const ro_design_result *pol,
+                            double *dA, double *rel);
+
 /** Ask a running shooting solve to stop at its next iteration (async-signal-safe: for
  *  SIGINT handlers; also stops Ipopt, ro_solver_request_stop).  The solve then ends
  *  with RO_SOLVE_INTERRUPTED and its best iterate. */

@@ -1,4 +1,4 @@
-/* railopt solve FILE (docs/cli.md, docs/solve.md): the collocation optimum of a problem
+/* railopt solve FILE (docs/cli.md, docs/collocation.md): the collocation optimum of a problem
  * file, with the progress log, the verification block and the outputs. */
 #include "cli.h"
 
@@ -263,16 +263,15 @@ static int run_mesh_study(const ro_problem *p)
 /* The polish block of the text report: the shooting result against the collocation's. */
 static void print_polish(const ro_design_result *c, const ro_design_result *r, const char *dir)
 {
-  double dA = 0.0;
-  for (ro_int i = 0; i < r->ncoef; i++) dA = fmax(dA, fabs(r->A[i] - c->A[i]));
+  double dA, rel;
+  ro_shoot_polish_change(c, r, &dA, &rel);
   printf("polish      gradient shooting from the collocation optimum (docs/shooting.md "
          "section 9)\n");
   printf("status      %s (%s), %d iterations, %ld simulations, %.2f s\n",
          r->converged ? "converged" : ro_solve_status_name(r->info.status),
          r->info.ipopt_status_name, r->info.iterations, r->n_sim, r->t_total);
   printf("objective   %.12f (CVODES, verify_rtol), collocation optimum %.12f: relative "
-         "change %+.2e\n", r->objective_sim, c->objective_sim,
-         r->objective_sim / c->objective_sim - 1.0);
+         "change %+.2e\n", r->objective_sim, c->objective_sim, rel);
   print_coeffs("coefficients (polished)", r->A, r->ncoef);
   printf("            max |A_polished - A_collocation| = %.3e\n", dA);
   printf("outputs     %s/polish/{summary.json,simulation.csv,history.csv}\n", dir);

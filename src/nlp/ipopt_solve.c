@@ -1,5 +1,5 @@
 /* The Ipopt adapter: an ro_nlp solved through Ipopt's C interface (solver.h;
- * docs/solver.md).  Ipopt's enums stay in this file. */
+ * docs/collocation.md section 9).  Ipopt's enums stay in this file. */
 #include "railopt/solver.h"
 #include "railopt/alloc.h"
 
@@ -157,7 +157,7 @@ static ro_status set_options(IpoptProblem p, const ro_nlp *nlp, const ro_solver_
   ok &= AddIpoptStrOption(p, "sb", "yes");
   ok &= AddIpoptNumOption(p, "bound_relax_factor", 0.0);
   /* AMD ordering: twice as fast as MUMPS's automatic choice on the collocation KKT
-   * systems (docs/solver.md, measured) */
+   * systems (docs/collocation.md section 9, measured) */
   ok &= AddIpoptIntOption(p, "mumps_pivot_order", 0);
   /* MUMPS workspace 200 % of its estimate (Ipopt's default 1000 % costs page faults on
    * every factorisation; Ipopt raises it by itself when MUMPS asks) */

@@ -1,5 +1,6 @@
 /* Polishing a collocation optimum by shooting (docs/shooting.md section 9): the problem
  * with its starting curve replaced by the collocation's coefficients. */
+#include <math.h>
 #include <string.h>
 
 #include "railopt/alloc.h"
@@ -22,4 +23,12 @@ ro_status ro_shoot_polish(const ro_problem *p, const ro_design_result *colloc,
   ro_status st = ro_shoot_solve(q, opt, progress, progress_ctx, res, err);
   ro_free(q);
   return st;
+}
+
+void ro_shoot_polish_change(const ro_design_result *colloc, const ro_design_result *pol,
+                            double *dA, double *rel)
+{
+  *dA = 0.0;
+  for (ro_int i = 0; i < pol->ncoef; i++) *dA = fmax(*dA, fabs(pol->A[i] - colloc->A[i]));
+  *rel = pol->objective_sim / colloc->objective_sim - 1.0;
 }

@@ -1,4 +1,4 @@
-/* `railopt solve` as a library call (pipeline.h; docs/solve.md): starting curve ->
+/* `railopt solve` as a library call (pipeline.h; docs/collocation.md): starting curve ->
  * CVODES simulation (initial guess) -> design OCP -> collocation NLP -> Ipopt ->
  * independent verification. */
 #include "pipeline/pipeline_impl.h"

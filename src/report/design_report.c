@@ -1,5 +1,5 @@
 /* Report of a solve: JSON summary and CSV files, written atomically (report.h;
- * docs/solve.md, "Outputs"). */
+ * docs/cli.md, "railopt solve"). */
 #include "railopt/report.h"
 #include "report/json_util.h"
 #include "railopt/alloc.h"
