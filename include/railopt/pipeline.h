@@ -1,7 +1,7 @@
 /**
  * @file pipeline.h
  * @brief The whole pipeline on one problem file: geometry -> model -> transcription ->
- *        NLP -> verification, as used by `railopt solve` (docs/solve.md).
+ *        NLP -> verification, as used by `railopt solve` (docs/collocation.md, docs/cli.md).
  *
  * ro_design_solve() builds the model, the boundary-condition parametrization and the
  * route from a problem, simulates the starting curve with CVODES for the initial guess,
@@ -169,7 +169,18 @@ typedef struct ro_design_options {
   int warm_mesh;               /**< 1: on the warm start's mesh if the route is the same
                                     (a re-solve); 0, or another route: on the problem's
                                     own first mesh */
+  ro_int deriv_columns;        /**< check_derivatives on a sample: the parameters' columns
+                                    and this many others drawn with the fixed seed
+                                    RO_DERIV_SEED, each column's every entry (0, or at
+                                    least the NLP's size: every column) */
+  ro_deriv_progress_fn deriv_progress; /**< progress of the check (NULL: none) */
+  void *deriv_progress_ctx;    /**< passed to deriv_progress */
 } ro_design_options;
+
+/** Seed of the derivative check's sample of columns (ro_design_options.deriv_columns). */
+#define RO_DERIV_SEED 20261217ull
+/** Columns of `railopt solve --check-derivatives` without --all (docs/cli.md). */
+#define RO_DERIV_SAMPLE 300
 
 /** One level of a mesh study. */
 typedef struct ro_mesh_level {
@@ -179,10 +190,13 @@ typedef struct ro_mesh_level {
   double objective;            /**< collocation objective */
   double objective_sim;        /**< CVODES objective of the level's optimum */
   double A[RO_MAX_COEF];       /**< coefficients */
-  double order;                /**< observed order log2(|J(h)-J(h/2)| / |J(h/2)-J(h/4)|),
-                                    at the finest three levels (NaN before, and when a
-                                    difference is at the rounding floor:
-                                    ro_observed_order, benchmarks.h) */
+  double order;                /**< observed order log2(|J(h)-J(h/2)| / |J(h/2)-J(h/4)|)
+                                    of the collocation objective J (objective) at the
+                                    level and the two before it (NaN on the first two
+                                    levels, and when a difference is at the rounding
+                                    floor: ro_observed_order, benchmarks.h) */
+  double order_sim;            /**< the same of objective_sim, the CVODES objective of
+                                    each level's curve (docs/collocation.md 5.4) */
   ro_int nvar;                 /**< NLP size */
   double wall_s;               /**< wall time, s */
 } ro_mesh_level;

@@ -1,4 +1,4 @@
-/* railopt solve FILE (docs/cli.md, docs/solve.md): the collocation optimum of a problem
+/* railopt solve FILE (docs/cli.md, docs/collocation.md): the collocation optimum of a problem
  * file, with the progress log, the verification block and the outputs. */
 #include "cli.h"
 
@@ -16,7 +16,8 @@
 #include "railopt/solver.h"
 
 static const char usage[] =
-    "usage: railopt solve FILE [--vehicle FILE] [--json] [-o DIR] [--check-derivatives]\n"
+    "usage: railopt solve FILE [--vehicle FILE] [--json] [-o DIR]\n"
+    "                     [--check-derivatives [--all | --columns N]]\n"
     "                     [--mesh-study] [--polish] [--warm-start DIR] [--quiet]\n"
     "\n"
     "Solves the problem by direct collocation and Ipopt, then verifies the optimum:\n"
@@ -28,7 +29,13 @@ static const char usage[] =
     "  --json               print the JSON summary on stdout instead of the text report\n"
     "  -o, --output DIR     output folder (default: [output] dir of the problem)\n"
     "  --check-derivatives  compare the NLP Jacobian and Hessian with central differences\n"
-    "                       at the initial point (every entry; slow on big meshes) and stop\n"
+    "                       at the initial point and stop: PASS (exit 0) if every entry is\n"
+    "                       within 1e-6 (Jacobian) and 1e-4 (Hessian) relative, else FAIL\n"
+    "                       (exit 1), with the worst entries named; by default on the\n"
+    "                       parameters' columns and 300 others drawn with a fixed seed,\n"
+    "                       every entry of each; progress on stderr\n"
+    "  --all                with --check-derivatives: every column (slow on big meshes)\n"
+    "  --columns N          with --check-derivatives: N sampled columns instead of 300\n"
     "  --mesh-study         solve at h, h/2, h/4 and print objective, coefficients and the\n"
     "                       observed order of convergence\n"
     "  --polish             then gradient shooting from the optimum (docs/shooting.md\n"
@@ -92,9 +99,37 @@ static void print_mesh(const ro_problem *p, const ro_design_result *r)
   }
 }
 
+/* The problem solved: file, route, speed, transition and its family. */
+static void print_problem(const ro_problem *p)
+{
+  const ro_route *rt = &p->route;
+  printf("problem     %s (%s): R = %g m, H = %g m, v = %g m/s, l0 = %g m, %s", p->path,
+         p->name, rt->R, rt->H, p->v, rt->l0, ro_family_name(rt->curve.family));
+  if (rt->curve.family == RO_FAM_POLY || rt->curve.family == RO_FAM_STANDARD)
+    printf(" of degree %d", rt->curve.degree);
+  printf(", vehicle %s\n", p->model);
+}
+
+/* What the objective's output measures, and in which frame (docs/model.md section 10). */
+static void print_measure(const ro_problem *p)
+{
+  static const char *const what[][2] = {
+      {"a_b", "car-body lateral acceleration y_b'' relative to the track frame F(s), "
+              "which follows the heading but not the cant"},
+      {"a_t", "car-body lateral acceleration in the canted track plane"},
+      {"a_p", "lateral specific force felt by passengers, in the rolled body axes"}};
+  const char *o = p->objective.output, *d = "a model output";
+  for (size_t k = 0; k < sizeof what / sizeof what[0]; k++)
+    if (strcmp(o, what[k][0]) == 0) d = what[k][1];
+  printf("comfort     measure %s: %s (docs/model.md 10); QF1 is mean |a_b|\n", o, d);
+}
+
 static void print_report(const ro_problem *p, const ro_design_result *r)
 {
-  printf("\nstatus      %s (Ipopt: %s), %d iterations\n",
+  printf("\n");
+  print_problem(p);
+  print_measure(p);
+  printf("status      %s (Ipopt: %s), %d iterations\n",
          r->converged ? "converged" : ro_solve_status_name(r->info.status),
          r->info.ipopt_status_name, r->info.iterations);
   if (r->hint[0]) printf("hint        %s\n", r->hint);
@@ -103,6 +138,10 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
   printf("            %.10g (CVODES, rtol %g), relative difference %.2e\n", r->objective_sim,
          p->verify_rtol, r->objective_rel_diff);
   printf("            starting curve: %.10g (CVODES)\n", r->objective_init_sim);
+  if (!(p->objective.kind == RO_OBJ_MEAN_ABS && strcmp(p->objective.output, "a_b") == 0))
+    printf("QF1         %.10g m/s^2 = mean |a_b| (CVODES, rtol %g); starting curve %.10g\n",
+           r->sim_opt.ok ? r->sim_opt.qf1 : NAN, p->verify_rtol,
+           r->sim_init.ok ? r->sim_init.qf1 : NAN);
   print_mesh(p, r);
   print_coeffs("coefficients", r->A, r->ncoef);
   printf("verification (recomputed from the raw problem)\n");
@@ -129,9 +168,39 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
          r->info.t_hess, r->info.t_solver, r->t_verify, r->t_total, r->peak_rss_kb / 1024.0);
 }
 
-static int run_check(const ro_problem *p)
+/* Progress of the derivative check on stderr: a line every 2 s and at the end. */
+static void check_progress(void *ctx, ro_int done, ro_int total, double t)
 {
-  ro_design_options opt = {1, 1e-9, 1, NULL, 0};
+  double *next = ctx;
+  if (t < *next && done < total) return;
+  *next = t + 2.0;
+  fprintf(stderr, "derivative check: %d of %d columns, %.1f s", (int)done, (int)total, t);
+  if (done < total) fprintf(stderr, " (about %.0f s left)", t / done * (total - done));
+  fprintf(stderr, "\n");
+}
+
+/* One matrix's block of the check's report: counts, verdict and worst entries. */
+static void print_check_part(const char *what, const char *rows, ro_int checked,
+                             ro_int failed, ro_int missing, double worst, double tol,
+                             const ro_deriv_entry *top, int ntop)
+{
+  int ok = worst <= tol && missing == 0;
+  printf("%-9s %s: %d entries compared, worst relative error %.2e (tolerance %.0e); "
+         "%d above it, %d difference entries outside the pattern\n", what, ok ? "PASS" : "FAIL",
+         (int)checked, worst, tol, (int)failed, (int)missing);
+  for (int k = 0; k < ntop; k++)
+    printf("  %.2e  %s %d: %s\n           column %d: %s\n           analytic %+.10e, "
+           "difference %+.10e\n", top[k].rel, rows, (int)top[k].row, top[k].row_name,
+           (int)top[k].col, top[k].col_name, top[k].analytic, top[k].fd);
+}
+
+static int run_check(const ro_problem *p, int all, ro_int ncols, int quiet)
+{
+  double next = 0.0;
+  ro_design_options opt = {.check_derivatives = 1, .deriv_atol = 1e-9, .no_solve = 1,
+                           .deriv_columns = all ? 0 : ncols,
+                           .deriv_progress = quiet ? NULL : check_progress,
+                           .deriv_progress_ctx = &next};
   ro_design_result r;
   ro_error err;
   ro_status st = ro_design_solve(p, &opt, NULL, NULL, &r, &err);
@@ -140,17 +209,27 @@ static int run_check(const ro_problem *p)
     return cli_fail(&err);
   }
   const ro_deriv_check *d = &r.deriv;
-  printf("Jacobian: %d entries compared, worst relative error %.2e at (%d, %d): %.10e vs %.10e;"
-         " %d difference entries outside the pattern\n",
-         d->jac_checked, d->jac_worst, d->jac_row, d->jac_col, d->jac_analytic, d->jac_fd,
-         d->jac_missing);
-  printf("Hessian:  %d entries compared, worst relative error %.2e at (%d, %d): %.10e vs %.10e;"
-         " %d difference entries outside the pattern\n",
-         d->hess_checked, d->hess_worst, d->hess_row, d->hess_col, d->hess_analytic, d->hess_fd,
-         d->hess_missing);
+  printf("derivative check at the initial point (docs/collocation.md section 6): %d of %d "
+         "columns differenced, each in full", (int)d->ncols, (int)d->n);
+  if (d->ncols < d->n)
+    printf(" (the parameters' and %d drawn with seed %llu; --all: every column)",
+           (int)ncols, RO_DERIV_SEED);
+  printf("\n");
+  print_check_part("Jacobian", "row", d->jac_checked, d->jac_failed, d->jac_missing,
+                   d->jac_worst, RO_DERIV_JAC_TOL, d->jac_top, d->njac_top);
+  print_check_part("Hessian", "variable", d->hess_checked, d->hess_failed, d->hess_missing,
+                   d->hess_worst, RO_DERIV_HESS_TOL, d->hess_top, d->nhess_top);
   int ok = ro_deriv_check_passed(d);
+  printf("verdict   %s\n", ok ? "PASS" : "FAIL");
   ro_design_result_clear(&r);
   return ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
+}
+
+/* An observed order in a column of width w, "-" where none could be computed. */
+static void print_order(double q, int w)
+{
+  if (isnan(q)) printf(" %*s", w, "-");
+  else printf(" %*.2f", w, q);
 }
 
 static int run_mesh_study(const ro_problem *p)
@@ -158,12 +237,19 @@ static int run_mesh_study(const ro_problem *p)
   ro_mesh_level lev[3];
   ro_error err;
   if (ro_design_mesh_study(p, 3, lev, &err) != RO_OK) return cli_fail(&err);
-  printf("%8s %8s %8s %-10s %5s %16s %16s %7s %8s\n", "h_max", "h_min", "vars", "status", "iter",
-         "objective", "CVODES", "order", "time/s");
-  for (int k = 0; k < 3; k++)
-    printf("%8.4g %8.4g %8d %-10s %5d %16.10g %16.10g %7.2f %8.2f\n", lev[k].h_max, lev[k].h_min,
+  printf("%8s %8s %8s %-10s %5s %16s %16s %11s %13s %8s\n", "h_max", "h_min", "vars", "status",
+         "iter", "objective", "CVODES", "order(coll)", "order(CVODES)", "time/s");
+  for (int k = 0; k < 3; k++) {
+    printf("%8.4g %8.4g %8d %-10s %5d %16.10g %16.10g", lev[k].h_max, lev[k].h_min,
            lev[k].nvar, ro_solve_status_name(lev[k].status), lev[k].iterations, lev[k].objective,
-           lev[k].objective_sim, lev[k].order, lev[k].wall_s);
+           lev[k].objective_sim);
+    print_order(lev[k].order, 11), print_order(lev[k].order_sim, 13);
+    printf(" %8.2f\n", lev[k].wall_s);
+  }
+  printf("order(coll): log2(|J(h) - J(h/2)| / |J(h/2) - J(h/4)|) of the collocation objective;"
+         "\norder(CVODES): the same of the CVODES objective of each level's curve (verify_rtol);"
+         "\n'-': not computable (fewer than three levels, or a difference at the rounding floor;"
+         "\ndocs/collocation.md section 5.4)\n");
   for (int k = 0; k < 3; k++) {
     char t[64];
     snprintf(t, sizeof t, "coefficients at h_max = %g", lev[k].h_max);
@@ -177,16 +263,15 @@ static int run_mesh_study(const ro_problem *p)
 /* The polish block of the text report: the shooting result against the collocation's. */
 static void print_polish(const ro_design_result *c, const ro_design_result *r, const char *dir)
 {
-  double dA = 0.0;
-  for (ro_int i = 0; i < r->ncoef; i++) dA = fmax(dA, fabs(r->A[i] - c->A[i]));
+  double dA, rel;
+  ro_shoot_polish_change(c, r, &dA, &rel);
   printf("polish      gradient shooting from the collocation optimum (docs/shooting.md "
          "section 9)\n");
   printf("status      %s (%s), %d iterations, %ld simulations, %.2f s\n",
          r->converged ? "converged" : ro_solve_status_name(r->info.status),
          r->info.ipopt_status_name, r->info.iterations, r->n_sim, r->t_total);
   printf("objective   %.12f (CVODES, verify_rtol), collocation optimum %.12f: relative "
-         "change %+.2e\n", r->objective_sim, c->objective_sim,
-         r->objective_sim / c->objective_sim - 1.0);
+         "change %+.2e\n", r->objective_sim, c->objective_sim, rel);
   print_coeffs("coefficients (polished)", r->A, r->ncoef);
   printf("            max |A_polished - A_collocation| = %.3e\n", dA);
   printf("outputs     %s/polish/{summary.json,simulation.csv,history.csv}\n", dir);
@@ -211,8 +296,8 @@ static int run_polish(const ro_problem *p, const ro_design_result *r, const char
 
 int cli_cmd_solve(int argc, char **argv)
 {
-  const char *pos[8], *out = NULL, *veh = NULL, *warm_dir = NULL;
-  int npos = 0, json = 0, check = 0, study = 0, quiet = 0, polish = 0;
+  const char *pos[8], *out = NULL, *veh = NULL, *warm_dir = NULL, *cols_text = NULL;
+  int npos = 0, json = 0, check = 0, study = 0, quiet = 0, polish = 0, all = 0;
   const cli_opt opts[] = {{"json", 0, NULL, &json},
                           {"vehicle", 0, &veh, NULL},
                           {"output", 'o', &out, NULL},
@@ -220,19 +305,29 @@ int cli_cmd_solve(int argc, char **argv)
                           {"mesh-study", 0, NULL, &study},
                           {"polish", 0, NULL, &polish},
                           {"warm-start", 0, &warm_dir, NULL},
-                          {"quiet", 0, NULL, &quiet}};
-  const cli_spec spec = {"solve", usage, opts, 8, 1, 1};
+                          {"quiet", 0, NULL, &quiet},
+                          {"all", 0, NULL, &all},
+                          {"columns", 0, &cols_text, NULL}};
+  const cli_spec spec = {"solve", usage, opts, 10, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
+  double ncols = RO_DERIV_SAMPLE;
+  if ((all || cols_text) && !check)
+    return cli_usage_error("solve", "--all and --columns belong to --check-derivatives");
+  if (cols_text && (rc = cli_number("solve", "columns", cols_text, (ro_range){1, 1e7, 0, 0},
+                                    &ncols)) != CLI_GO)
+    return rc;
+  if (ncols != floor(ncols))
+    return cli_usage_error("solve", "--columns: %s is not an integer (allowed [1, 1e+07])", cols_text);
   static ro_problem p;
   ro_error err;
   if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
-  if (check) return run_check(&p);
+  if (check) return run_check(&p, all, (ro_int)ncols, quiet);
   if (study) return run_mesh_study(&p);
   if (polish && ro_shoot_check(&p, &err) != RO_OK) return cli_fail(&err);  /* before solving */
   ro_warm_start *warm = NULL;
   if (warm_dir && ro_warm_start_load(warm_dir, &warm, &err) != RO_OK) return cli_fail(&err);
-  ro_design_options dopt = {0, 0, 0, warm, 1};
+  ro_design_options dopt = {.warm = warm, .warm_mesh = 1};
   signal(SIGINT, on_sigint);
   ro_design_result r, pol;
   memset(&pol, 0, sizeof pol);
