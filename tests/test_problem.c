@@ -286,6 +286,86 @@ static void test_io_error(void)
   CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "/nonexistent/problem.ini: cannot open"));
 }
 
+/* A directory, a FIFO and a device are refused as such, at once (a FIFO without a writer
+ * must not block the open). */
+static void test_not_regular(void)
+{
+  ro_problem p;
+  ro_error err;
+  CU_ASSERT_EQUAL(ro_problem_load(dir, &p, &err), RO_ERR_IO);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "is a directory (allowed: a regular file)"));
+  char fifo[1024];
+  snprintf(fifo, sizeof fifo, "%s/fifo.ini", dir);
+  CU_ASSERT_EQUAL_FATAL(mkfifo(fifo, 0600), 0);
+  CU_ASSERT_EQUAL(ro_problem_load(fifo, &p, &err), RO_ERR_IO);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "is a FIFO"));
+  CU_ASSERT_EQUAL(ro_problem_load("/dev/zero", &p, &err), RO_ERR_IO);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "/dev/zero: cannot read: is a character device"));
+  /* a regular file whose read fails (EIO at offset 0): a read error, not an empty file */
+  CU_ASSERT_EQUAL(ro_problem_load("/proc/self/mem", &p, &err), RO_ERR_IO);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "/proc/self/mem:1: read error: "));
+}
+
+/* A file of OK with one more line of n characters: '; ' and n - 2 'x's. */
+static char *with_comment_line(size_t n)
+{
+  const char *head = OK;
+  size_t h = strlen(head);
+  char *t = malloc(h + n + 2);
+  if (!t) return NULL;
+  memcpy(t, head, h);
+  t[h] = ';', t[h + 1] = ' ';
+  memset(t + h + 2, 'x', n - 2);
+  t[h + n] = '\n', t[h + n + 1] = '\0';
+  return t;
+}
+
+/* The documented limit (docs/problem-file.md, "Syntax"): a line of 4094 characters is
+ * read, with "\n" or "\r\n"; one of 4095 is refused naming its line; so is a 199-character
+ * key line (libinih's own buffer is 200 bytes) accepted with its whole value. */
+static void test_line_limit(void)
+{
+  ro_problem p;
+  ro_error err;
+  char path[1024], want[1200];
+  char *t = with_comment_line(4094);
+  CU_ASSERT_EQUAL(load_text("limit.ini", t, &p, &err, path, sizeof path), RO_OK);
+  t[strlen(t) - 1] = '\r';
+  char *crlf = malloc(strlen(t) + 2);
+  snprintf(crlf, strlen(t) + 2, "%s\n", t);
+  CU_ASSERT_EQUAL(load_text("limit.ini", crlf, &p, &err, path, sizeof path), RO_OK);
+  free(crlf);
+  free(t);
+  t = with_comment_line(4095);
+  CU_ASSERT_EQUAL(load_text("over.ini", t, &p, &err, path, sizeof path), RO_ERR_INPUT);
+  snprintf(want, sizeof want, "%s:6: line too long (allowed up to 4094 characters)", path);
+  CU_ASSERT_STRING_EQUAL(err.msg, want);
+  free(t);
+  char text[512], desc[200];
+  memset(desc, 'd', 185);
+  desc[185] = '\0';
+  snprintf(text, sizeof text, OK "[problem]\ndescription = %s\n", desc); /* 199 characters */
+  CU_ASSERT_EQUAL(load_text("desc.ini", text, &p, &err, path, sizeof path), RO_OK);
+  CU_ASSERT_STRING_EQUAL(p.description, desc);
+}
+
+/* A NUL byte is refused naming its line, not read as the end of the value. */
+static void test_nul_byte(void)
+{
+  char path[1024], want[1200];
+  snprintf(path, sizeof path, "%s/nul.ini", dir);
+  FILE *fp = fopen(path, "wb");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(fp);
+  static const char text[] = OK "arc = 10\0" "0\n";
+  fwrite(text, 1, sizeof text - 1, fp);
+  fclose(fp);
+  ro_problem p;
+  ro_error err;
+  CU_ASSERT_EQUAL(ro_problem_load(path, &p, &err), RO_ERR_INPUT);
+  snprintf(want, sizeof want, "%s:6: NUL byte in the line (allowed: text)", path);
+  CU_ASSERT_STRING_EQUAL(err.msg, want);
+}
+
 /* One row of table1.csv. */
 typedef struct t1row { int c, n; double R, H_mm, l0, v; int type; } t1row;
 
@@ -393,6 +473,9 @@ int main(void)
       {"every family", test_families},
       {"every class of bad input", test_bad_inputs},
       {"unreadable file", test_io_error},
+      {"directory, FIFO, device", test_not_regular},
+      {"line length limit", test_line_limit},
+      {"NUL byte", test_nul_byte},
       {"the 24 seed cases vs Table 1", test_seed_cases},
       {"allocation failures", test_nomem},
       {"a_unb and the length flag", test_derived},

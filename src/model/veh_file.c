@@ -5,6 +5,7 @@
 #include "veh_build.h"
 #include "railopt/alloc.h"
 #include "railopt/ini.h"
+#include "util/util_impl.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -436,8 +437,8 @@ ro_status ro_vehicle_load(const char *path, double v, ro_model **out, ro_error *
 
 int ro_vehicle_file_is_elements(const char *path)
 {
-  FILE *fp = fopen(path, "r");
-  if (!fp) return -1;
+  FILE *fp = NULL;
+  if (ro_fopen_regular_(path, &fp, NULL) != RO_OK) return -1;
   char line[1024];
   int veh = 0, body = 0;
   while (!(veh && body) && fgets(line, sizeof line, fp)) {

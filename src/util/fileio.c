@@ -1,8 +1,10 @@
 /* Atomic file writing and mkdir -p (fileio.h). */
 #include "railopt/fileio.h"
 #include "railopt/alloc.h"
+#include "util/util_impl.h"
 
 #include <errno.h>
+#include <stdio.h>
 #include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
@@ -153,4 +155,43 @@ ro_status ro_mkdir_p(const char *path, ro_error *err)
   if (st == RO_OK) st = make_one(d, path, err);
   ro_free(d);
   return st;
+}
+
+/* Kind of a non-regular file, for the message. */
+static const char *file_kind(mode_t m)
+{
+  if (S_ISDIR(m)) return "a directory";
+  if (S_ISFIFO(m)) return "a FIFO";
+  if (S_ISCHR(m)) return "a character device";
+  if (S_ISBLK(m)) return "a block device";
+  if (S_ISSOCK(m)) return "a socket";
+  return "not a regular file";
+}
+
+ro_status ro_fopen_regular_(const char *path, FILE **out, ro_error *err)
+{
+  *out = NULL;
+  /* O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then refuses it */
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return ro_error_set(err, RO_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+  struct stat sb;
+  if (fstat(fd, &sb) != 0) {
+    int e = errno;
+    close(fd);
+    return ro_error_set(err, RO_ERR_IO, "%s: cannot open: %s", path, strerror(e));
+  }
+  if (!S_ISREG(sb.st_mode)) {
+    close(fd);
+    return ro_error_set(err, RO_ERR_IO, "%s: cannot read: is %s (allowed: a regular file)",
+                        path, file_kind(sb.st_mode));
+  }
+  int flags = fcntl(fd, F_GETFL);
+  FILE *fp = flags >= 0 && fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) == 0 ? fdopen(fd, "r") : NULL;
+  if (!fp) {
+    int e = errno;
+    close(fd);
+    return ro_error_set(err, RO_ERR_IO, "%s: cannot open: %s", path, strerror(e));
+  }
+  *out = fp;
+  return RO_OK;
 }

@@ -1,6 +1,7 @@
 /* INI files with line numbers (ini.h), over libinih's stream parser. */
 #include "railopt/ini.h"
 #include "railopt/alloc.h"
+#include "util/util_impl.h"
 
 #include <ini.h>
 #include <ctype.h>
@@ -11,7 +12,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define LINE_MAX_LEN 4096  /* longest line accepted */
+/* Longest line accepted, its line end ("\n" or "\r\n") not counted; libinih's line
+ * buffer (ini_max_line) is raised to hold it with '\r', '\n' and '\0' (docs/problem-file.md,
+ * "Syntax"). */
+#define LINE_MAX_CHARS 4094
+#define LINE_BUF (LINE_MAX_CHARS + 3)
 
 /* Reader state: libinih asks for one line at a time; we count them. */
 typedef struct reader {
@@ -19,8 +24,10 @@ typedef struct reader {
   ro_ini *ini;         /* section headers are recorded here with their lines */
   int nomem;           /* an allocation failed while recording a header */
   int line;            /* number of the line last handed to libinih */
-  char raw[LINE_MAX_LEN];
+  char raw[LINE_BUF];
   int too_long;        /* line number of the first over-long line, 0 if none */
+  int nul;             /* line number of the first line with a NUL byte, 0 if none */
+  int read_errno;      /* errno of a read error, 0 if none */
 } reader;
 
 typedef struct load_ctx {
@@ -48,23 +55,50 @@ static void note_section(reader *rd)
   if (!add_section(rd->ini, name, rd->line)) rd->nomem = 1;
 }
 
+/* Characters of raw[0..n) without its line end. */
+static size_t line_chars(const char *raw, size_t n)
+{
+  if (n && raw[n - 1] == '\n') n--;
+  if (n && raw[n - 1] == '\r') n--;
+  return n;
+}
+
+/* Read one line into rd->raw (its '\n' kept, NUL-terminated); 0 at the end of the file,
+ * on a read error (rd->read_errno), or once a line is too long or holds a NUL byte (the
+ * load then fails naming that line, so the rest is not read). */
+static int next_line(reader *rd)
+{
+  if (rd->too_long || rd->nul) return 0;
+  size_t n = 0, total = 0;
+  int c = EOF;
+  errno = 0;
+  while ((c = getc(rd->fp)) != EOF) {
+    total++;
+    if (c == '\0' && !rd->nul) rd->nul = rd->line + 1;
+    if (n < LINE_BUF - 1) rd->raw[n++] = (char)c;
+    if (c == '\n') break;
+  }
+  if (c == EOF && ferror(rd->fp)) {
+    rd->read_errno = errno ? errno : EIO;
+    return 0;
+  }
+  if (total == 0) return 0;
+  rd->raw[n] = '\0';
+  rd->line++;
+  if (total > n || line_chars(rd->raw, n) > LINE_MAX_CHARS) rd->too_long = rd->line;
+  return !(rd->too_long || rd->nul);
+}
+
 static char *read_line(char *str, int num, void *stream)
 {
   reader *rd = stream;
-  if (!fgets(rd->raw, sizeof rd->raw, rd->fp)) return NULL;
-  rd->line++;
+  if (!next_line(rd)) return NULL;
   size_t len = strlen(rd->raw);
-  if (len == sizeof rd->raw - 1 && rd->raw[len - 1] != '\n') {
-    if (!rd->too_long) rd->too_long = rd->line;
-    int c;
-    while ((c = fgetc(rd->fp)) != EOF && c != '\n') {}
+  if ((int)len >= num) { /* libinih's buffer is smaller than ours: refuse, never cut */
+    rd->too_long = rd->line;
+    return NULL;
   }
-  if ((int)len >= num) {
-    if (!rd->too_long) rd->too_long = rd->line;
-    len = (size_t)num - 1;
-  }
-  memcpy(str, rd->raw, len);
-  str[len] = '\0';
+  memcpy(str, rd->raw, len + 1);
   note_section(rd);
   return str;
 }
@@ -142,12 +176,32 @@ static int handler(void *user, const char *section, const char *key, const char 
   return add_entry(ini, section, key, value, line) ? 1 : (c->st = RO_ERR_NOMEM, 0);
 }
 
+/* The error of a load that libinih and the handler accepted, from the reader's state. */
+static ro_status reader_status(const reader *rd, const char *path, int r, ro_error *err)
+{
+  if (rd->read_errno)
+    return ro_error_set(err, RO_ERR_IO, "%s:%d: read error: %s", path, rd->line + 1,
+                        strerror(rd->read_errno));
+  if (r > 0) /* an earlier line: the refused line below never reached libinih */
+    return ro_error_set(err, RO_ERR_INPUT,
+                        "%s:%d: syntax error (allowed: [section] headers, key = value lines, "
+                        "comments starting with ; or #)", path, r);
+  if (rd->nul)
+    return ro_error_set(err, RO_ERR_INPUT, "%s:%d: NUL byte in the line (allowed: text)", path,
+                        rd->nul);
+  if (rd->too_long)
+    return ro_error_set(err, RO_ERR_INPUT, "%s:%d: line too long (allowed up to %d characters)",
+                        path, rd->too_long, LINE_MAX_CHARS);
+  if (r < 0) return ro_error_set(err, RO_ERR_NOMEM, "%s: out of memory", path);
+  return RO_OK;
+}
+
 ro_status ro_ini_load(const char *path, ro_ini **out, ro_error *err)
 {
   *out = NULL;
-  FILE *fp = fopen(path, "r");
-  if (!fp)
-    return ro_error_set(err, RO_ERR_IO, "%s: cannot open: %s", path, strerror(errno));
+  FILE *fp = NULL;
+  ro_status st = ro_fopen_regular_(path, &fp, err);
+  if (st != RO_OK) return st;
   ro_ini *ini = ro_calloc(1, sizeof *ini);
   reader *rd = ro_calloc(1, sizeof *rd);
   if (!ini || !rd || !(ini->path = ro_strdup(path))) {
@@ -159,18 +213,14 @@ ro_status ro_ini_load(const char *path, ro_ini **out, ro_error *err)
   rd->fp = fp;
   rd->ini = ini;
   load_ctx c = {ini, rd, err, RO_OK};
+  /* Debian's libinih reads into a buffer of ini_max_line bytes (200 by default): raise
+   * it to ours (never lowered; the same value from every caller) */
+  if (ini_max_line < LINE_BUF) ini_max_line = LINE_BUF;
   int r = ini_parse_stream(read_line, rd, handler, &c);
   fclose(fp);
-  ro_status st = rd->nomem ? RO_ERR_NOMEM : c.st;
-  if (st == RO_OK && rd->too_long)
-    st = ro_error_set(err, RO_ERR_INPUT, "%s:%d: line too long (allowed up to %d characters)",
-                      path, rd->too_long, LINE_MAX_LEN - 2);
-  else if (st == RO_OK && r > 0)
-    st = ro_error_set(err, RO_ERR_INPUT,
-                      "%s:%d: syntax error (allowed: [section] headers, key = value lines, "
-                      "comments starting with ; or #)", path, r);
-  else if (st == RO_ERR_NOMEM)
-    ro_error_set(err, st, "%s: out of memory", path);
+  st = rd->nomem ? RO_ERR_NOMEM : c.st;
+  if (st == RO_OK) st = reader_status(rd, path, r, err);
+  else if (st == RO_ERR_NOMEM) ro_error_set(err, st, "%s: out of memory", path);
   ro_free(rd);
   if (st != RO_OK) {
     ro_ini_free(ini);
@@ -288,6 +338,7 @@ ro_status ro_ini_error(const ro_ini *ini, const ro_ini_entry *e, ro_error *err,
 
 int ro_parse_double(const char *text, double *val)
 {
+  if (strpbrk(text, "xX")) return -1; /* strtod's hexadecimal floats are not decimal numbers */
   char *end;
   errno = 0;
   double x = strtod(text, &end);

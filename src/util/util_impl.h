@@ -5,6 +5,7 @@
 
 #include <cjson/cJSON.h>
 #include <stddef.h>
+#include <stdio.h>
 #include <sys/types.h>
 
 #include "railopt/fileio.h"
@@ -16,6 +17,13 @@ static inline void ro_strlcpy_(char *dst, size_t n, const char *src)
   for (; k + 1 < n && src[k]; k++) dst[k] = src[k];
   if (n) dst[k] = '\0';
 }
+
+/* ---- input files (fileio.c) ---- */
+
+/* Open path for reading if it is a regular file (a FIFO is opened without waiting for a
+ * writer, then refused).  RO_ERR_IO `path: cannot read: is a directory (allowed: a
+ * regular file)` for a directory, FIFO or device; `path: cannot open: ...` if missing. */
+ro_status ro_fopen_regular_(const char *path, FILE **out, ro_error *err);
 
 /* ---- JSON files (json_file.c) ---- */
 
