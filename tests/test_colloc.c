@@ -148,6 +148,32 @@ static void test_mesh(void)
   CU_ASSERT_EQUAL(ro_mesh_build(0.0, 1.0, br, 2, &ms, &nodes, &n, &err), RO_ERR_INPUT);
 }
 
+/* The closed-form count (ro_mesh_piece_intervals) is the built one, and a mesh above
+ * RO_MESH_MAX_INTERVALS is refused before the loop that would build it (h_min = 1e-300
+ * with growth 1 + 1e-10 asked for 2e13 intervals: before, the loop ran for hours). */
+static void test_mesh_size(void)
+{
+  double br[] = {0.3, 0.35}, *nodes = NULL;
+  ro_int n = 0;
+  ro_mesh_settings ms = ro_mesh_settings_default();
+  ro_error err;
+  const double h[][3] = {{0.1, 0.01, 2.0}, {0.07, 0.07, 1.5}, {0.05, 0.003, 1.3}};
+  for (int i = 0; i < 3; i++) {
+    ms.h_max = h[i][0], ms.h_min = h[i][1], ms.growth = h[i][2];
+    CU_ASSERT_EQUAL_FATAL(ro_mesh_build(0.0, 1.0, br, 2, &ms, &nodes, &n, &err), RO_OK);
+    double est = ro_mesh_piece_intervals(0.3, &ms) + ro_mesh_piece_intervals(0.05, &ms) +
+                 ro_mesh_piece_intervals(0.65, &ms);
+    CU_ASSERT_DOUBLE_EQUAL(est, (double)(n - 1), 0.0);
+    free(nodes);
+  }
+  ms.h_max = 2.0, ms.h_min = 1e-300, ms.growth = 1.0000000001;
+  CU_ASSERT_EQUAL(ro_mesh_build(0.0, 300.0, NULL, 0, &ms, &nodes, &n, &err), RO_ERR_INPUT);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "intervals (allowed at most 50000)"));
+  ms.h_max = ms.h_min = 1e-3;
+  CU_ASSERT_EQUAL(ro_mesh_build(0.0, 300.0, NULL, 0, &ms, &nodes, &n, &err), RO_ERR_INPUT);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "would need 3e+05 intervals"));
+}
+
 /* Statuses: iteration limit, time limit and a stop request each end the solve with
  * their own status, the last iterate returned and its KKT figures computed. */
 static void test_statuses(void)
@@ -239,6 +265,7 @@ int main(void)
       {"hypersensitive: J -> 1.6730940 at the scheme's order", test_order_hypersensitive},
       {"min-energy, target-line, Bryson-Denham optima", test_exact_problems},
       {"mesh through breakpoints, graded", test_mesh},
+      {"mesh size bound", test_mesh_size},
       {"iteration limit and time limit statuses", test_statuses},
       {"stop request: interrupted", test_interrupt},
       {"Ipopt options file and pass-through options", test_options},

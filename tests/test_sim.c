@@ -315,6 +315,14 @@ static void test_bad_input(void)
   r.Ls = 2.0;
   CU_ASSERT_EQUAL(ro_sim_run(m, &r, &s, &res, &err), RO_ERR_INPUT);
   CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "Ls"));
+  /* a trajectory too large for memory is refused before allocating, naming its size
+   * (the route of 1e7 m asked for 17 GB before; 1e12 m overflowed the row count) */
+  r = case2(0);
+  r.Ls = 1e12;
+  CU_ASSERT_EQUAL(ro_sim_run(m, &r, &s, &res, &err), RO_ERR_INPUT);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "ds_out = 0.25 m over 1e+12 m would need 4e+12 "
+                                         "trajectory rows"));
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "GB (allowed at most 2000000 rows"));
   ro_model_free(m);
 }
 

@@ -31,6 +31,13 @@ extern "C" {
 #define RO_MAX_BOUNDS 32
 /** Longest path stored in a problem. */
 #define RO_PATH_LEN 512
+/** Longest straight, transition or arc of a problem file's route, m: 10 km, so that the
+ *  default mesh and trajectory stay far below RO_MESH_MAX_INTERVALS and RO_SIM_MAX_ROWS
+ *  (docs/problem-file.md, "Sizes"). */
+#define RO_ROUTE_MAX_PIECE 1e4
+/** Smallest and largest arc radius of a problem file, m. */
+#define RO_ROUTE_R_MIN 10.0
+#define RO_ROUTE_R_MAX 1e6
 
 /** How the starting curve of an optimisation is chosen. */
 typedef enum ro_initial_curve {

@@ -35,6 +35,10 @@ typedef enum ro_linsol { RO_LINSOL_DENSE = 0, RO_LINSOL_KLU = 1 } ro_linsol;
 #define RO_SIM_MAX_ORDER_DEFAULT 4
 /** Default output spacing of the trajectory, m. */
 #define RO_SIM_DS_OUT_DEFAULT 0.25
+/** Most rows of a stored trajectory (route length / ds_out): beyond it a simulation is
+ *  refused before allocating, naming the memory it would need (docs/problem-file.md,
+ *  "Sizes"). */
+#define RO_SIM_MAX_ROWS 2000000
 
 /** Most outputs the settings may name in mean_out, besides a_b and a_t. */
 #define RO_SIM_MAX_MEAN_OUT 4

@@ -43,6 +43,10 @@ int ro_scheme_from_name(const char *name);
 #define RO_MESH_HMIN_DEFAULT 2.0
 /** Default growth ratio of graded intervals. */
 #define RO_MESH_GROWTH_DEFAULT 1.5
+/** Most intervals of a mesh, first or refined: beyond it the NLP (intervals x points x
+ *  states unknowns, their Jacobian's entries in ro_int) would not fit in memory or in
+ *  ro_int (docs/collocation.md, "Mesh"; docs/problem-file.md, "Sizes"). */
+#define RO_MESH_MAX_INTERVALS 50000
 
 /** How the integral of |y| (objective kind mean_abs) is transcribed
  *  (docs/collocation.md section 5). */
@@ -87,6 +91,10 @@ typedef struct ro_mesh_settings {
 
 /** Defaults (RO_MESH_*_DEFAULT). */
 ro_mesh_settings ro_mesh_settings_default(void);
+/** Number of intervals the first mesh gives a piece of length len (m) between two
+ *  breakpoints, computed in double without building it (so it never overflows): the
+ *  bound that ro_mesh_build and the problem loader compare with RO_MESH_MAX_INTERVALS. */
+double ro_mesh_piece_intervals(double len, const ro_mesh_settings *ms);
 
 /** Objective kinds over one output y(s) on [s0, s1] (docs/collocation.md, "Objective"). */
 typedef enum ro_objective_kind {

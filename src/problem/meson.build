@@ -9,5 +9,6 @@ ro_sources += files(
   'read_numerics.c',
   'read_objective.c',
   'read_route.c',
+  'read_sizes.c',
   'read_vehicle.c',
 )

@@ -23,6 +23,7 @@ ro_status ro_pb_read_objective(ro_pb_reader *rd);   /* [objective], [constraints
 ro_status ro_pb_read_numerics(ro_pb_reader *rd);    /* [collocation] [solver] [ipopt] [simulation]
                                                        read_numerics.c */
 ro_status ro_pb_read_output(ro_pb_reader *rd);      /* [output]           read_meta.c */
+ro_status ro_pb_check_sizes(ro_pb_reader *rd);      /* mesh and trajectory sizes  read_sizes.c */
 
 /* Helpers (problem.c). */
 /** Copy a string value into dst[len], or fail with `file:line: key: too long`. */

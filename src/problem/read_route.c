@@ -28,9 +28,15 @@ static ro_status read_length(ro_pb_reader *rd)
   const ro_ini_entry *e = ro_ini_find(rd->ini, "route", "length");
   p->length_from_rule = !e || strcmp(e->value, "rule") == 0;
   if (!p->length_from_rule) /* ro_route_check: l0 >= 1 mm */
-    return ro_ini_get_double(rd->ini, "route", "length", 1, 0.0, ro_range_ge(1e-3),
-                             &p->route.l0, rd->err);
+    return ro_ini_get_double(rd->ini, "route", "length", 1, 0.0,
+                             ro_range_closed(1e-3, RO_ROUTE_MAX_PIECE), &p->route.l0, rd->err);
   p->route.l0 = p->l0_rule;
+  if (p->l0_rule > RO_ROUTE_MAX_PIECE) { /* only with a tiny f_adm */
+    e = ro_ini_find(rd->ini, "route", "f_adm");
+    return ro_ini_error(rd->ini, e ? e : ro_ini_find(rd->ini, "route", "cant"), rd->err,
+                        "length = rule gives %g m (allowed at most %g m)", p->l0_rule,
+                        RO_ROUTE_MAX_PIECE);
+  }
   if (p->l0_rule >= 1e-3) return RO_OK;
   char tiny[96];
   snprintf(tiny, sizeof tiny, "the rule gives %g m", p->l0_rule);
@@ -50,7 +56,8 @@ ro_status ro_pb_read_route(ro_pb_reader *rd)
   const ro_ini *ini = rd->ini;
   ro_error *err = rd->err;
   double spacing = 2.0 * 0.75;
-  ro_status st = ro_ini_get_double(ini, "route", "radius", 1, 0.0, ro_range_gt(0.0), &r->R, err);
+  ro_status st = ro_ini_get_double(ini, "route", "radius", 1, 0.0,
+                                   ro_range_closed(RO_ROUTE_R_MIN, RO_ROUTE_R_MAX), &r->R, err);
   if (st == RO_OK)
     st = ro_ini_get_double(ini, "route", "cant", 1, 0.0, ro_range_closed(0.0, 0.2), &r->H, err);
   if (st == RO_OK)
@@ -61,9 +68,11 @@ ro_status ro_pb_read_route(ro_pb_reader *rd)
     return ro_ini_error(ini, ro_ini_find(ini, "route", "cant"), err,
                         "cant / rail_spacing = %g (allowed < 1)", r->H / spacing);
   if (st == RO_OK)
-    st = ro_ini_get_double(ini, "route", "straight", 0, 50.0, ro_range_ge(0.0), &r->Ls, err);
+    st = ro_ini_get_double(ini, "route", "straight", 0, 50.0,
+                           ro_range_left_open(0.0, RO_ROUTE_MAX_PIECE), &r->Ls, err);
   if (st == RO_OK)
-    st = ro_ini_get_double(ini, "route", "arc", 0, 100.0, ro_range_ge(0.0), &r->La, err);
+    st = ro_ini_get_double(ini, "route", "arc", 0, 100.0,
+                           ro_range_closed(0.0, RO_ROUTE_MAX_PIECE), &r->La, err);
   if (st == RO_OK)
     st = ro_ini_get_double(ini, "route", "f_adm", 0, RO_F_ADM_DEFAULT,
                            ro_range_left_open(0.0, 1.0), &p->f_adm, err);

@@ -19,11 +19,21 @@ ro_mesh_settings ro_mesh_settings_default(void)
   return m;
 }
 
+double ro_mesh_piece_intervals(double len, const ro_mesh_settings *ms)
+{
+  if (ms->h_min >= ms->h_max) return fmax(1.0, ceil(len / ms->h_max - 1e-9));
+  double g = ms->growth, lg = log(g);
+  double K = ceil(log(ms->h_max / ms->h_min) / lg); /* graded widths h_min g^j below h_max */
+  double SK = ms->h_min * expm1(K * lg) / (g - 1.0);  /* their sum */
+  if (len <= SK) return fmax(1.0, ceil(log1p(len * (g - 1.0) / ms->h_min) / lg));
+  return K + ceil((len - SK) / ms->h_max);
+}
+
 /* Number of intervals of a piece of length len: widths h_min, h_min g, ... capped at
- * h_max until they cover len. */
+ * h_max until they cover len (called once ro_mesh_piece_intervals bounded it). */
 static ro_int piece_count(double len, const ro_mesh_settings *ms)
 {
-  if (ms->h_min >= ms->h_max) return (ro_int)fmax(1.0, ceil(len / ms->h_max - 1e-9));
+  if (ms->h_min >= ms->h_max) return (ro_int)ro_mesh_piece_intervals(len, ms);
   ro_int n = 0;
   double h = ms->h_min, sum = 0.0;
   while (sum < len * (1.0 - 1e-12)) {
@@ -62,11 +72,22 @@ ro_status ro_mesh_build(double s0, double s1, const double *breaks, ro_int nbrea
     return ro_error_set(err, RO_ERR_INPUT,
                         "mesh: h_max %g, h_min %g must be > 0 and growth %g > 1", ms->h_max,
                         ms->h_min, ms->growth);
-  ro_int total = 1;
-  double a = s0;
+  double est = 0.0, a = s0;
   for (ro_int k = 0; k <= nbreak; k++) {
     double b = k < nbreak ? breaks[k] : s1;
     if (!(b > a)) return ro_error_set(err, RO_ERR_INPUT, "mesh: breakpoints not increasing at %g", b);
+    est += ro_mesh_piece_intervals(b - a, ms);
+    a = b;
+  }
+  if (!(est <= RO_MESH_MAX_INTERVALS))
+    return ro_error_set(err, RO_ERR_INPUT,
+                        "mesh: h_max = %g m, h_min = %g m, growth = %g over %g m would need "
+                        "%.3g intervals (allowed at most %d)", ms->h_max, ms->h_min, ms->growth,
+                        s1 - s0, est, RO_MESH_MAX_INTERVALS);
+  ro_int total = 1;
+  a = s0;
+  for (ro_int k = 0; k <= nbreak; k++) {
+    double b = k < nbreak ? breaks[k] : s1;
     total += piece_count(b - a, ms);
     a = b;
   }

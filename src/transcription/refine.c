@@ -71,6 +71,12 @@ ro_status ro_colloc_refine(const ro_colloc *c, const double *eo, const double *e
     split(c, I, m, x, &n);
   }
   x[n - 1] = c->ocp->s1;
+  if (n - 1 > RO_MESH_MAX_INTERVALS) {
+    ro_free(x);
+    return ro_error_set(err, RO_ERR_INPUT, "mesh refinement: the refined mesh would need %d "
+                        "intervals (allowed at most %d; raise mesh_tol)", (int)(n - 1),
+                        RO_MESH_MAX_INTERVALS);
+  }
   *nodes = x;
   *nnodes = n;
   return RO_OK;

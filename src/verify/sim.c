@@ -145,12 +145,27 @@ static ro_status setup_roots(sim_ctx *c)
   return RO_OK;
 }
 
-static ro_status traj_alloc(sim_run *R, ro_int nbp)
+/* Rows of the stored trajectory (0: none), checked before anything is allocated. */
+static ro_status traj_rows(sim_run *R, ro_int nbp, ro_error *err)
+{
+  const ro_model *m = R->c.m;
+  if (R->set->ds_out <= 0) return RO_OK;
+  double rows = floor(R->s_end / R->set->ds_out) + 2.0 * nbp + 4.0;
+  double row_bytes = sizeof(double) * (3.0 + m->nx + m->ny) + sizeof(ro_geom);
+  if (!(rows <= RO_SIM_MAX_ROWS))
+    return ro_error_set(err, RO_ERR_INPUT,
+                        "simulation: ds_out = %g m over %g m would need %.3g trajectory rows, "
+                        "%.3g GB (allowed at most %d rows; ds_out = 0: none)", R->set->ds_out,
+                        R->s_end, rows, rows * row_bytes / 1e9, RO_SIM_MAX_ROWS);
+  R->cap = (ro_int)rows;
+  return RO_OK;
+}
+
+static ro_status traj_alloc(sim_run *R)
 {
   ro_traj *t = &R->res->traj;
   const ro_model *m = R->c.m;
   if (R->set->ds_out <= 0) return RO_OK;
-  R->cap = (ro_int)floor(R->s_end / R->set->ds_out) + 2 * nbp + 4;
   t->nx = m->nx, t->ny = m->ny;
   t->s = ro_calloc((size_t)R->cap, sizeof(double));
   t->x = ro_calloc((size_t)R->cap * m->nx, sizeof(double));
@@ -161,14 +176,14 @@ static ro_status traj_alloc(sim_run *R, ro_int nbp)
 }
 
 /* Work space sized from the model: arrays, outputs by kind, roots, KLU pattern. */
-static ro_status setup(sim_run *R, ro_int nbp)
+static ro_status setup(sim_run *R)
 {
   ro_status st = ro_sim_ctx_alloc_(&R->c);
   if (st == RO_OK) st = setup_roots(&R->c);
   if (st == RO_OK && R->set->linsol == RO_LINSOL_KLU &&
       !(R->c.klu = ro_csc_add_diag(R->c.m->pat_fx, 0)))
     st = RO_ERR_NOMEM;
-  if (st == RO_OK) st = traj_alloc(R, nbp);
+  if (st == RO_OK) st = traj_alloc(R);
   return st;
 }
 
@@ -451,7 +466,8 @@ ro_status ro_sim_run(const ro_model *m, const ro_route *r, const ro_sim_settings
   if (nbp > RO_SIM_MAX_BP)
     return ro_error_set(err, RO_ERR_INTERNAL, "simulation: %d breakpoints", (int)nbp);
   st = setup_means(&R, err);
-  if (st == RO_OK && (st = setup(&R, nbp)) != RO_OK)
+  if (st == RO_OK) st = traj_rows(&R, nbp, err);
+  if (st == RO_OK && (st = setup(&R)) != RO_OK)
     ro_error_set(err, st, "simulation: setup failed (%s)", ro_status_str(st));
   if (st == RO_OK && cv_setup(&R) != 0)
     st = ro_error_set(err, RO_ERR_NOMEM, "simulation: setup failed (%s)",
