@@ -50,6 +50,8 @@ static const bad_problem bad_problems[] = {
     {VEH "[route]\nradius = 600\ncant = 0\n", "cant", "cant", "length = rule: the rule gives 0 for cant = 0"},
     {OK "rail_spacing = 0.1\n", "cant", "cant", "cant / rail_spacing = 1.5 (allowed < 1)"},
     {OK "rail_spacing = 0\n", "rail_spacing", "rail_spacing", "out of range"},
+    {OK "rail_spacing = 1.435\n", "rail_spacing", "rail_spacing",
+     "rail_spacing = 1.435 m but the wagon2 parameters have 2 b0 = 1.5 m (allowed: equal"},
     {OK "straight = -1\n", "straight", "straight", "out of range (allowed (0, 10000])"},
     {OK "straight = 0\n", "straight", "straight", "out of range (allowed (0, 10000])"},
     {OK "straight = 1e12\n", "straight", "straight", "out of range"},

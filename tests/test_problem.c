@@ -110,7 +110,7 @@ static void test_every_key(void)
   char path[1024], sub[1024];
   snprintf(sub, sizeof sub, "%s/params", dir);
   CU_ASSERT_EQUAL_FATAL(mkdir(sub, 0777), 0);
-  CU_ASSERT_PTR_NOT_NULL(pk_write(sub, "w.ini", "[wagon2]\n"));
+  CU_ASSERT_PTR_NOT_NULL(pk_write(sub, "w.ini", "[wagon2]\nb0 = 0.7175\n"));
   CU_ASSERT_PTR_NOT_NULL(pk_write(dir, "my.opt", "tol 1e-8\n"));
   ro_status st = load_text("full.ini", full_text, &p, &err, path, sizeof path);
   if (st != RO_OK) fprintf(stderr, "%s\n", err.msg);

@@ -986,6 +986,14 @@ static const bad_vehicle bad_vehicles[] = {
     {VMIN VCAR VWS "[body ws2]\nkind = wheelset\nmass = 1e3\nIxx = 500\nIyy = 100\nIzz = 500\nx = -4\nr0 = 0.46\ncontact = c\ndofs = y z\n", "dofs", "a wheelset has y"},
     {VMIN VCAR VWS "[point p]\nbody = ws\nat = 0, 0, 1\n", "body", "not a wheelset"},
     {VMIN "[body car]\nkind = carbody\nmass = 1e4\nIxx = 1e4\nIyy = 1e5\nIzz = 1e5\nx = 0\n" VWS, "height", "missing"},
+    /* physical ranges (docs/vehicle-file.md) */
+    {VMIN "[body car]\nkind = carbody\nmass = 1e-300\nIxx = 1e4\nIyy = 1e5\nIzz = 1e5\nx = 0\nheight = 1.5\n" VWS, "mass", "1e-300 is out of range (allowed [10, 500000])"},
+    {VMIN "[body car]\nkind = carbody\nmass = 1e308\nIxx = 1e4\nIyy = 1e5\nIzz = 1e5\nx = 0\nheight = 1.5\n" VWS, "mass", "out of range"},
+    {VMIN VCAR "[body ws]\nkind = wheelset\nmass = 1e3\nIxx = 500\nIyy = 0\nIzz = 500\nx = 4\nr0 = 0.46\ncontact = c\n", "Iyy", "0 is out of range (allowed [1, 10000])"},
+    {VMIN VCAR "[body ws]\nkind = wheelset\nmass = 1e3\nIxx = 500\nIyy = 100\nIzz = 500\nx = 4\nr0 = 5\ncontact = c\n", "r0", "out of range (allowed [0.2, 0.7])"},
+    {VMIN VCAR VWS "[element e]\ntype = spring\nbodies = car ws\nat = 4, 1, 0.6\nkz = 1e300\nmirror = yes\n", "kz", "out of range (allowed [0, 1e+10])"},
+    {"[vehicle]\nname = t\n[contact c]\nlambda = 0.18\ndelta_f = 0.007\nf11 = 0\n"
+     "f22 = 1e7\nf23 = 1e4\nf33 = 20\nmu = 0.3\n" VCAR VWS, "f11", "out of range (allowed [100000, 1000000000])"},
 };
 
 static void test_bad_files(void)

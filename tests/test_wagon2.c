@@ -475,7 +475,34 @@ static void test_params(void)
   p = d;
   const char *f = write_tmp("bad", "[wagon2]\nm_b = 16000\nky = -5\n");
   CU_ASSERT_EQUAL(ro_wagon2_params_load(f, &p, &err), RO_ERR_INPUT);
-  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, ":3: ky: -5 is out of range (allowed [0, inf))"));
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, ":3: ky: -5 is out of range (allowed [1000, 1000000000])"));
+  /* physical ranges: each of these ran or failed late before (m_b = 1e-300: 1 000 003
+   * CVODES steps; m_b = 1e308: an internal error; zero springs and spin inertia) */
+  static const char *const bad[][2] = {
+      {"m_b = 1e-300", "m_b: 1e-300 is out of range (allowed [1000, 200000])"},
+      {"m_b = 1e308", "m_b: 1e308 is out of range (allowed [1000, 200000])"},
+      {"kz = 0", "kz: 0 is out of range (allowed [1000, 1000000000])"},
+      {"ky = 0", "ky: 0 is out of range"},
+      {"I_wy = 0", "I_wy: 0 is out of range (allowed [1, 10000])"},
+      {"mu = 0", "mu: 0 is out of range (allowed (0, 1])"},
+      {"b0 = 0.1", "b0: 0.1 is out of range (allowed [0.5, 1])"},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    char text[128], want[160];
+    snprintf(text, sizeof text, "[wagon2]\n%s\n", bad[i][0]);
+    snprintf(want, sizeof want, ":2: %s", bad[i][1]);
+    f = write_tmp("range", text);
+    p = d;
+    CU_ASSERT_EQUAL(ro_wagon2_params_load(f, &p, &err), RO_ERR_INPUT);
+    if (!strstr(err.msg, want)) fprintf(stderr, "\n%s: got '%s'\n", bad[i][0], err.msg);
+    CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, want));
+  }
+  /* a file without [wagon2] (empty, or only comments) is refused, not the defaults */
+  f = write_tmp("empty", "; nothing\n");
+  CU_ASSERT_EQUAL(ro_wagon2_params_load(f, &p, &err), RO_ERR_INPUT);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, ": no [wagon2] section"));
+  f = write_tmp("empty2", "");
+  CU_ASSERT_EQUAL(ro_wagon2_params_load(f, &p, &err), RO_ERR_INPUT);
   f = write_tmp("unknown", "[wagon2]\nmass = 16000\n");
   CU_ASSERT_EQUAL(ro_wagon2_params_load(f, &p, &err), RO_ERR_INPUT);
   CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, ":2: mass: unknown key"));

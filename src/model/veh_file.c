@@ -143,17 +143,17 @@ static ro_status read_contact(rd *r, const char *sec, const char *name)
   int mdl = 0;
   double gf;
   ro_status st = ro_ini_get_choice(r->ini, sec, "model", 0, 0, models, &mdl, r->err);
-  if (st == RO_OK) st = num(r, sec, "b0", 0, 0.75, ro_range_left_open(0, 2), &C->b0);
-  if (st == RO_OK) st = num(r, sec, "lambda", 1, 0, ro_range_left_open(0, 1), &C->lambda);
-  if (st == RO_OK) st = num(r, sec, "gamma_f_deg", 0, 70, ro_range_left_open(0, 89), &gf);
+  if (st == RO_OK) st = num(r, sec, "b0", 0, 0.75, ro_range_closed(0.5, 1.0), &C->b0);
+  if (st == RO_OK) st = num(r, sec, "lambda", 1, 0, ro_range_closed(0.01, 0.5), &C->lambda);
+  if (st == RO_OK) st = num(r, sec, "gamma_f_deg", 0, 70, ro_range_closed(10, 89), &gf);
   if (st == RO_OK) C->gamma_f = gf * RO_PI / 180.0;
   if (st == RO_OK) st = num(r, sec, "delta_f", 1, 0, ro_range_left_open(0, 0.1), &C->delta_f);
   if (st == RO_OK) st = num(r, sec, "w_f", 0, 0.0005, ro_range_left_open(0, 0.01), &C->w_f);
-  if (st == RO_OK) st = num(r, sec, "f11", 1, 0, ro_range_ge(0), &C->f11);
-  if (st == RO_OK) st = num(r, sec, "f22", 1, 0, ro_range_ge(0), &C->f22);
-  if (st == RO_OK) st = num(r, sec, "f23", 1, 0, ro_range_ge(0), &C->f23);
-  if (st == RO_OK) st = num(r, sec, "f33", 1, 0, ro_range_ge(0), &C->f33);
-  if (st == RO_OK) st = num(r, sec, "mu", 1, 0, ro_range_left_open(0, 2), &C->mu);
+  if (st == RO_OK) st = num(r, sec, "f11", 1, 0, ro_range_closed(1e5, 1e9), &C->f11);
+  if (st == RO_OK) st = num(r, sec, "f22", 1, 0, ro_range_closed(1e5, 1e9), &C->f22);
+  if (st == RO_OK) st = num(r, sec, "f23", 1, 0, ro_range_closed(0, 1e7), &C->f23);
+  if (st == RO_OK) st = num(r, sec, "f33", 1, 0, ro_range_closed(0, 1e5), &C->f33);
+  if (st == RO_OK) st = num(r, sec, "mu", 1, 0, ro_range_left_open(0, 1), &C->mu);
   return st;
 }
 
@@ -189,14 +189,18 @@ static ro_status read_body(rd *r, const char *sec, const char *name)
   int kind = 0;
   ro_status st = ro_ini_get_choice(r->ini, sec, "kind", 1, 0, kinds, &kind, r->err);
   B->kind = kind;
-  ro_range big = ro_range_gt(0);
-  if (st == RO_OK) st = num(r, sec, "mass", 1, 0, big, &B->m);
-  if (st == RO_OK) st = num(r, sec, "Ixx", 1, 0, big, &B->I[0]);
-  if (st == RO_OK) st = num(r, sec, "Iyy", 1, 0, kind == VB_WHEELSET ? ro_range_ge(0) : big, &B->I[1]);
-  if (st == RO_OK) st = num(r, sec, "Izz", 1, 0, big, &B->I[2]);
+  /* physical ranges (docs/vehicle-file.md): 10 kg to 500 t; a wheelset's spin inertia
+   * [1, 1e4] kg m^2 (0 dropped its gyroscopic moments silently) */
+  ro_range mass = ro_range_closed(10, 5e5), inertia = ro_range_closed(0.1, 1e8);
+  if (st == RO_OK) st = num(r, sec, "mass", 1, 0, mass, &B->m);
+  if (st == RO_OK) st = num(r, sec, "Ixx", 1, 0, inertia, &B->I[0]);
+  if (st == RO_OK)
+    st = num(r, sec, "Iyy", 1, 0, kind == VB_WHEELSET ? ro_range_closed(1, 1e4) : inertia, &B->I[1]);
+  if (st == RO_OK) st = num(r, sec, "Izz", 1, 0, inertia, &B->I[2]);
   if (st == RO_OK) st = num(r, sec, "x", 1, 0, ro_range_closed(-100, 100), &B->x);
   int ws = kind == VB_WHEELSET;
-  if (st == RO_OK) st = num(r, sec, ws ? "r0" : "height", 1, 0, ro_range_left_open(0, 10), &B->h);
+  ro_range hr = ws ? ro_range_closed(0.2, 0.7) : ro_range_left_open(0, 10);
+  if (st == RO_OK) st = num(r, sec, ws ? "r0" : "height", 1, 0, hr, &B->h);
   const ro_ini_entry *e = ro_ini_find(r->ini, sec, ws ? "height" : "r0");
   if (st == RO_OK && e) st = ro_ini_error(r->ini, e, r->err, "not a key of a %s (use %s)", kinds[kind], ws ? "r0" : "height");
   e = ro_ini_find(r->ini, sec, "contact");
@@ -280,12 +284,12 @@ static ro_status read_laws(rd *r, const char *sec, veh_elem *E)
     int ax = 0;
     st = ro_ini_get_choice(r->ini, sec, "axis", 1, 0, axs, &ax, r->err);
     E->axis = ax == 0 ? 0 : 2;
-    if (st == RO_OK) st = num(r, sec, "k", 0, 0, ro_range_ge(0), &E->kr);
-    if (st == RO_OK) st = num(r, sec, "c", 0, 0, ro_range_ge(0), &E->cr);
+    if (st == RO_OK) st = num(r, sec, "k", 0, 0, ro_range_closed(0, 1e10), &E->kr);
+    if (st == RO_OK) st = num(r, sec, "c", 0, 0, ro_range_closed(0, 1e10), &E->cr);
   }
   for (int i = 0; i < 3 && st == RO_OK && E->type != VE_ROTATIONAL; i++) {
-    st = num(r, sec, kk[i], 0, 0, ro_range_ge(0), &E->k[i]);
-    if (st == RO_OK) st = num(r, sec, ck[i], 0, 0, ro_range_ge(0), &E->c[i]);
+    st = num(r, sec, kk[i], 0, 0, ro_range_closed(0, 1e10), &E->k[i]);
+    if (st == RO_OK) st = num(r, sec, ck[i], 0, 0, ro_range_closed(0, 1e10), &E->c[i]);
   }
   int a = AX_MEAN;
   if (st == RO_OK) st = ro_ini_get_choice(r->ini, sec, "axes", 0, a, axes, &a, r->err);

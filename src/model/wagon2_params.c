@@ -22,28 +22,38 @@ ro_wagon2_params ro_wagon2_params_default(void)
   return p;
 }
 
-/* One parameter: INI key, field offset, allowed range (angles: degrees in the file). */
+/* One parameter: INI key, field offset, the range ro_wagon2_params_check allows (where
+ * the model is defined; the tests use zero springs and spin inertia) and the narrower
+ * physical range a parameter file is held to (docs/model.md, "Parameters"; angles:
+ * degrees in the file). */
 typedef struct param_desc {
   const char *key;
   size_t off;
   double lo, hi;
   int lo_open, hi_open;
+  double file_lo, file_hi; /* closed, except file_lo = 0 for mu, delta_f, w_f: open */
   double file_scale;  /* value in the struct = file value * file_scale */
 } param_desc;
 
-#define PD(k, lo, hi, lopen, hopen) {#k, offsetof(ro_wagon2_params, k), lo, hi, lopen, hopen, 1.0}
+#define PD(k, lo, hi, lopen, hopen, flo, fhi) \
+  {#k, offsetof(ro_wagon2_params, k), lo, hi, lopen, hopen, flo, fhi, 1.0}
+#define INF HUGE_VAL
 
 static const param_desc params[] = {
-    PD(m_b, 0, HUGE_VAL, 1, 0),    PD(I_bx, 0, HUGE_VAL, 1, 0),  PD(I_bz, 0, HUGE_VAL, 1, 0),
-    PD(H_b, 0, 10, 1, 0),          PD(m_w, 0, HUGE_VAL, 1, 0),   PD(I_wz, 0, HUGE_VAL, 1, 0),
-    PD(I_wy, 0, HUGE_VAL, 0, 0),   PD(r0, 0, 2, 1, 0),           PD(b0, 0, 2, 1, 0),
-    PD(a, 0, 50, 1, 0),            PD(kx, 0, HUGE_VAL, 0, 0),    PD(ky, 0, HUGE_VAL, 0, 0),
-    PD(kz, 0, HUGE_VAL, 0, 0),     PD(cx, 0, HUGE_VAL, 0, 0),    PD(cy, 0, HUGE_VAL, 0, 0),
-    PD(cz, 0, HUGE_VAL, 0, 0),     PD(d, 0, 5, 1, 0),            PD(H_p, 0, 10, 0, 0),
-    PD(f11, 0, HUGE_VAL, 1, 0),    PD(f22, 0, HUGE_VAL, 1, 0),   PD(f23, 0, HUGE_VAL, 0, 0),
-    PD(f33, 0, HUGE_VAL, 0, 0),    PD(mu, 0, 2, 1, 0),           PD(lambda, 0, 1, 1, 1),
-    {"gamma_f_deg", offsetof(ro_wagon2_params, gamma_f), 0, 89, 1, 0, RO_PI / 180.0},
-    PD(delta_f, 0, 0.1, 1, 0),     PD(w_f, 0, 0.01, 1, 0),
+    PD(m_b, 0, INF, 1, 0, 1e3, 2e5),   PD(I_bx, 0, INF, 1, 0, 1e2, 1e7),
+    PD(I_bz, 0, INF, 1, 0, 1e3, 1e8),  PD(H_b, 0, 10, 1, 0, 0.3, 5),
+    PD(m_w, 0, INF, 1, 0, 200, 5e3),   PD(I_wz, 0, INF, 1, 0, 10, 1e4),
+    PD(I_wy, 0, INF, 0, 0, 1, 1e4),    PD(r0, 0, 2, 1, 0, 0.2, 0.7),
+    PD(b0, 0, 2, 1, 0, 0.5, 1.0),      PD(a, 0, 50, 1, 0, 0.5, 20),
+    PD(kx, 0, INF, 0, 0, 1e3, 1e9),    PD(ky, 0, INF, 0, 0, 1e3, 1e9),
+    PD(kz, 0, INF, 0, 0, 1e3, 1e9),    PD(cx, 0, INF, 0, 0, 0, 1e7),
+    PD(cy, 0, INF, 0, 0, 0, 1e7),      PD(cz, 0, INF, 0, 0, 0, 1e7),
+    PD(d, 0, 5, 1, 0, 0.3, 2),         PD(H_p, 0, 10, 0, 0, 0, 5),
+    PD(f11, 0, INF, 1, 0, 1e5, 1e9),   PD(f22, 0, INF, 1, 0, 1e5, 1e9),
+    PD(f23, 0, INF, 0, 0, 0, 1e7),     PD(f33, 0, INF, 0, 0, 0, 1e5),
+    PD(mu, 0, 2, 1, 0, 0, 1),          PD(lambda, 0, 1, 1, 1, 0.01, 0.5),
+    {"gamma_f_deg", offsetof(ro_wagon2_params, gamma_f), 0, 89, 1, 0, 10, 89, RO_PI / 180.0},
+    PD(delta_f, 0, 0.1, 1, 0, 0, 0.05), PD(w_f, 0, 0.01, 1, 0, 0, 0.01),
 };
 #define NPARAM ((int)(sizeof params / sizeof params[0]))
 
@@ -55,6 +65,14 @@ static double *field(ro_wagon2_params *p, const param_desc *d)
 static ro_range range_of(const param_desc *d)
 {
   ro_range r = {d->lo, d->hi, d->lo_open, d->hi_open};
+  return r;
+}
+
+/* The physical range of a parameter file (a zero lower end is open: mu, delta_f, w_f
+ * must be positive; the dampers, f23, f33 and H_p may be 0). */
+static ro_range file_range_of(const param_desc *d)
+{
+  ro_range r = {d->file_lo, d->file_hi, d->file_lo == 0 && d->lo_open, 0};
   return r;
 }
 
@@ -97,10 +115,15 @@ ro_status ro_wagon2_params_load(const char *path, ro_wagon2_params *p, ro_error 
   ro_ini_key schema[NPARAM];
   for (int i = 0; i < NPARAM; i++) schema[i].section = "wagon2", schema[i].key = params[i].key;
   st = ro_ini_check_keys(ini, schema, NPARAM, err);
+  if (st == RO_OK && !ro_ini_has_section(ini, "wagon2")) /* not silently the defaults */
+    st = ro_error_set(err, RO_ERR_INPUT, "%s: no [wagon2] section (allowed: a [wagon2] section "
+                      "with the parameters of docs/model.md; absent keys take the defaults)",
+                      path);
   for (int i = 0; i < NPARAM && st == RO_OK; i++) {
     const param_desc *d = &params[i];
     double *f = field(p, d), v;
-    st = ro_ini_get_double(ini, "wagon2", d->key, 0, *f / d->file_scale, range_of(d), &v, err);
+    st = ro_ini_get_double(ini, "wagon2", d->key, 0, *f / d->file_scale, file_range_of(d), &v,
+                           err);
     if (st == RO_OK) *f = v * d->file_scale;
   }
   if (st == RO_OK) {

@@ -76,6 +76,7 @@ ro_status ro_problem_load(const char *path, ro_problem *p, ro_error *err)
   st = ro_ini_check_keys(ini, schema, (ro_int)(sizeof schema / sizeof schema[0]), err);
   ro_status (*const readers[])(ro_pb_reader *) = {
       ro_pb_read_meta,     ro_pb_read_curve,     ro_pb_read_vehicle, ro_pb_read_route,
+      ro_pb_check_vehicle,
       ro_pb_read_boundary, ro_pb_read_objective, ro_pb_read_numerics, ro_pb_check_sizes,  ro_pb_read_output};
   for (size_t i = 0; st == RO_OK && i < sizeof readers / sizeof readers[0]; i++)
     st = readers[i](&rd);

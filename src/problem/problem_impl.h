@@ -18,6 +18,7 @@ ro_status ro_pb_read_meta(ro_pb_reader *rd);        /* [problem]          read_m
 ro_status ro_pb_read_curve(ro_pb_reader *rd);       /* [curve]            read_curve.c */
 ro_status ro_pb_read_vehicle(ro_pb_reader *rd);     /* [vehicle]          read_vehicle.c */
 ro_status ro_pb_read_route(ro_pb_reader *rd);       /* [route]            read_route.c */
+ro_status ro_pb_check_vehicle(ro_pb_reader *rd);    /* wagon2's b0 vs rail_spacing  read_vehicle.c */
 ro_status ro_pb_read_boundary(ro_pb_reader *rd);    /* [boundary]         read_boundary.c */
 ro_status ro_pb_read_objective(ro_pb_reader *rd);   /* [objective], [constraints]  read_objective.c */
 ro_status ro_pb_read_numerics(ro_pb_reader *rd);    /* [collocation] [solver] [ipopt] [simulation]

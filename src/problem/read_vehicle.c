@@ -5,6 +5,7 @@
 #include "railopt/vehicle.h"
 #include "railopt/wagon2.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -50,6 +51,27 @@ ro_status ro_pb_read_vehicle(ro_pb_reader *rd)
                            &p->v, rd->err);
 }
 
+/* wagon2's b0 (the file's, or the default) against the route's rail_spacing = 2 b0:
+ * the cant angle asin(h / (2 b0)) and the contact geometry use the same points. */
+static int b0_matches(const ro_problem *p, const ro_wagon2_params *w)
+{
+  return fabs(2.0 * p->route.b0 - 2.0 * w->b0) <= 1e-9 * 2.0 * p->route.b0;
+}
+
+ro_status ro_pb_check_vehicle(ro_pb_reader *rd)
+{
+  ro_problem *p = rd->p;
+  if (strcmp(p->model, "wagon2") != 0) return RO_OK;
+  ro_wagon2_params w = ro_wagon2_params_default();
+  ro_status st = p->vehicle_file[0] ? ro_wagon2_params_load(p->vehicle_file, &w, rd->err) : RO_OK;
+  if (st != RO_OK || b0_matches(p, &w)) return st;
+  const ro_ini_entry *e = ro_ini_find(rd->ini, "route", "rail_spacing");
+  if (!e) e = ro_ini_find(rd->ini, "vehicle", "parameters");
+  return ro_ini_error(rd->ini, e, rd->err, "rail_spacing = %g m but the wagon2 parameters have "
+                      "2 b0 = %g m (allowed: equal, the distance between the contact points)",
+                      2.0 * p->route.b0, 2.0 * w.b0);
+}
+
 ro_status ro_problem_set_vehicle(ro_problem *p, const char *path, ro_error *err)
 {
   int kind = ro_vehicle_file_is_elements(path);
@@ -65,6 +87,10 @@ ro_status ro_problem_set_vehicle(ro_problem *p, const char *path, ro_error *err)
   } else {
     ro_wagon2_params w = ro_wagon2_params_default();
     st = ro_wagon2_params_load(path, &w, err);
+    if (st == RO_OK && !b0_matches(p, &w))
+      st = ro_error_set(err, RO_ERR_INPUT, "--vehicle %s: b0: 2 b0 = %g m but the problem's "
+                        "rail_spacing is %g m (allowed: equal)", path, 2.0 * w.b0,
+                        2.0 * p->route.b0);
   }
   if (st != RO_OK) return st;
   snprintf(p->model, sizeof p->model, "%s", kind ? "vehicle" : "wagon2");
