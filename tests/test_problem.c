@@ -127,6 +127,12 @@ static void test_every_key(void)
   CU_ASSERT_DOUBLE_EQUAL(p.route.Ls, 20.0, 0.0);
   CU_ASSERT_DOUBLE_EQUAL(p.route.La, 30.0, 0.0);
   CU_ASSERT_DOUBLE_EQUAL(p.route.b0, 1.435 / 2, 1e-15);
+  /* --vehicle with the shipped wagon2 (2 b0 = 1.5 m) against this rail_spacing: refused */
+  ro_problem q = p;
+  CU_ASSERT_EQUAL(ro_problem_set_vehicle(&q, tk_path("problems/vehicles/wagon2.ini"), &err),
+                  RO_ERR_INPUT);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "b0: 2 b0 = 1.5 m but the problem's rail_spacing is "
+                                         "1.435 m"));
   CU_ASSERT_EQUAL(p.initial, RO_INIT_COEFFICIENTS);
   CU_ASSERT_EQUAL(p.route.curve.ncoef, 9);
   CU_ASSERT_DOUBLE_EQUAL(p.route.curve.A[0], 0.1, 0.0);
