@@ -44,6 +44,19 @@ void ro_afile_abort(ro_afile *f);
  *  An existing folder is fine; an existing non-folder is an RO_ERR_IO error. */
 ro_status ro_mkdir_p(const char *path, ro_error *err);
 
+/** Make sure results can be written into folder dir before any work is done: create it
+ *  (ro_mkdir_p) and create and remove a temporary file in it.  RO_ERR_IO with the
+ *  folder's name and the reason otherwise. */
+ro_status ro_outdir_check(const char *dir, ro_error *err);
+
+/** Start a new run's outputs in folder dir (created): remove dir/names[k] for k = 0..n-1
+ *  in that order (put the commit marker, e.g. summary.json, first; a name may contain a
+ *  '/'), and every temporary file `.<name>.XXXXXX` that an interrupted ro_afile_open()
+ *  of one of these names left in dir.  A folder in place of a name is left (its write
+ *  will fail later).  Writers then write their files and the commit marker last, so that
+ *  a folder never shows one run's marker beside another run's files. */
+ro_status ro_outdir_clean(const char *dir, const char *const *names, int n, ro_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -67,9 +67,12 @@ ro_status ro_sim_write_csv(const char *path, const char *const *x_names,
 char *ro_sim_json(const ro_problem *p, const char *curve, const ro_sim_result *r,
                   const char *trajectory);
 
-/** Write the solve outputs into dir (created): summary.json, solution.csv (collocation
- *  points: s, states, outputs, geometry), simulation.csv (CVODES re-simulation) and
- *  history.csv (Ipopt iterations), each atomically. */
+/** Write the solve outputs into dir (created): solution.csv (collocation points: s,
+ *  states, outputs, geometry), simulation.csv (CVODES re-simulation), history.csv
+ *  (Ipopt iterations), warm_start.json (when r->warm) and last summary.json, the commit
+ *  marker, each atomically.  The previous run's files (and dir/polish/summary.json) and
+ *  temporary files are removed first (ro_outdir_clean), so that a failure part-way
+ *  leaves no summary.json beside files of another run (docs/cli.md, "Output folders"). */
 ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_result *r,
                           ro_error *err);
 

@@ -129,19 +129,17 @@ static ro_status make_jobs(sweep *w, const char *problems, const ro_case_list *a
   return RO_OK;
 }
 
-/* Remove what an earlier run left in the case folder, so that no stale result is read. */
-static void clean_dir(const char *dir)
+/* Remove what an earlier run left in the case folder, record.json (the case's commit
+ * marker) and summary.json first, and the temporary files of a killed run, so that no
+ * stale result is read (ro_outdir_clean). */
+static ro_status clean_dir(const char *dir, ro_error *err)
 {
   static const char *const files[] = {
-    "summary.json", "solution.csv", "simulation.csv", "history.csv", "solve.out", "solve.log",
-    "parabola.json", "parabola.log", "standard.json", "standard.log", "seed.json", "seed.log",
-    "printed_coefficients.ini", "simulation_parabola.csv", "simulation_standard.csv",
-    "simulation_coefficients.csv", "record.json"};
-  char path[RO_PATH_LEN + 64];
-  for (size_t k = 0; k < sizeof files / sizeof files[0]; k++) {
-    snprintf(path, sizeof path, "%s/%s", dir, files[k]);
-    unlink(path);
-  }
+    "record.json", "summary.json", "solution.csv", "simulation.csv", "history.csv",
+    "warm_start.json", "solve.out", "solve.log", "parabola.json", "parabola.log",
+    "standard.json", "standard.log", "seed.json", "seed.log", "printed_coefficients.ini",
+    "simulation_parabola.csv", "simulation_standard.csv", "simulation_coefficients.csv"};
+  return ro_outdir_clean(dir, files, (int)(sizeof files / sizeof files[0]), err);
 }
 
 /* The seed's printed optimum as a `--coefficients` file. */
@@ -212,8 +210,7 @@ static void start_job(sweep *w, slot *sl)
   job *j = &w->jobs[ji];
   ro_error err;
   j->t0 = now();
-  ro_status st = ro_mkdir_p(j->dir, &err);
-  if (st == RO_OK) clean_dir(j->dir);
+  ro_status st = clean_dir(j->dir, &err);
   if (st == RO_OK && j->need[RO_STEP_SEED]) st = write_printed(j, &err);
   int first = next_step(j, 0);
   if (st == RO_OK && j->loaded && first < RO_NSTEP) st = start_step(w, sl, ji, first, &err);

@@ -1,5 +1,5 @@
 /* Report of a solve: JSON summary and CSV files, written atomically (report.h;
- * docs/solve.md, "Outputs"). */
+ * docs/cli.md, "Output folders"). */
 #include "railopt/report.h"
 #include "report/json_util.h"
 #include "railopt/alloc.h"
@@ -112,7 +112,7 @@ static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
   cJSON *root = cJSON_CreateObject();
   if (!root) return NULL;
   cJSON_AddStringToObject(root, "problem", p->name);
-  cJSON_AddStringToObject(root, "file", p->path);
+  ro_json_add_path_(root, "file", p->path);
   if (p->case_number) cJSON_AddNumberToObject(root, "case", p->case_number);
   ro_json_add_vehicle_(root, p);
   cJSON_AddStringToObject(root, "method", r->method[0] ? r->method : "collocation");
@@ -218,16 +218,16 @@ static ro_status write_history(const char *dir, const ro_solve_info *info, ro_er
   return ro_afile_commit(f, err);
 }
 
-ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_result *r,
-                          ro_error *err)
+/* The files of a solve folder, the commit marker first (ro_outdir_clean); polish/'s
+ * marker too, since a new solve makes an earlier polish stale. */
+static const char *const design_files[] = {"summary.json", "solution.csv", "simulation.csv",
+                                           "history.csv", "warm_start.json",
+                                           "polish/summary.json"};
+
+/* The CSV files and warm_start.json of a solve: everything but the summary. */
+static ro_status write_data(const char *dir, const ro_design_result *r, ro_error *err)
 {
-  ro_status st = ro_mkdir_p(dir, err);
-  if (st != RO_OK) return st;
-  char *json = ro_design_json(p, r, NULL);
-  if (!json) return ro_error_set(err, RO_ERR_NOMEM, "report: out of memory");
-  st = write_text(dir, "summary.json", json, err);
-  ro_free(json);
-  if (st == RO_OK && r->traj.n) st = write_solution(dir, &r->traj, err);
+  ro_status st = r->traj.n ? write_solution(dir, &r->traj, err) : RO_OK;
   if (st == RO_OK) st = write_history(dir, &r->info, err);
   if (st == RO_OK && r->sim_opt.traj.n) {
     char path[1200];
@@ -235,5 +235,20 @@ ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_
     st = ro_sim_write_csv(path, (const char *const *)r->traj.x_names,
                           (const char *const *)r->traj.y_names, &r->sim_opt, err);
   }
+  if (st == RO_OK && r->warm) st = ro_warm_start_write(dir, r->warm, err);
+  return st;
+}
+
+ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_result *r,
+                          ro_error *err)
+{
+  ro_status st = ro_outdir_clean(dir, design_files,
+                                 (int)(sizeof design_files / sizeof design_files[0]), err);
+  if (st == RO_OK) st = write_data(dir, r, err);
+  if (st != RO_OK) return st;
+  char *json = ro_design_json(p, r, NULL);
+  if (!json) return ro_error_set(err, RO_ERR_NOMEM, "report: out of memory");
+  st = write_text(dir, "summary.json", json, err); /* last: the commit marker */
+  ro_free(json);
   return st;
 }

@@ -156,14 +156,17 @@ static ro_status write_json(const char *out, const ro_sweep_set *set, const ro_s
 
 ro_status ro_sweep_report_write(const char *out_dir, const ro_sweep_set *set, ro_error *err)
 {
-  ro_status st = ro_mkdir_p(out_dir, err);
+  static const struct { const char *name; writer_fn fn; } files[] = {
+    {"report.md", md}, {"table1.csv", csv_table1}, {"table2.csv", csv_table2},
+    {"table3.csv", csv_table3}, {"qf1.csv", csv_qf1}, {"timings.csv", csv_timings}};
+  /* sweep.json, written last, is the report's commit marker: the old one goes first */
+  static const char *const stale[] = {"sweep.json", "report.md", "table1.csv", "table2.csv",
+                                      "table3.csv", "qf1.csv", "timings.csv"};
+  ro_status st = ro_outdir_clean(out_dir, stale, (int)(sizeof stale / sizeof stale[0]), err);
   if (st != RO_OK) return st;
   ro_sweep_row_ *rows = ro_calloc((size_t)set->n + 1, sizeof *rows);
   if (!rows) return ro_error_set(err, RO_ERR_NOMEM, "report: out of memory");
   ro_sweep_rows_(set, rows);
-  static const struct { const char *name; writer_fn fn; } files[] = {
-    {"report.md", md}, {"table1.csv", csv_table1}, {"table2.csv", csv_table2},
-    {"table3.csv", csv_table3}, {"qf1.csv", csv_qf1}, {"timings.csv", csv_timings}};
   for (size_t k = 0; st == RO_OK && k < sizeof files / sizeof files[0]; k++)
     st = write_with(out_dir, files[k].name, files[k].fn, set, rows, err);
   if (st == RO_OK) st = write_json(out_dir, set, rows, err);

@@ -2,6 +2,7 @@
 #include "railopt/fileio.h"
 #include "railopt/alloc.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <stdlib.h>
@@ -153,4 +154,57 @@ ro_status ro_mkdir_p(const char *path, ro_error *err)
   if (st == RO_OK) st = make_one(d, path, err);
   ro_free(d);
   return st;
+}
+
+ro_status ro_outdir_check(const char *dir, ro_error *err)
+{
+  ro_status st = ro_mkdir_p(dir, err);
+  if (st != RO_OK) return st;
+  char path[1200];
+  snprintf(path, sizeof path, "%s/.probe.XXXXXX", dir);
+  int fd = mkstemp(path);
+  if (fd < 0)
+    return ro_error_set(err, RO_ERR_IO, "%s: cannot write in this folder: %s", dir,
+                        strerror(errno));
+  close(fd);
+  unlink(path);
+  return RO_OK;
+}
+
+/* 1 if entry is `.<name>.XXXXXX`, the temporary file of ro_afile_open for name. */
+static int is_temp_of(const char *entry, const char *name)
+{
+  size_t n = strlen(name);
+  return entry[0] == '.' && strncmp(entry + 1, name, n) == 0 && entry[1 + n] == '.' &&
+         strlen(entry + 2 + n) == 6;
+}
+
+/* Remove the temporary files of names[] that an interrupted writer left in dir. */
+static void remove_temps(const char *dir, const char *const *names, int n)
+{
+  DIR *d = opendir(dir);
+  if (!d) return;
+  char path[1200];
+  for (struct dirent *e; (e = readdir(d)) != NULL;)
+    for (int k = 0; k < n; k++)
+      if (!strchr(names[k], '/') && is_temp_of(e->d_name, names[k])) {
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        unlink(path);
+      }
+  closedir(d);
+}
+
+ro_status ro_outdir_clean(const char *dir, const char *const *names, int n, ro_error *err)
+{
+  ro_status st = ro_mkdir_p(dir, err);
+  if (st != RO_OK) return st;
+  char path[1200];
+  for (int k = 0; k < n; k++) {
+    snprintf(path, sizeof path, "%s/%s", dir, names[k]);
+    if (unlink(path) != 0 && errno != ENOENT && errno != EISDIR && errno != ENOTDIR)
+      return ro_error_set(err, RO_ERR_IO, "%s: cannot remove the previous run's file: %s",
+                          path, strerror(errno));
+  }
+  remove_temps(dir, names, n);
+  return RO_OK;
 }
