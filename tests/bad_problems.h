@@ -109,7 +109,10 @@ static const bad_problem bad_problems[] = {
     {OK "[solver]\nhessian = bfgs\n", "hessian", "hessian", "is not allowed (allowed: exact, limited-memory, forward, differences)"},
     {OK "[solver]\nprint_level = 13\n", "print_level", "print_level", "out of range (allowed integer in [0, 12])"},
     {OK "[solver]\nprogress = 2\n", "progress", "progress", "out of range"},
-    {OK "[solver]\noption_file = missing.opt\n", "option_file", "option_file", "cannot read"},
+    /* Ipopt's file options: refused without --allow-ipopt-files (issue 11, 14) */
+    {OK "[solver]\noption_file = missing.opt\n", "option_file", "option_file", "refused"},
+    {OK "[ipopt]\noutput_file = /tmp/x.log\n", "output_file", "output_file", "refused"},
+    {OK "[ipopt]\noption_file_name = x.opt\n", "option_file_name", "option_file_name", "refused"},
     {OK "[ipopt]\nBad-Key = 1\n", "Bad-Key", "Bad-Key", "not an Ipopt option name"},
     {OK "[ipopt]\nmu_strategy =\n", "mu_strategy", "mu_strategy", "empty value"},
     {OK "[simulation]\nrtol = 1e-2\n", "rtol", "rtol", "out of range (allowed [1e-12, 0.001])"},

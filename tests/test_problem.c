@@ -112,7 +112,9 @@ static void test_every_key(void)
   CU_ASSERT_EQUAL_FATAL(mkdir(sub, 0777), 0);
   CU_ASSERT_PTR_NOT_NULL(pk_write(sub, "w.ini", "[wagon2]\n"));
   CU_ASSERT_PTR_NOT_NULL(pk_write(dir, "my.opt", "tol 1e-8\n"));
-  ro_status st = load_text("full.ini", full_text, &p, &err, path, sizeof path);
+  snprintf(path, sizeof path, "%s", pk_write(dir, "full.ini", full_text));
+  /* [solver] option_file: only with the flag (issue 11, 14) */
+  ro_status st = ro_problem_load_flags(path, RO_LOAD_ALLOW_IPOPT_FILES, &p, &err);
   if (st != RO_OK) fprintf(stderr, "%s\n", err.msg);
   CU_ASSERT_EQUAL_FATAL(st, RO_OK);
   CU_ASSERT_STRING_EQUAL(p.name, "full-test");
@@ -184,7 +186,28 @@ static void test_every_key(void)
   CU_ASSERT_DOUBLE_EQUAL(p.sim.ds_out, 0.0, 0.0);
   CU_ASSERT_EQUAL(p.sim.max_steps, 5000);
   CU_ASSERT_DOUBLE_EQUAL(p.verify_rtol, 1e-11, 0.0);
-  CU_ASSERT_STRING_EQUAL(p.output_dir, "results/here");
+  snprintf(want, sizeof want, "%s/results/here", dir);  /* from the problem's folder */
+  CU_ASSERT_STRING_EQUAL(p.output_dir, want);
+}
+
+/* Issue 11, 14: with RO_LOAD_ALLOW_IPOPT_FILES, Ipopt's file options are taken from the
+ * problem file's folder (an absolute path as given); a missing option file is refused. */
+static void test_ipopt_file_paths(void)
+{
+  ro_problem p;
+  ro_error err;
+  char path[1024], want[1100];
+  snprintf(path, sizeof path, "%s", pk_write(dir, "files.ini", OK "[ipopt]\noutput_file = i.log\n"
+                                             "option_file_name = /abs/x.opt\n"));
+  CU_ASSERT_EQUAL_FATAL(ro_problem_load_flags(path, RO_LOAD_ALLOW_IPOPT_FILES, &p, &err), RO_OK);
+  CU_ASSERT_EQUAL_FATAL(p.solver.nopt, 2);
+  snprintf(want, sizeof want, "%s/i.log", dir);
+  CU_ASSERT_STRING_EQUAL(p.solver.opt[0].value, want);
+  CU_ASSERT_STRING_EQUAL(p.solver.opt[1].value, "/abs/x.opt");
+  CU_ASSERT_EQUAL(ro_problem_load(path, &p, &err), RO_ERR_INPUT);
+  snprintf(path, sizeof path, "%s", pk_write(dir, "miss.ini", OK "[solver]\noption_file = no.opt\n"));
+  CU_ASSERT_EQUAL(ro_problem_load_flags(path, RO_LOAD_ALLOW_IPOPT_FILES, &p, &err), RO_ERR_INPUT);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "cannot read"));
 }
 
 static void test_initial_curves(void)
@@ -389,6 +412,7 @@ int main(void)
   static CU_TestInfo tests[] = {
       {"minimal file and defaults", test_minimal_defaults},
       {"every key", test_every_key},
+      {"Ipopt file options: from the problem folder, only if allowed", test_ipopt_file_paths},
       {"initial curves and families", test_initial_curves},
       {"every family", test_families},
       {"every class of bad input", test_bad_inputs},

@@ -75,8 +75,9 @@ typedef struct ro_problem {
   ro_sim_settings sim;           /**< [simulation] */
   double verify_rtol;            /**< [simulation] verify_rtol: re-simulation of optima (1e-10) */
 
-  char output_dir[RO_PATH_LEN];  /**< [output] dir, resolved against the working directory
-                                      (default out/<name>) */
+  char output_dir[RO_PATH_LEN];  /**< [output] dir, resolved against the problem file's
+                                      folder (default out/<name>, from the working
+                                      directory) */
 } ro_problem;
 
 /** Defaults of every optional key (the problem is not valid until loaded). */
@@ -88,6 +89,19 @@ void ro_problem_default(ro_problem *p);
  *  Names of outputs and bounds are checked later against the model; their lines are
  *  kept.  *p owns no memory. */
 ro_status ro_problem_load(const char *path, ro_problem *p, ro_error *err);
+
+/** ro_problem_load_flags(): also accept the keys that make Ipopt read or write files of
+ *  the problem file's choosing, `[ipopt] output_file`, `[ipopt] option_file_name` and
+ *  `[solver] option_file` (`--allow-ipopt-files`, docs/problem-file.md, "Files a problem
+ *  file may name").  Their paths are taken from the problem file's folder. */
+#define RO_LOAD_ALLOW_IPOPT_FILES 1u
+
+/** ro_problem_load() with flags (RO_LOAD_ALLOW_IPOPT_FILES or 0).  Without that flag a
+ *  problem file that names one of Ipopt's file options is refused (RO_ERR_INPUT,
+ *  `file:line: key: ...`): a problem file written by someone else (a sweep folder)
+ *  reads and writes no file but its vehicle file and its results. */
+ro_status ro_problem_load_flags(const char *path, unsigned flags, ro_problem *p,
+                                ro_error *err);
 
 /** Unbalanced lateral acceleration on the arc, linearised:
  *  a_unb = v^2/R - g H/(2 b0), m/s^2 (docs/problem-file.md). */

@@ -62,6 +62,12 @@ static void folder_of(const char *path, char *dir, size_t len)
 
 ro_status ro_problem_load(const char *path, ro_problem *p, ro_error *err)
 {
+  return ro_problem_load_flags(path, 0u, p, err);
+}
+
+ro_status ro_problem_load_flags(const char *path, unsigned flags, ro_problem *p,
+                                ro_error *err)
+{
   ro_error_clear(err);
   ro_problem_default(p);
   if (strlen(path) >= sizeof p->path)
@@ -71,7 +77,7 @@ ro_status ro_problem_load(const char *path, ro_problem *p, ro_error *err)
   ro_ini *ini = NULL;
   ro_status st = ro_ini_load(path, &ini, err);
   if (st != RO_OK) return st;
-  ro_pb_reader rd = {ini, p, err, ""};
+  ro_pb_reader rd = {ini, p, err, "", flags};
   folder_of(path, rd.dir, sizeof rd.dir);
   st = ro_ini_check_keys(ini, schema, (ro_int)(sizeof schema / sizeof schema[0]), err);
   ro_status (*const readers[])(ro_pb_reader *) = {
@@ -105,6 +111,26 @@ ro_status ro_pb_copy(ro_pb_reader *rd, const ro_ini_entry *e, char *dst, size_t 
                         len - 1);
   snprintf(dst, len, "%s", e->value);
   return RO_OK;
+}
+
+ro_status ro_pb_join(ro_pb_reader *rd, const ro_ini_entry *e, char *dst, size_t len)
+{
+  char full[2 * RO_PATH_LEN];
+  if (e->value[0] == '/' || strcmp(rd->dir, ".") == 0) snprintf(full, sizeof full, "%s", e->value);
+  else snprintf(full, sizeof full, "%s/%s", rd->dir, e->value);
+  if (strlen(full) >= len)
+    return ro_ini_error(rd->ini, e, rd->err, "path too long (allowed up to %zu characters)",
+                        len - 1);
+  snprintf(dst, len, "%s", full);
+  return RO_OK;
+}
+
+ro_status ro_pb_ipopt_file(ro_pb_reader *rd, const ro_ini_entry *e)
+{
+  if (rd->flags & RO_LOAD_ALLOW_IPOPT_FILES) return RO_OK;
+  return ro_ini_error(rd->ini, e, rd->err, "an Ipopt file option is refused from a problem "
+                      "file (allowed: only with the command-line flag --allow-ipopt-files; "
+                      "docs/problem-file.md)");
 }
 
 ro_status ro_pb_path(ro_pb_reader *rd, const ro_ini_entry *e, char *dst, size_t len)

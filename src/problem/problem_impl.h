@@ -11,6 +11,7 @@ typedef struct ro_pb_reader {
   ro_problem *p;            /**< problem being filled */
   ro_error *err;            /**< error report */
   char dir[RO_PATH_LEN];    /**< folder of the problem file ("." if none) */
+  unsigned flags;           /**< RO_LOAD_ALLOW_IPOPT_FILES or 0 (ro_problem_load_flags) */
 } ro_pb_reader;
 
 /* Section readers, called in this order by ro_problem_load (problem.c). */
@@ -29,6 +30,11 @@ ro_status ro_pb_read_output(ro_pb_reader *rd);      /* [output]           read_m
 ro_status ro_pb_copy(ro_pb_reader *rd, const ro_ini_entry *e, char *dst, size_t len);
 /** Resolve a path value against the problem file's folder and require a readable file. */
 ro_status ro_pb_path(ro_pb_reader *rd, const ro_ini_entry *e, char *dst, size_t len);
+/** Resolve a path value against the problem file's folder (an absolute path is kept);
+ *  the file need not exist. */
+ro_status ro_pb_join(ro_pb_reader *rd, const ro_ini_entry *e, char *dst, size_t len);
+/** RO_OK if the flags allow Ipopt's file options, else `file:line: key: refused`. */
+ro_status ro_pb_ipopt_file(ro_pb_reader *rd, const ro_ini_entry *e);
 /** 1 if s is a name: a letter or '_' followed by letters, digits, '_'. */
 int ro_pb_is_name(const char *s);
 

@@ -69,5 +69,5 @@ ro_status ro_pb_read_output(ro_pb_reader *rd)
   }
   if (e->value[0] == '\0')
     return ro_ini_error(rd->ini, e, rd->err, "empty folder name (allowed: a folder path)");
-  return ro_pb_copy(rd, e, p->output_dir, sizeof p->output_dir);
+  return ro_pb_join(rd, e, p->output_dir, sizeof p->output_dir);
 }

@@ -74,6 +74,7 @@ static ro_status read_solver(ro_pb_reader *rd)
   if (st == RO_OK)
     st = ro_ini_get_int(ini, "solver", "progress", 0, s->progress, 0, 1, &s->progress, err);
   const ro_ini_entry *e = ro_ini_find(ini, "solver", "option_file");
+  if (st == RO_OK && e) st = ro_pb_ipopt_file(rd, e);
   if (st == RO_OK && e) st = ro_pb_path(rd, e, s->option_file, sizeof s->option_file);
   return st;
 }
@@ -103,7 +104,11 @@ static ro_status read_ipopt(ro_pb_reader *rd)
     if (e->value[0] == '\0')
       return ro_ini_error(rd->ini, e, rd->err, "empty value (allowed: a number or a word)");
     ro_ipopt_option *o = &s->opt[s->nopt];
-    ro_status st = ro_pb_copy(rd, e, o->value, sizeof o->value);
+    int file = strcmp(e->key, "output_file") == 0 || strcmp(e->key, "option_file_name") == 0;
+    ro_status st = file ? ro_pb_ipopt_file(rd, e) : RO_OK;
+    if (st == RO_OK)
+      st = file ? ro_pb_join(rd, e, o->value, sizeof o->value)  /* from the file's folder */
+                : ro_pb_copy(rd, e, o->value, sizeof o->value);
     if (st != RO_OK) return st;
     snprintf(o->key, sizeof o->key, "%s", e->key);
     o->line = e->line;
