@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include "railopt/version.h"
 
@@ -120,6 +121,38 @@ static void test_io_errors(void)
   snprintf(out, sizeof out, "%s/zboinski2021/case02.ini/geo.csv", tree); /* a file in the way */
   CU_ASSERT_EQUAL(run((const char *[]){"geometry", case2, "-o", out, NULL}, NULL, &err), 3);
   CU_ASSERT_EQUAL(pk_lines(err), 1);
+  free(err);
+}
+
+/* Exit status of `railopt ARGS > /dev/full` (stderr dropped). */
+static int run_full(const char *args)
+{
+  char cmd[1200];
+  snprintf(cmd, sizeof cmd, "\"%s\" %s > /dev/full 2> /dev/null", getenv("RAILOPT_CLI"), args);
+  int st = system(cmd);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+/* Usage rules of issue 11 (16, 19): a full stdout is exit 3, a repeated option and a
+ * fractional count are refused (exit 2, one line) instead of kept last or truncated. */
+static void test_usage_rules(void)
+{
+  char case2[600], cmd[800], *err;
+  snprintf(case2, sizeof case2, "%s/zboinski2021/case02.ini", tree);
+  CU_ASSERT_EQUAL(run_full("solve --help"), 3);
+  snprintf(cmd, sizeof cmd, "geometry %s", case2);
+  CU_ASSERT_EQUAL(run_full(cmd), 3);
+  CU_ASSERT_EQUAL(run((const char *[]){"geometry", case2, "--ds", "1", "--ds", "2", NULL}, NULL,
+                      &err), 2);
+  CU_ASSERT_EQUAL(pk_lines(err), 1);
+  CU_ASSERT_PTR_NOT_NULL(err ? strstr(err, "given twice") : NULL);
+  free(err);
+  CU_ASSERT_EQUAL(run((const char *[]){"solve", case2, "-o", "a", "--output=b", NULL}, NULL,
+                      &err), 2);
+  CU_ASSERT_EQUAL(pk_lines(err), 1);
+  free(err);
+  CU_ASSERT_EQUAL(run((const char *[]){"shoot", case2, "--max-evals", "1.5", NULL}, NULL, &err), 2);
+  CU_ASSERT_PTR_NOT_NULL(err ? strstr(err, "--max-evals: 1.5 is not an integer") : NULL);
   free(err);
 }
 
@@ -291,6 +324,7 @@ int main(void)
       {"usage and exit codes", test_usage},
       {"every class of bad input: exit 2, one line", test_bad_files},
       {"input/output errors: exit 3", test_io_errors},
+      {"full stdout, repeated options, integer counts", test_usage_rules},
       {"cases --json vs Table 1", test_cases_json},
       {"geometry CSV", test_geometry_csv},
       CU_TEST_INFO_NULL,

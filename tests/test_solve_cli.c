@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 static const char *dir;
 static char tree[600];
@@ -215,6 +216,157 @@ first:
   free(so), free(se);
 }
 
+/* The coarse case 2 stopped after 2 iterations: every file written, in a second. */
+#define QUICK "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 2\n[solver]\nmax_iter = 2\n"
+
+static void put(const char *d, const char *name, const char *text)
+{
+  CU_ASSERT_PTR_NOT_NULL(pk_write(d, name, text));
+}
+
+/* Issue 11, 13: a new run that fails at its first CSV leaves no summary.json (the commit
+ * marker, written last) beside the previous run's files, and none of them either; the
+ * temporary file of a killed run is removed. */
+static void test_no_mixed_runs(void)
+{
+  const char *f = variant("c2mix", QUICK);
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  char out[700], blocker[800];
+  snprintf(out, sizeof out, "%s/out_mix", dir);
+  snprintf(blocker, sizeof blocker, "%s/solution.csv", out);
+  CU_ASSERT_EQUAL_FATAL(mkdir(out, 0777), 0);
+  CU_ASSERT_EQUAL_FATAL(mkdir(blocker, 0777), 0);  /* a folder: its rename fails, even as root */
+  put(blocker, "x", "x\n");
+  put(out, "summary.json", "{\"status\": \"converged\", \"old\": true}\n");
+  put(out, "history.csv", "old\n");
+  put(out, "simulation.csv", "old\n");
+  put(out, ".summary.json.Ab12Cd", "{\n");  /* left by a killed writer */
+  const char *args[] = {"solve", f, "--json", "--quiet", "-o", out, NULL};
+  char *so = NULL, *se = NULL;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 3);
+  CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "solution.csv"));
+  struct stat sb;
+  char p[900];
+  const char *gone[] = {"summary.json", "history.csv", "simulation.csv", ".summary.json.Ab12Cd"};
+  for (int k = 0; k < 4; k++) {
+    snprintf(p, sizeof p, "%s/%s", out, gone[k]);
+    CU_ASSERT_NOT_EQUAL(stat(p, &sb), 0);
+  }
+  free(so), free(se);
+}
+
+/* Issue 11, 19: an output folder that cannot be written is found before the solve:
+ * exit 3, no report. */
+static void test_unwritable_output(void)
+{
+  const char *f = variant("c2unwr", QUICK);
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  char out[700];
+  put(dir, "plainfile", "x\n");
+  snprintf(out, sizeof out, "%s/plainfile/sub", dir);
+  const char *args[] = {"solve", f, "-o", out, NULL};
+  char *so = NULL, *se = NULL;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 3);
+  CU_ASSERT_EQUAL(so ? pk_lines(so) : -1, 0);       /* nothing solved, nothing reported */
+  CU_ASSERT_EQUAL(se ? pk_lines(se) : -1, 1);
+  CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "plainfile") ? se : NULL);
+  free(so), free(se);
+}
+
+/* Issue 11, 7: summary.json names the problem by an absolute path, so `railopt plot DIR`
+ * works from another folder; a missing problem file names --problem. */
+static void test_plot_elsewhere(void)
+{
+  CU_ASSERT_PTR_NOT_NULL_FATAL(variant("c2plot", QUICK));
+  char out[700], cwd[700];
+  snprintf(out, sizeof out, "%s/out_plot", dir);
+  CU_ASSERT_PTR_NOT_NULL_FATAL(getcwd(cwd, sizeof cwd));
+  CU_ASSERT_EQUAL_FATAL(chdir(tree), 0);
+  const char *args[] = {"solve", "zboinski2021/c2plot.ini", "--quiet", "-o", out, NULL};
+  char *so = NULL, *se = NULL;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 1);  /* 2 iterations: not converged */
+  free(so), free(se);
+  cJSON *j = summary(out);
+  const cJSON *file = j ? cJSON_GetObjectItem(j, "file") : NULL;
+  CU_ASSERT_TRUE(cJSON_IsString(file) && file->valuestring[0] == '/');
+  cJSON_Delete(j);
+  CU_ASSERT_EQUAL(chdir(dir), 0);                /* another folder */
+  const char *plot[] = {"plot", out, "--format", "svg", NULL};
+  int rc = pk_run(plot, &so, &se);
+  CU_ASSERT(rc == 0 || rc == 4);                 /* 4: no gnuplot; the data were read */
+  if (rc != 0 && rc != 4) fprintf(stderr, "%s", se ? se : "");
+  free(so), free(se);
+  char moved[800];
+  snprintf(moved, sizeof moved, "%s/zboinski2021/c2plot.ini", tree);
+  CU_ASSERT_EQUAL(remove(moved), 0);
+  CU_ASSERT_EQUAL(pk_run(plot, &so, &se), 3);  /* an unreadable problem file: I/O */
+  CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "--problem") ? se : NULL);
+  free(so), free(se);
+  CU_ASSERT_EQUAL(chdir(cwd), 0);
+}
+
+/* Issue 11, 16: stdout is the JSON only, whatever Ipopt prints; options that would be
+ * ignored together are refused. */
+static void test_json_only(void)
+{
+  const char *f = variant("c2loud", QUICK "print_level = 5\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  char out[700];
+  snprintf(out, sizeof out, "%s/out_loud", dir);
+  const char *args[] = {"solve", f, "--json", "--quiet", "-o", out, NULL};
+  char *so = NULL, *se = NULL;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 1);
+  cJSON *j = so ? cJSON_Parse(so) : NULL;
+  CU_ASSERT_PTR_NOT_NULL(j);
+  CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "Ipopt") ? se : NULL);  /* Ipopt's log: stderr */
+  cJSON_Delete(j);
+  free(so), free(se);
+  const char *g = variant("c2badopt", "[ipopt]\nno_such_option = 3\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(g);
+  const char *a2[] = {"solve", g, "--json", "--quiet", "-o", out, NULL};
+  CU_ASSERT_EQUAL(pk_run(a2, &so, &se), 2);
+  CU_ASSERT_EQUAL(so ? pk_lines(so) : -1, 0);
+  free(so), free(se);
+  const char *combos[][8] = {{"solve", f, "--mesh-study", "--json", NULL},
+                             {"solve", f, "--mesh-study", "-o", out, NULL},
+                             {"solve", f, "--check-derivatives", "--mesh-study", "--polish", NULL},
+                             {"solve", f, "--check-derivatives", "--json", NULL}};
+  for (int k = 0; k < 4; k++) {
+    CU_ASSERT_EQUAL(pk_run(combos[k], &so, &se), 2);
+    CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "cannot be combined") ? se : NULL);
+    CU_ASSERT_EQUAL(so ? pk_lines(so) : -1, 0);
+    free(so), free(se);
+  }
+}
+
+/* Issue 11, 14: Ipopt's file options are refused from a problem file (file:line, exit 2)
+ * unless --allow-ipopt-files; then their paths are taken from the problem's folder. */
+static void test_ipopt_files(void)
+{
+  const char *keys[] = {"[ipopt]\noutput_file = ipopt_c2.log\n",
+                        "[ipopt]\noption_file_name = my.opt\n"};
+  for (int k = 0; k < 2; k++) {
+    const char *f = variant("c2file", keys[k]);
+    CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+    const char *args[] = {"solve", f, "--quiet", NULL};
+    char *so = NULL, *se = NULL;
+    CU_ASSERT_EQUAL(pk_run(args, &so, &se), 2);
+    CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "c2file.ini:") && strstr(se, "--allow-ipopt-files") ? se : NULL);
+    CU_ASSERT_EQUAL(se ? pk_lines(se) : -1, 1);
+    free(so), free(se);
+  }
+  const char *f = variant("c2file", QUICK "[ipopt]\noutput_file = ipopt_c2.log\n");
+  char out[700], log[800];
+  snprintf(out, sizeof out, "%s/out_file", dir);
+  snprintf(log, sizeof log, "%s/zboinski2021/ipopt_c2.log", tree);
+  const char *args[] = {"solve", f, "--quiet", "--allow-ipopt-files", "-o", out, NULL};
+  char *so = NULL, *se = NULL;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 1);
+  struct stat sb;
+  CU_ASSERT_EQUAL(stat(log, &sb), 0);  /* beside the problem file, not in the working folder */
+  free(so), free(se);
+}
+
 int main(void)
 {
   CU_TestInfo tests[] = {{"converged: JSON and files", test_converged},
@@ -223,6 +375,11 @@ int main(void)
                          {"--check-derivatives", test_check_derivatives},
                          {"--polish: shooting from the optimum", test_polish},
                          {"a bound infeasible on the arc: hint", test_bound_hint},
+                         {"a failed write leaves no summary beside old files", test_no_mixed_runs},
+                         {"unwritable -o: exit 3 before solving", test_unwritable_output},
+                         {"plot DIR from another folder", test_plot_elsewhere},
+                         {"--json: stdout is JSON only; ignored combinations refused", test_json_only},
+                         {"Ipopt's file options need --allow-ipopt-files", test_ipopt_files},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"solve cli", setup, cleanup, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

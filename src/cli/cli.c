@@ -3,6 +3,7 @@
 
 #include <stdarg.h>
 #include <string.h>
+#include <unistd.h>
 
 int cli_exit_code(ro_status st)
 {
@@ -54,10 +55,13 @@ static const cli_opt *find_opt(const cli_spec *spec, const char *arg, const char
   return NULL;
 }
 
+int cli_allow_ipopt_files = 0;
+
 int cli_parse(const cli_spec *spec, int argc, char **argv, const char **pos, int *npos)
 {
   *npos = 0;
   int only_pos = 0;
+  unsigned char seen[64] = {0}; /* options given so far, by index in spec->opts */
   for (int i = 1; i < argc; i++) {
     const char *a = argv[i];
     if (only_pos || a[0] != '-' || strcmp(a, "-") == 0) {
@@ -74,9 +78,16 @@ int cli_parse(const cli_spec *spec, int argc, char **argv, const char **pos, int
       fputs(spec->usage, stdout);
       return CLI_EXIT_OK;
     }
+    if (strcmp(a, "--allow-ipopt-files") == 0) {
+      cli_allow_ipopt_files = 1;
+      continue;
+    }
     const char *val;
     const cli_opt *o = find_opt(spec, a, &val);
     if (!o) return cli_usage_error(spec->cmd, "unknown option '%s'", a);
+    size_t k = (size_t)(o - spec->opts);
+    if (k < sizeof seen && seen[k]++)
+      return cli_usage_error(spec->cmd, "option --%s given twice (allowed once)", o->name);
     if (!o->value) {
       *o->flag = 1;
       continue;
@@ -114,12 +125,24 @@ static ro_status make_parent(const char *path, ro_error *err)
   return ro_mkdir_p(dir, err);
 }
 
+/* The previous run's file at path and the temporary files a killed run left beside it
+ * (ro_outdir_clean). */
+static ro_status remove_stale(const char *path, ro_error *err)
+{
+  const char *slash = strrchr(path, '/');
+  char dir[1024];
+  snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - path) : 1, slash ? path : ".");
+  const char *name = slash ? slash + 1 : path;
+  return ro_outdir_clean(slash == path ? "/" : dir, &name, 1, err);
+}
+
 ro_status cli_output_open(const char *path, FILE **fp, ro_afile **af, ro_error *err)
 {
   *af = NULL;
   *fp = stdout;
   if (!path || strcmp(path, "-") == 0) return RO_OK;
   ro_status st = make_parent(path, err);
+  if (st == RO_OK) st = remove_stale(path, err);
   if (st == RO_OK) st = ro_afile_open(path, af, err);
   if (st == RO_OK) *fp = (*af)->fp;
   return st;
@@ -136,7 +159,27 @@ ro_status cli_output_close(FILE *fp, ro_afile *af, ro_error *err)
 int cli_load_problem(const char *path, const char *vehicle, ro_problem *p)
 {
   ro_error err;
-  if (ro_problem_load(path, p, &err) != RO_OK) return cli_fail(&err);
+  unsigned flags = cli_allow_ipopt_files ? RO_LOAD_ALLOW_IPOPT_FILES : 0u;
+  if (ro_problem_load_flags(path, flags, p, &err) != RO_OK) return cli_fail(&err);
   if (vehicle && ro_problem_set_vehicle(p, vehicle, &err) != RO_OK) return cli_fail(&err);
   return CLI_GO;
+}
+
+int cli_stdout_divert(void)
+{
+  fflush(stdout);
+  int saved = dup(STDOUT_FILENO);
+  if (saved >= 0 && dup2(STDERR_FILENO, STDOUT_FILENO) < 0) {
+    close(saved);
+    saved = -1;
+  }
+  return saved;
+}
+
+void cli_stdout_restore(int saved)
+{
+  fflush(stdout);
+  if (saved < 0) return;
+  dup2(saved, STDOUT_FILENO);
+  close(saved);
 }

@@ -80,7 +80,12 @@ int cli_number(const char *cmd, const char *opt, const char *text, ro_range r, d
  *  (its folder is created).  *af is NULL for stdout. */
 ro_status cli_output_open(const char *path, FILE **fp, ro_afile **af, ro_error *err);
 
-/** Load the problem file at path; when vehicle is not NULL, replace the problem's
+/** Set by `--allow-ipopt-files`, which every command accepts (cli_parse): problem files
+ *  may then name Ipopt's file options (RO_LOAD_ALLOW_IPOPT_FILES, docs/cli.md). */
+extern int cli_allow_ipopt_files;
+
+/** Load the problem file at path (ro_problem_load_flags, RO_LOAD_ALLOW_IPOPT_FILES when
+ *  cli_allow_ipopt_files); when vehicle is not NULL, replace the problem's
  *  vehicle by that file (`--vehicle FILE`, relative to the working directory).
  *  Returns CLI_GO, or the exit code after printing the error. */
 int cli_load_problem(const char *path, const char *vehicle, ro_problem *p);
@@ -89,6 +94,15 @@ int cli_load_problem(const char *path, const char *vehicle, ro_problem *p);
 #define CLI_VEHICLE_HELP                                                                  \
   "  --vehicle FILE       replace the problem's vehicle by FILE (a vehicle file or a\n"    \
   "                       wagon2 parameter file; path from the working directory)\n"
+
+/** Send standard output to standard error until cli_stdout_restore(): around library
+ *  calls that run Ipopt, whose own log and messages go to stdout, so that stdout holds
+ *  only the command's report or JSON (docs/cli.md).  Returns the saved descriptor (-1
+ *  if stdout could not be diverted, which cli_stdout_restore() accepts). */
+int cli_stdout_divert(void);
+
+/** Undo cli_stdout_divert(saved). */
+void cli_stdout_restore(int saved);
 
 /** Finish the output of cli_output_open(): commit the file (or flush stdout). */
 ro_status cli_output_close(FILE *fp, ro_afile *af, ro_error *err);

@@ -100,7 +100,9 @@ int cli_cmd_compare(int argc, char **argv)
   ro_error err;
   if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
   signal(SIGINT, on_sigint);
+  int saved = cli_stdout_divert();
   ro_status st = ro_compare_run(&p, &o, &r, &err);
+  cli_stdout_restore(saved);
   signal(SIGINT, SIG_DFL);
   if (st != RO_OK) return cli_fail(&err);
   char *txt = ro_compare_json(&p, &r);

@@ -101,6 +101,8 @@ static int read_options(const char *method, const char *rtol, const char *evals,
     return rc;
   if (evals && (rc = cli_number("shoot", "max-evals", evals, ro_range_closed(1, 1e9), &v)) != CLI_GO)
     return rc;
+  if (evals && v != floor(v))
+    return cli_usage_error("shoot", "--max-evals: %s is not an integer (allowed [1, 1e+09])", evals);
   if (evals) o->max_evals = (long)v;
   if (step && (rc = cli_number("shoot", "nm-step", step, ro_range_left_open(0, 10), &o->nm_step)) != CLI_GO)
     return rc;
@@ -146,10 +148,13 @@ int cli_cmd_shoot(int argc, char **argv)
   static ro_problem p;
   ro_error err;
   if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
+  if (ro_outdir_check(out ? out : p.output_dir, &err) != RO_OK) return cli_fail(&err);
   signal(SIGINT, on_sigint);
   ro_design_result r;
+  int saved = cli_stdout_divert();
   ro_status st = ro_shoot_solve(&p, &o, quiet || !p.solver.progress ? NULL : progress, stderr,
                                 &r, &err);
+  cli_stdout_restore(saved);
   signal(SIGINT, SIG_DFL);
   if (st != RO_OK) {
     ro_design_result_clear(&r);

@@ -18,6 +18,7 @@
 static const char usage[] =
     "usage: railopt solve FILE [--vehicle FILE] [--json] [-o DIR] [--check-derivatives]\n"
     "                     [--mesh-study] [--polish] [--warm-start DIR] [--quiet]\n"
+    "                     [--allow-ipopt-files]\n"
     "\n"
     "Solves the problem by direct collocation and Ipopt, then verifies the optimum:\n"
     "residuals recomputed from the raw problem, boundary conditions, KKT residuals, and\n"
@@ -38,10 +39,16 @@ static const char usage[] =
     "                       folder: its curve, mesh and multipliers; a neighbouring case on\n"
     "                       the same route topology will do; docs/collocation.md 14)\n"
     "  --quiet              no progress log\n"
+    "  --allow-ipopt-files  let the problem file name Ipopt's files ([ipopt] output_file,\n"
+    "                       option_file_name, [solver] option_file; refused otherwise)\n"
+    "--check-derivatives and --mesh-study write no files and take none of --json, -o,\n"
+    "--polish, --warm-start (nor each other).  Ipopt's own output (print_level, messages\n"
+    "on rejected options) goes to stderr: stdout holds the report or the JSON only.\n"
     "Exit status: 0 converged (and polished), 1 not converged or verification failed,\n"
     "2 bad input (also a problem --polish cannot shoot: path bounds, other objectives),\n"
-    "3 input/output or internal error.  Ctrl-C stops Ipopt cleanly at its next iteration;\n"
-    "the last iterate is written, marked not converged.\n";
+    "3 input/output or internal error (also an output folder that cannot be written,\n"
+    "found before solving, and a failed write to standard output).  Ctrl-C stops Ipopt\n"
+    "cleanly at its next iteration; the last iterate is written, marked not converged.\n";
 
 static void on_sigint(int sig)
 {
@@ -134,7 +141,9 @@ static int run_check(const ro_problem *p)
   ro_design_options opt = {1, 1e-9, 1, NULL, 0};
   ro_design_result r;
   ro_error err;
+  int saved = cli_stdout_divert();
   ro_status st = ro_design_solve(p, &opt, NULL, NULL, &r, &err);
+  cli_stdout_restore(saved);
   if (st != RO_OK) {
     ro_design_result_clear(&r);
     return cli_fail(&err);
@@ -157,7 +166,10 @@ static int run_mesh_study(const ro_problem *p)
 {
   ro_mesh_level lev[3];
   ro_error err;
-  if (ro_design_mesh_study(p, 3, lev, &err) != RO_OK) return cli_fail(&err);
+  int saved = cli_stdout_divert();
+  ro_status st = ro_design_mesh_study(p, 3, lev, &err);
+  cli_stdout_restore(saved);
+  if (st != RO_OK) return cli_fail(&err);
   printf("%8s %8s %8s %-10s %5s %16s %16s %7s %8s\n", "h_max", "h_min", "vars", "status", "iter",
          "objective", "CVODES", "order", "time/s");
   for (int k = 0; k < 3; k++)
@@ -201,12 +213,31 @@ static int run_polish(const ro_problem *p, const ro_design_result *r, const char
   snprintf(sub, sizeof sub, "%s/polish", dir);
   ro_shoot_options o = ro_shoot_options_default();
   signal(SIGINT, on_sigint);
+  int saved = cli_stdout_divert();
   ro_status st = ro_shoot_polish(p, r, &o, quiet || !p->solver.progress ? NULL : progress,
                                  stderr, pol, &err);
+  cli_stdout_restore(saved);
   signal(SIGINT, SIG_DFL);
   if (st != RO_OK) return cli_fail(&err);
   if (ro_design_write(sub, p, pol, &err) != RO_OK) return cli_fail(&err);
   return CLI_EXIT_OK;
+}
+
+/* --check-derivatives and --mesh-study print their own tables and write no files: the
+ * options they would ignore are refused rather than dropped (docs/cli.md). */
+static int refuse_ignored(int check, int study, int json, const char *out, int polish,
+                          const char *warm)
+{
+  if (!check && !study) return CLI_GO;
+  const char *mode = check ? "--check-derivatives" : "--mesh-study";
+  const struct { int given; const char *name; } other[] = {
+      {check && study, "--mesh-study"}, {json, "--json"}, {out != NULL, "-o/--output"},
+      {polish, "--polish"}, {warm != NULL, "--warm-start"}};
+  for (size_t k = 0; k < sizeof other / sizeof other[0]; k++)
+    if (other[k].given)
+      return cli_usage_error("solve", "%s cannot be combined with %s (it would be ignored)",
+                             mode, other[k].name);
+  return CLI_GO;
 }
 
 int cli_cmd_solve(int argc, char **argv)
@@ -224,29 +255,32 @@ int cli_cmd_solve(int argc, char **argv)
   const cli_spec spec = {"solve", usage, opts, 8, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
+  if ((rc = refuse_ignored(check, study, json, out, polish, warm_dir)) != CLI_GO) return rc;
   static ro_problem p;
   ro_error err;
   if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
   if (check) return run_check(&p);
   if (study) return run_mesh_study(&p);
   if (polish && ro_shoot_check(&p, &err) != RO_OK) return cli_fail(&err);  /* before solving */
+  const char *dir = out ? out : p.output_dir;
+  if (ro_outdir_check(dir, &err) != RO_OK) return cli_fail(&err);         /* before solving */
   ro_warm_start *warm = NULL;
   if (warm_dir && ro_warm_start_load(warm_dir, &warm, &err) != RO_OK) return cli_fail(&err);
   ro_design_options dopt = {0, 0, 0, warm, 1};
   signal(SIGINT, on_sigint);
   ro_design_result r, pol;
   memset(&pol, 0, sizeof pol);
+  int saved = cli_stdout_divert();
   ro_status st = ro_design_solve(&p, &dopt, quiet || !p.solver.progress ? NULL : progress,
                                  stderr, &r, &err);
+  cli_stdout_restore(saved);
   signal(SIGINT, SIG_DFL);
   ro_warm_start_free(warm);
   if (st != RO_OK) {
     ro_design_result_clear(&r);
     return cli_fail(&err);
   }
-  const char *dir = out ? out : p.output_dir;
   ro_status wst = ro_design_write(dir, &p, &r, &err);
-  if (wst == RO_OK && r.warm) wst = ro_warm_start_write(dir, r.warm, &err); /* --warm-start */
   int conv = r.converged && r.sim_opt.ok, prc = CLI_EXIT_OK, polished = 0;
   if (wst == RO_OK && polish && conv) {
     prc = run_polish(&p, &r, dir, quiet, &pol);

@@ -22,6 +22,15 @@ static void usage(FILE *out)
                "2 bad input or usage, 3 input/output or internal error.\n");
 }
 
+/* Exit code rc of command cmd, or 3 when its standard output could not be written
+ * (a full disk, `> /dev/full`): a report that did not arrive is an I/O error. */
+static int finish_stdout(const char *cmd, int rc)
+{
+  if (fflush(stdout) == 0 && !ferror(stdout)) return rc;
+  fprintf(stderr, "railopt %s: standard output: write failed\n", cmd);
+  return CLI_EXIT_ERROR;
+}
+
 int main(int argc, char **argv)
 {
   if (argc < 2) {
@@ -38,7 +47,7 @@ int main(int argc, char **argv)
     return CLI_EXIT_OK;
   }
   for (const cli_command *c = cli_commands; c->name; c++)
-    if (strcmp(c->name, cmd) == 0) return c->run(argc - 1, argv + 1);
+    if (strcmp(c->name, cmd) == 0) return finish_stdout(cmd, c->run(argc - 1, argv + 1));
   fprintf(stderr, "railopt: unknown command '%s' (see 'railopt --help')\n", cmd);
   return CLI_EXIT_USAGE;
 }

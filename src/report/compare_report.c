@@ -63,7 +63,7 @@ char *ro_compare_json(const ro_problem *p, const ro_compare_result *r)
   cJSON *root = cJSON_CreateObject(), *list;
   if (!root) return NULL;
   cJSON_AddStringToObject(root, "problem", p->name);
-  cJSON_AddStringToObject(root, "file", p->path);
+  ro_json_add_path_(root, "file", p->path);
   if (p->case_number) cJSON_AddNumberToObject(root, "case", p->case_number);
   ro_json_add_vehicle_(root, p);
   cJSON_AddStringToObject(root, "objective_kind", ro_objective_name(p->objective.kind));

@@ -3,6 +3,8 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
+#include <unistd.h>
 
 void ro_json_add_num_(cJSON *o, const char *key, double v)
 {
@@ -25,7 +27,19 @@ void ro_json_add_vehicle_(cJSON *o, const ro_problem *p)
   cJSON *v = cJSON_AddObjectToObject(o, "vehicle");
   if (!v) return;
   cJSON_AddStringToObject(v, "model", p->model);
-  if (p->vehicle_file[0]) cJSON_AddStringToObject(v, "file", p->vehicle_file);
+  if (p->vehicle_file[0]) ro_json_add_path_(v, "file", p->vehicle_file);
   else cJSON_AddNullToObject(v, "file");
   ro_json_add_num_(v, "speed", p->v);
+}
+
+void ro_json_add_path_(cJSON *o, const char *key, const char *path)
+{
+  char cwd[4096], full[8192];
+  if (path[0] == '/' || !getcwd(cwd, sizeof cwd)) {
+    cJSON_AddStringToObject(o, key, path);
+    return;
+  }
+  const char *rel = strncmp(path, "./", 2) == 0 ? path + 2 : path;
+  snprintf(full, sizeof full, "%s/%s", strcmp(cwd, "/") == 0 ? "" : cwd, rel);
+  cJSON_AddStringToObject(o, key, full);
 }

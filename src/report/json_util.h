@@ -14,8 +14,14 @@ void ro_json_add_num_(cJSON *o, const char *key, double v);
  * ro_json_add_num_. */
 void ro_json_add_coeffs_(cJSON *o, const char *key, const double *A, ro_int n);
 
+/** Add path as an absolute path (a relative one prefixed with the working directory),
+ *  so that the file is found from any folder (`railopt plot DIR`); as given if the
+ *  working directory is unknown. */
+void ro_json_add_path_(cJSON *o, const char *key, const char *path);
+
 /* o["vehicle"] = {"model": p->model, "file": p->vehicle_file or null, "speed": p->v}:
  * which vehicle produced a result (the problem's, or `--vehicle FILE`'s). */
+
 void ro_json_add_vehicle_(cJSON *o, const ro_problem *p);
 
 #endif

@@ -56,7 +56,14 @@ static ro_status read_solve(const char *dir, const ro_plot_options *opt, plot_ct
   const cJSON *file = cJSON_GetObjectItemCaseSensitive(o, "file");
   const char *pf = opt->problem ? opt->problem : cJSON_IsString(file) ? file->valuestring : NULL;
   if (!pf) st = ro_error_set(err, RO_ERR_INPUT, "%s: no \"file\" (give the problem file with --problem)", path);
-  if (st == RO_OK) st = ro_problem_load(pf, &c->p, err);
+  /* plot runs no Ipopt: a problem solved with --allow-ipopt-files loads as it is */
+  if (st == RO_OK) st = ro_problem_load_flags(pf, RO_LOAD_ALLOW_IPOPT_FILES, &c->p, err);
+  if (st != RO_OK && !opt->problem && pf) {
+    char msg[sizeof err->msg];
+    snprintf(msg, sizeof msg, "%s", err->msg);
+    st = ro_error_set(err, err->status, "%s (the problem file named by \"file\" in %s; give "
+                      "it with --problem FILE)", msg, path);
+  }
   if (st == RO_OK && c->p.route.curve.family != RO_FAM_POLY)
     st = ro_error_set(err, RO_ERR_UNSUPPORTED, "%s: plot: only the polynomial family has an optimum to plot", pf);
   int n = c->p.route.curve.degree;
