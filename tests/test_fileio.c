@@ -1,4 +1,4 @@
-/* Tests of atomic file writing and mkdir -p (fileio.h). */
+/* Tests of atomic file writing, mkdir -p and output folders (fileio.h). */
 #include "testkit.h"
 #include "pkit.h"
 
@@ -132,6 +132,51 @@ static void test_mkdir_p(void)
   CU_ASSERT_EQUAL(ro_mkdir_p("", &err), RO_ERR_INPUT);
 }
 
+/* Issue 11, 13: a new run's start removes the previous run's files, the commit marker
+ * first, and the temporary files of a killed writer of those names; nothing else. */
+static void test_outdir_clean(void)
+{
+  char sub[512], path[700];
+  ro_error err;
+  snprintf(sub, sizeof sub, "%s/run/d", dir);
+  CU_ASSERT_EQUAL_FATAL(ro_mkdir_p(sub, &err), RO_OK);
+  const char *mine[] = {"summary.json", "a.csv", ".summary.json.x1Y2z3", ".a.csv.QQQQQQ"};
+  const char *kept[] = {"other.txt", ".other.txt.abcdef", ".a.csv.short", "a.csv.bak"};
+  for (int k = 0; k < 4; k++) {
+    CU_ASSERT_PTR_NOT_NULL(pk_write(sub, mine[k], "old\n"));
+    CU_ASSERT_PTR_NOT_NULL(pk_write(sub, kept[k], "keep\n"));
+  }
+  snprintf(path, sizeof path, "%s/inner", sub);
+  CU_ASSERT_EQUAL_FATAL(mkdir(path, 0777), 0);
+  CU_ASSERT_PTR_NOT_NULL(pk_write(path, "summary.json", "old\n"));
+  const char *names[] = {"summary.json", "a.csv", "missing.csv", "inner/summary.json"};
+  CU_ASSERT_EQUAL(ro_outdir_clean(sub, names, 4, &err), RO_OK);
+  CU_ASSERT_EQUAL(count_entries(sub), 5);   /* the four kept and inner/ */
+  CU_ASSERT_EQUAL(count_entries(path), 0);
+  struct stat sb;
+  for (int k = 0; k < 4; k++) {
+    snprintf(path, sizeof path, "%s/%s", sub, kept[k]);
+    CU_ASSERT_EQUAL(stat(path, &sb), 0);
+  }
+  snprintf(path, sizeof path, "%s/run/new", dir);  /* created if missing */
+  CU_ASSERT_EQUAL(ro_outdir_clean(path, names, 1, &err), RO_OK);
+  CU_ASSERT_TRUE(stat(path, &sb) == 0 && S_ISDIR(sb.st_mode));
+}
+
+/* ro_outdir_check: creates the folder, leaves nothing in it; a file in the way is IO. */
+static void test_outdir_check(void)
+{
+  char path[600];
+  ro_error err;
+  snprintf(path, sizeof path, "%s/chk/a", dir);
+  CU_ASSERT_EQUAL(ro_outdir_check(path, &err), RO_OK);
+  CU_ASSERT_EQUAL(count_entries(path), 0);
+  CU_ASSERT_PTR_NOT_NULL(pk_write(path, "f", "x"));
+  snprintf(path, sizeof path, "%s/chk/a/f/sub", dir);
+  CU_ASSERT_EQUAL(ro_outdir_check(path, &err), RO_ERR_IO);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "f/sub"));
+}
+
 int main(void)
 {
   static CU_TestInfo tests[] = {
@@ -139,6 +184,8 @@ int main(void)
       {"open errors", test_open_errors},
       {"commit failure keeps the target", test_commit_failure},
       {"mkdir -p", test_mkdir_p},
+      {"a new run removes the previous run's files", test_outdir_clean},
+      {"output folder checked before work", test_outdir_check},
       CU_TEST_INFO_NULL,
   };
   static CU_SuiteInfo suites[] = {
