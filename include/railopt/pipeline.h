@@ -43,7 +43,7 @@ typedef struct ro_colloc_traj {
 /** A collocation solution kept to warm-start another solve (docs/collocation.md
  *  section 14): a refined mesh, a mesh study's next level, or a neighbouring case on the
  *  same route topology (same number of breakpoints).  Written as DIR/warm_start.json by
- *  every collocation solve (ro_design_write) and read back by `railopt solve
+ *  `railopt solve` (ro_warm_start_write, before summary.json) and read back by `railopt solve
  *  --warm-start DIR`. */
 typedef struct ro_warm_start {
   ro_scheme scheme;            /**< its scheme */
@@ -64,7 +64,7 @@ typedef struct ro_warm_start {
 /** Free what a warm start owns and the struct (NULL allowed). */
 void ro_warm_start_free(ro_warm_start *w);
 
-/** Read DIR/warm_start.json (written by ro_design_write).  *out owned by the caller. */
+/** Read DIR/warm_start.json (written by ro_warm_start_write).  *out owned by the caller. */
 ro_status ro_warm_start_load(const char *dir, ro_warm_start **out, ro_error *err);
 
 /** Write w as DIR/warm_start.json, atomically (DIR must exist). */

@@ -67,14 +67,24 @@ ro_status ro_sim_write_csv(const char *path, const char *const *x_names,
 char *ro_sim_json(const ro_problem *p, const char *curve, const ro_sim_result *r,
                   const char *trajectory);
 
-/** Write the solve outputs into dir (created): solution.csv (collocation points: s,
- *  states, outputs, geometry), simulation.csv (CVODES re-simulation), history.csv
- *  (Ipopt iterations), warm_start.json (when r->warm) and last summary.json, the commit
- *  marker, each atomically.  The previous run's files (and dir/polish/summary.json) and
- *  temporary files are removed first (ro_outdir_clean), so that a failure part-way
- *  leaves no summary.json beside files of another run (docs/cli.md, "Output folders"). */
+/** Write the solve outputs into dir (created): ro_design_write_files(), then
+ *  ro_design_write_summary().  A failure part-way leaves no summary.json beside files of
+ *  another run (docs/cli.md, "Output folders").  warm_start.json is not written here
+ *  (ro_warm_start_write, pipeline.h: `railopt solve` writes it between the two steps). */
 ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_result *r,
                           ro_error *err);
+
+/** First step of ro_design_write: remove the previous run's files of dir (summary.json
+ *  first, also warm_start.json and dir/polish/summary.json) and the temporary files of
+ *  a killed run (ro_outdir_clean), then write solution.csv (collocation points: s,
+ *  states, outputs, geometry), history.csv (Ipopt iterations) and simulation.csv
+ *  (CVODES re-simulation), each atomically. */
+ro_status ro_design_write_files(const char *dir, const ro_design_result *r, ro_error *err);
+
+/** Last step of ro_design_write: dir/summary.json (ro_design_json), atomically: the
+ *  folder's commit marker, written after every other file of the run. */
+ro_status ro_design_write_summary(const char *dir, const ro_problem *p,
+                                  const ro_design_result *r, ro_error *err);
 
 /** The JSON summary of a solve as a NUL-terminated string (owned by the caller,
  *  ro_free); NULL on failure.  polish: a shooting result from the solve's optimum

@@ -280,7 +280,9 @@ int cli_cmd_solve(int argc, char **argv)
     ro_design_result_clear(&r);
     return cli_fail(&err);
   }
-  ro_status wst = ro_design_write(dir, &p, &r, &err);
+  ro_status wst = ro_design_write_files(dir, &r, &err);  /* summary.json last */
+  if (wst == RO_OK && r.warm) wst = ro_warm_start_write(dir, r.warm, &err);
+  if (wst == RO_OK) wst = ro_design_write_summary(dir, &p, &r, &err);
   int conv = r.converged && r.sim_opt.ok, prc = CLI_EXIT_OK, polished = 0;
   if (wst == RO_OK && polish && conv) {
     prc = run_polish(&p, &r, dir, quiet, &pol);

@@ -224,10 +224,11 @@ static const char *const design_files[] = {"summary.json", "solution.csv", "simu
                                            "history.csv", "warm_start.json",
                                            "polish/summary.json"};
 
-/* The CSV files and warm_start.json of a solve: everything but the summary. */
-static ro_status write_data(const char *dir, const ro_design_result *r, ro_error *err)
+ro_status ro_design_write_files(const char *dir, const ro_design_result *r, ro_error *err)
 {
-  ro_status st = r->traj.n ? write_solution(dir, &r->traj, err) : RO_OK;
+  ro_status st = ro_outdir_clean(dir, design_files,
+                                 (int)(sizeof design_files / sizeof design_files[0]), err);
+  if (st == RO_OK && r->traj.n) st = write_solution(dir, &r->traj, err);
   if (st == RO_OK) st = write_history(dir, &r->info, err);
   if (st == RO_OK && r->sim_opt.traj.n) {
     char path[1200];
@@ -235,20 +236,22 @@ static ro_status write_data(const char *dir, const ro_design_result *r, ro_error
     st = ro_sim_write_csv(path, (const char *const *)r->traj.x_names,
                           (const char *const *)r->traj.y_names, &r->sim_opt, err);
   }
-  if (st == RO_OK && r->warm) st = ro_warm_start_write(dir, r->warm, err);
+  return st;
+}
+
+ro_status ro_design_write_summary(const char *dir, const ro_problem *p,
+                                  const ro_design_result *r, ro_error *err)
+{
+  char *json = ro_design_json(p, r, NULL);
+  if (!json) return ro_error_set(err, RO_ERR_NOMEM, "report: out of memory");
+  ro_status st = write_text(dir, "summary.json", json, err);
+  ro_free(json);
   return st;
 }
 
 ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_result *r,
                           ro_error *err)
 {
-  ro_status st = ro_outdir_clean(dir, design_files,
-                                 (int)(sizeof design_files / sizeof design_files[0]), err);
-  if (st == RO_OK) st = write_data(dir, r, err);
-  if (st != RO_OK) return st;
-  char *json = ro_design_json(p, r, NULL);
-  if (!json) return ro_error_set(err, RO_ERR_NOMEM, "report: out of memory");
-  st = write_text(dir, "summary.json", json, err); /* last: the commit marker */
-  ro_free(json);
-  return st;
+  ro_status st = ro_design_write_files(dir, r, err);
+  return st == RO_OK ? ro_design_write_summary(dir, p, r, err) : st; /* the marker last */
 }
