@@ -1,5 +1,5 @@
 /* Report of a solve: JSON summary and CSV files, written atomically (report.h;
- * docs/cli.md, "railopt solve"). */
+ * docs/cli.md, "Output folders"). */
 #include "railopt/report.h"
 #include "report/json_util.h"
 #include "railopt/alloc.h"
@@ -112,7 +112,7 @@ static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
   cJSON *root = cJSON_CreateObject();
   if (!root) return NULL;
   cJSON_AddStringToObject(root, "problem", p->name);
-  cJSON_AddStringToObject(root, "file", p->path);
+  ro_json_add_path_(root, "file", p->path);
   if (p->case_number) cJSON_AddNumberToObject(root, "case", p->case_number);
   ro_json_add_vehicle_(root, p);
   cJSON_AddStringToObject(root, "method", r->method[0] ? r->method : "collocation");
@@ -218,15 +218,16 @@ static ro_status write_history(const char *dir, const ro_solve_info *info, ro_er
   return ro_afile_commit(f, err);
 }
 
-ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_result *r,
-                          ro_error *err)
+/* The files of a solve folder, the commit marker first (ro_outdir_clean); polish/'s
+ * marker too, since a new solve makes an earlier polish stale. */
+static const char *const design_files[] = {"summary.json", "solution.csv", "simulation.csv",
+                                           "history.csv", "warm_start.json",
+                                           "polish/summary.json"};
+
+ro_status ro_design_write_files(const char *dir, const ro_design_result *r, ro_error *err)
 {
-  ro_status st = ro_mkdir_p(dir, err);
-  if (st != RO_OK) return st;
-  char *json = ro_design_json(p, r, NULL);
-  if (!json) return ro_error_set(err, RO_ERR_NOMEM, "report: out of memory");
-  st = write_text(dir, "summary.json", json, err);
-  ro_free(json);
+  ro_status st = ro_outdir_clean(dir, design_files,
+                                 (int)(sizeof design_files / sizeof design_files[0]), err);
   if (st == RO_OK && r->traj.n) st = write_solution(dir, &r->traj, err);
   if (st == RO_OK) st = write_history(dir, &r->info, err);
   if (st == RO_OK && r->sim_opt.traj.n) {
@@ -236,4 +237,21 @@ ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_
                           (const char *const *)r->traj.y_names, &r->sim_opt, err);
   }
   return st;
+}
+
+ro_status ro_design_write_summary(const char *dir, const ro_problem *p,
+                                  const ro_design_result *r, ro_error *err)
+{
+  char *json = ro_design_json(p, r, NULL);
+  if (!json) return ro_error_set(err, RO_ERR_NOMEM, "report: out of memory");
+  ro_status st = write_text(dir, "summary.json", json, err);
+  ro_free(json);
+  return st;
+}
+
+ro_status ro_design_write(const char *dir, const ro_problem *p, const ro_design_result *r,
+                          ro_error *err)
+{
+  ro_status st = ro_design_write_files(dir, r, err);
+  return st == RO_OK ? ro_design_write_summary(dir, p, r, err) : st; /* the marker last */
 }
