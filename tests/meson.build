@@ -72,6 +72,11 @@ test('exports', find_program(meson.project_source_root() / 'tools' / 'check-expo
          meson.project_build_root() / 'include'],
   suite: 'fast', workdir: meson.project_source_root())
 
+# --- determinism: the same solve twice gives the same results (issue 11 point 23) ---
+test('determinism', find_program(meson.project_source_root() / 'tools' / 'check-determinism'),
+  args: [railopt_exe, meson.project_source_root() / 'problems' / 'zboinski2021' / 'case02.ini'],
+  suite: 'fast', workdir: meson.project_source_root())
+
 # --- doc-refs: every docs/<name>.md that a source comment cites exists ------------
 test('doc-refs', find_program(meson.project_source_root() / 'tools' / 'check-doc-refs'),
   args: [meson.project_source_root()], suite: 'fast', workdir: meson.project_source_root())
