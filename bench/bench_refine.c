@@ -19,12 +19,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "railopt/pipeline.h"
 #include "railopt/problem.h"
 #include "railopt/shoot.h"
+#include "child.h"
 #include "shootkit.h"
 
 static const double tols[] = {1e-3, 1e-4, 1e-5, 1e-6};
@@ -53,30 +52,16 @@ static figs collect(const ro_design_result *r)
   return g;
 }
 
+static void fill_figs(const ro_design_result *r, void *out)
+{
+  *(figs *)out = collect(r);
+}
+
 /* Solve p in a child process (its own peak memory). */
 static figs run_child(const ro_problem *p)
 {
   figs f;
-  memset(&f, 0, sizeof f);
-  int fd[2];
-  if (pipe(fd)) return f;
-  fflush(stdout);
-  pid_t pid = fork();
-  if (pid == 0) {
-    close(fd[0]);
-    ro_design_result r;
-    ro_error err;
-    figs g;
-    memset(&g, 0, sizeof g);
-    if (ro_design_solve(p, NULL, NULL, NULL, &r, &err) == RO_OK) g = collect(&r);
-    else fprintf(stderr, "%s\n", err.msg);
-    ssize_t w = write(fd[1], &g, sizeof g);
-    _exit(w == (ssize_t)sizeof g ? 0 : 1);
-  }
-  close(fd[1]);
-  if (read(fd[0], &f, sizeof f) != (ssize_t)sizeof f) f.ok = 0;
-  close(fd[0]);
-  waitpid(pid, NULL, 0);
+  bk_child_solve(p, fill_figs, &f, sizeof f);
   return f;
 }
 

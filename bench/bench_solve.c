@@ -16,11 +16,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "railopt/pipeline.h"
 #include "railopt/railopt.h"
+#include "child.h"
 
 typedef struct figures {
   int ok, converged, iters;
@@ -29,37 +28,22 @@ typedef struct figures {
   ro_int nvar, ncon, nnzj, nnzh;
 } figures;
 
+static void fill_figures(const ro_design_result *r, void *out)
+{
+  figures *g = out;
+  g->ok = 1, g->converged = r->converged, g->iters = r->info.iterations;
+  g->qf1 = r->objective, g->qf1_sim = r->objective_sim, g->wall = r->t_total;
+  g->t_cb = r->info.t_callbacks, g->t_hess = r->info.t_hess, g->t_lin = r->info.t_solver;
+  g->rss_kb = r->peak_rss_kb, g->t_guess = r->t_guess;
+  g->nvar = r->sizes.nvar, g->ncon = r->sizes.ncon, g->nnzj = r->sizes.nnz_jac;
+  g->nnzh = r->sizes.nnz_hess;
+}
+
 /* Solve p in a child process; the figures come back through a pipe. */
 static figures run(const ro_problem *p)
 {
   figures f;
-  memset(&f, 0, sizeof f);
-  int fd[2];
-  if (pipe(fd)) return f;
-  fflush(stdout);  /* or the child prints the parent's buffered lines again */
-  pid_t pid = fork();
-  if (pid == 0) {
-    close(fd[0]);
-    ro_design_result r;
-    ro_error err;
-    figures g;
-    memset(&g, 0, sizeof g);
-    if (ro_design_solve(p, NULL, NULL, NULL, &r, &err) == RO_OK) {
-      g.ok = 1, g.converged = r.converged, g.iters = r.info.iterations;
-      g.qf1 = r.objective, g.qf1_sim = r.objective_sim, g.wall = r.t_total;
-      g.t_cb = r.info.t_callbacks, g.t_hess = r.info.t_hess, g.t_lin = r.info.t_solver;
-      g.rss_kb = r.peak_rss_kb, g.t_guess = r.t_guess;
-      g.nvar = r.sizes.nvar, g.ncon = r.sizes.ncon, g.nnzj = r.sizes.nnz_jac, g.nnzh = r.sizes.nnz_hess;
-    } else {
-      fprintf(stderr, "%s\n", err.msg);
-    }
-    ssize_t w = write(fd[1], &g, sizeof g);
-    _exit(w == (ssize_t)sizeof g ? 0 : 1);
-  }
-  close(fd[1]);
-  if (read(fd[0], &f, sizeof f) != (ssize_t)sizeof f) f.ok = 0;
-  close(fd[0]);
-  waitpid(pid, NULL, 0);
+  bk_child_solve(p, fill_figures, &f, sizeof f);
   return f;
 }
 

@@ -9,7 +9,7 @@ executable('bench_wagon2', 'bench_wagon2.c',
   dependencies: [railopt_dep, gsl_dep, m_dep])
 executable('bench_sim', 'bench_sim.c',
   dependencies: [railopt_dep, m_dep])
-executable('bench_solve', 'bench_solve.c',
+executable('bench_solve', ['bench_solve.c', 'child.c'],
   dependencies: [railopt_dep, m_dep])
 executable('bench_shoot', ['bench_shoot.c', 'shootkit.c'],
   dependencies: [railopt_dep, m_dep])
@@ -19,5 +19,5 @@ executable('bench_hess', 'bench_hess.c',
   dependencies: [railopt_dep, m_dep])
 executable('bench_vehicle', 'bench_vehicle.c',
   dependencies: [railopt_dep, m_dep])
-executable('bench_refine', ['bench_refine.c', 'shootkit.c'],
+executable('bench_refine', ['bench_refine.c', 'child.c', 'shootkit.c'],
   dependencies: [railopt_dep, m_dep])
