@@ -55,6 +55,9 @@ static const bad_problem bad_problems[] = {
     {OK "straight = -1\n", "straight", "straight", "out of range (allowed (0, 10000])"},
     {OK "straight = 0\n", "straight", "straight", "out of range (allowed (0, 10000])"},
     {OK "straight = 1e12\n", "straight", "straight", "out of range"},
+    /* wagon2's front wheelset (+a = 4.5 m) must start on the straight (issue 11, 18) */
+    {OK "straight = 4\n", "straight", "straight",
+     "4 m is shorter than the vehicle's front offset 4.5 m (allowed >= 4.5 m"},
     {OK "arc = -1\n", "arc", "arc", "out of range"},
     {OK "arc = 1e7\n", "arc", "arc", "out of range (allowed [0, 10000])"},
     /* sizes the numbers imply (docs/problem-file.md, "Sizes") */

@@ -475,6 +475,40 @@ static void test_nomem(void)
   CU_ASSERT_TRUE(saw_nomem);
 }
 
+/* A vehicle file against the route (issue 11, point 18): every contact law's b0 is half
+ * the rail spacing, and the straight holds the front wheelset (coach4: x = 10.78 m). */
+static void test_vehicle_route(void)
+{
+  char text[1024];
+  const char *coach = tk_path("problems/vehicles/coach4-soft.ini");
+  const char *fmt = "[vehicle]\nfile = %s\nspeed = 30\n[route]\nradius = 600\ncant = 0.15\n%s";
+  struct { const char *route, *what; } rows[] = {
+      {"", NULL},
+      {"rail_spacing = 1.435\n", "coach4-soft.ini:13: [contact cone] b0: 0.75 m but "},
+      {"straight = 10\n", "vr.ini:7: straight: 10 m is shorter than the vehicle's front offset "
+                           "10.78 m"},
+  };
+  for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+    ro_problem p;
+    ro_error err;
+    snprintf(text, sizeof text, fmt, coach, rows[i].route);
+    ro_status st = ro_problem_load(pk_write(dir, "vr.ini", text), &p, &err);
+    CU_ASSERT_EQUAL(st, rows[i].what ? RO_ERR_INPUT : RO_OK);
+    if (rows[i].what) CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, rows[i].what));
+    if (rows[i].what && !strstr(err.msg, rows[i].what)) fprintf(stderr, "%s\n", err.msg);
+  }
+  /* --vehicle: the same checks against a loaded problem */
+  ro_problem p;
+  ro_error err;
+  snprintf(text, sizeof text, fmt, coach, "straight = 20\nrail_spacing = 1.435\n");
+  CU_ASSERT_EQUAL_FATAL(ro_problem_load(pk_write(dir, "vr.ini", text), &p, &err), RO_ERR_INPUT);
+  snprintf(text, sizeof text, "%s", "[vehicle]\nspeed = 30\n[route]\nradius = 600\ncant = 0.15\n"
+           "straight = 10\n");
+  CU_ASSERT_EQUAL_FATAL(ro_problem_load(pk_write(dir, "vr.ini", text), &p, &err), RO_OK);
+  CU_ASSERT_EQUAL(ro_problem_set_vehicle(&p, coach, &err), RO_ERR_INPUT);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "front offset 10.78 m is longer than"));
+}
+
 static void test_derived(void)
 {
   ro_problem p;
@@ -509,6 +543,7 @@ int main(void)
       {"the 24 seed cases vs Table 1", test_seed_cases},
       {"allocation failures", test_nomem},
       {"a_unb and the length flag", test_derived},
+      {"a vehicle file against the route", test_vehicle_route},
       CU_TEST_INFO_NULL,
   };
   static CU_SuiteInfo suites[] = {

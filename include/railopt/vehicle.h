@@ -45,6 +45,8 @@ typedef struct ro_vehicle_info {
   int npoint;      /**< measuring points */
   double mass;     /**< total mass, kg */
   double length;   /**< distance between the first and the last wheelset, m */
+  double front;    /**< largest body position ahead of the vehicle reference, m: the
+                        route's straight must be at least this long (docs/vehicle-file.md) */
 } ro_vehicle_info;
 
 /** Counts and totals of a specification. */
@@ -57,6 +59,12 @@ ro_status ro_vehicle_create(const ro_vehicle_spec *s, double v, ro_model **out,
 
 /** ro_vehicle_spec_load followed by ro_vehicle_create. */
 ro_status ro_vehicle_load(const char *path, double v, ro_model **out, ro_error *err);
+
+/** The first wheel-rail contact law of s whose b0 differs from b0 (relative 1e-9): the
+ *  line of its section, its b0 in *found and its name copied to name[nname]; 0 when every
+ *  contact law has b0 (a route's b0 is half its rail spacing, docs/vehicle-file.md). */
+int ro_vehicle_spec_b0_mismatch(const ro_vehicle_spec *s, double b0, double *found,
+                                char *name, size_t nname);
 
 /** Linear critical speed of a vehicle on straight track: the lowest speed in
  *  [vlo, vhi] at which an eigenvalue of v df/dx at rest crosses into the right half

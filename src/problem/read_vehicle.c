@@ -58,18 +58,107 @@ static int b0_matches(const ro_problem *p, const ro_wagon2_params *w)
   return fabs(2.0 * p->route.b0 - 2.0 * w->b0) <= 1e-9 * 2.0 * p->route.b0;
 }
 
-ro_status ro_pb_check_vehicle(ro_pb_reader *rd)
+/* The [route] entry of key, or the [route] section line when the key is absent (its
+ * default applies). */
+static ro_ini_entry route_entry(const ro_pb_reader *rd, const char *key)
+{
+  const ro_ini_entry *e = ro_ini_find(rd->ini, "route", key);
+  if (e) return *e;
+  ro_ini_entry d = {"route", (char *)key, "", ro_ini_section_line(rd->ini, "route")};
+  return d;
+}
+
+/* The straight must hold the vehicle's front offset: the simulation and the
+ * transcription start at rest with every body on the straight (docs/problem-file.md). */
+static ro_status check_front(const ro_pb_reader *rd, double front)
+{
+  if (!(front > rd->p->route.Ls)) return RO_OK;
+  ro_ini_entry e = route_entry(rd, "straight");
+  return ro_ini_error(rd->ini, &e, rd->err, "%g m is shorter than the vehicle's front offset "
+                      "%g m (allowed >= %g m: every body starts on the straight)",
+                      rd->p->route.Ls, front, front);
+}
+
+/* wagon2: its b0 against the rail spacing, its front wheelset (+a) on the straight. */
+static ro_status check_wagon2(ro_pb_reader *rd)
 {
   ro_problem *p = rd->p;
-  if (strcmp(p->model, "wagon2") != 0) return RO_OK;
   ro_wagon2_params w = ro_wagon2_params_default();
   ro_status st = p->vehicle_file[0] ? ro_wagon2_params_load(p->vehicle_file, &w, rd->err) : RO_OK;
-  if (st != RO_OK || b0_matches(p, &w)) return st;
-  const ro_ini_entry *e = ro_ini_find(rd->ini, "route", "rail_spacing");
-  if (!e) e = ro_ini_find(rd->ini, "vehicle", "parameters");
-  return ro_ini_error(rd->ini, e, rd->err, "rail_spacing = %g m but the wagon2 parameters have "
-                      "2 b0 = %g m (allowed: equal, the distance between the contact points)",
-                      2.0 * p->route.b0, 2.0 * w.b0);
+  if (st != RO_OK) return st;
+  if (!b0_matches(p, &w)) {
+    const ro_ini_entry *e = ro_ini_find(rd->ini, "route", "rail_spacing");
+    if (!e) e = ro_ini_find(rd->ini, "vehicle", "parameters");
+    return ro_ini_error(rd->ini, e, rd->err, "rail_spacing = %g m but the wagon2 parameters have "
+                        "2 b0 = %g m (allowed: equal, the distance between the contact points)",
+                        2.0 * p->route.b0, 2.0 * w.b0);
+  }
+  return check_front(rd, w.a);
+}
+
+/* A vehicle file: every contact law's b0 against the rail spacing, the front body on the
+ * straight. */
+static ro_status check_elements(ro_pb_reader *rd)
+{
+  ro_problem *p = rd->p;
+  ro_vehicle_spec *s = NULL;
+  ro_status st = ro_vehicle_spec_load(p->vehicle_file, &s, rd->err);
+  if (st != RO_OK) return st;
+  double b0 = 0;
+  char name[64] = "";
+  int line = ro_vehicle_spec_b0_mismatch(s, p->route.b0, &b0, name, sizeof name);
+  ro_vehicle_info info;
+  ro_vehicle_spec_info(s, &info);
+  ro_vehicle_spec_free(s);
+  if (line) {
+    ro_ini_entry e = route_entry(rd, "rail_spacing");
+    return ro_error_set(rd->err, RO_ERR_INPUT, "%s:%d: [contact %s] b0: %g m but %s:%d: "
+                        "rail_spacing = %g m has b0 = %g m (allowed: equal, half the distance "
+                        "between the contact points)", p->vehicle_file, line, name, b0,
+                        rd->ini->path, e.line, 2.0 * p->route.b0, p->route.b0);
+  }
+  return check_front(rd, info.front);
+}
+
+ro_status ro_pb_check_vehicle(ro_pb_reader *rd)
+{
+  return strcmp(rd->p->model, "wagon2") == 0 ? check_wagon2(rd) : check_elements(rd);
+}
+
+/* --vehicle PATH against the problem's route: b0 and the front offset (as at load). */
+static ro_status check_cli_vehicle(const ro_problem *p, const char *path, double b0,
+                                   double front, ro_error *err)
+{
+  if (fabs(b0 - p->route.b0) > 1e-9 * p->route.b0)
+    return ro_error_set(err, RO_ERR_INPUT, "--vehicle %s: b0: 2 b0 = %g m but the problem's "
+                        "rail_spacing is %g m (allowed: equal)", path, 2.0 * b0,
+                        2.0 * p->route.b0);
+  if (front > p->route.Ls)
+    return ro_error_set(err, RO_ERR_INPUT, "--vehicle %s: the front offset %g m is longer than "
+                        "%s's straight %g m (allowed straight >= %g m)", path, front, p->path,
+                        p->route.Ls, front);
+  return RO_OK;
+}
+
+/* Loads a vehicle file or a wagon2 parameter file for --vehicle and checks it. */
+static ro_status load_cli_vehicle(const ro_problem *p, const char *path, int kind,
+                                  ro_error *err)
+{
+  if (!kind) {
+    ro_wagon2_params w = ro_wagon2_params_default();
+    ro_status st = ro_wagon2_params_load(path, &w, err);
+    return st != RO_OK ? st : check_cli_vehicle(p, path, w.b0, w.a, err);
+  }
+  ro_vehicle_spec *s = NULL;
+  ro_status st = ro_vehicle_spec_load(path, &s, err);
+  if (st != RO_OK) return st;
+  double b0 = p->route.b0;
+  char name[64];
+  ro_vehicle_info info;
+  ro_vehicle_spec_b0_mismatch(s, p->route.b0, &b0, name, sizeof name);
+  ro_vehicle_spec_info(s, &info);
+  ro_vehicle_spec_free(s);
+  return check_cli_vehicle(p, path, b0, info.front, err);
 }
 
 ro_status ro_problem_set_vehicle(ro_problem *p, const char *path, ro_error *err)
@@ -79,19 +168,7 @@ ro_status ro_problem_set_vehicle(ro_problem *p, const char *path, ro_error *err)
   if (strlen(path) >= sizeof p->vehicle_file)
     return ro_error_set(err, RO_ERR_INPUT, "--vehicle %s: path longer than %d characters", path,
                         (int)sizeof p->vehicle_file - 1);
-  ro_status st;
-  if (kind) {
-    ro_vehicle_spec *s = NULL;
-    st = ro_vehicle_spec_load(path, &s, err);
-    ro_vehicle_spec_free(s);
-  } else {
-    ro_wagon2_params w = ro_wagon2_params_default();
-    st = ro_wagon2_params_load(path, &w, err);
-    if (st == RO_OK && !b0_matches(p, &w))
-      st = ro_error_set(err, RO_ERR_INPUT, "--vehicle %s: b0: 2 b0 = %g m but the problem's "
-                        "rail_spacing is %g m (allowed: equal)", path, 2.0 * w.b0,
-                        2.0 * p->route.b0);
-  }
+  ro_status st = load_cli_vehicle(p, path, kind, err);
   if (st != RO_OK) return st;
   snprintf(p->model, sizeof p->model, "%s", kind ? "vehicle" : "wagon2");
   snprintf(p->vehicle_file, sizeof p->vehicle_file, "%s", path);
