@@ -177,6 +177,25 @@ static void test_outdir_check(void)
   CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "f/sub"));
 }
 
+/* ro_outdir_lock: a second lock of the same folder is refused (flock: per open file, so
+ * also within one process) naming the folder; after the unlock it is free again. */
+static void test_outdir_lock(void)
+{
+  char path[600];
+  ro_error err;
+  int a = -1, b = -1;
+  snprintf(path, sizeof path, "%s/locked", dir);
+  CU_ASSERT_EQUAL_FATAL(ro_outdir_check(path, &err), RO_OK);
+  CU_ASSERT_EQUAL(ro_outdir_lock(path, &a, &err), RO_OK);
+  CU_ASSERT(a >= 0);
+  CU_ASSERT_EQUAL(ro_outdir_lock(path, &b, &err), RO_ERR_IO);
+  CU_ASSERT_EQUAL(b, -1);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "another railopt run is writing into this folder"));
+  ro_outdir_unlock(a);
+  CU_ASSERT_EQUAL(ro_outdir_lock(path, &b, &err), RO_OK);
+  ro_outdir_unlock(b);
+}
+
 int main(void)
 {
   static CU_TestInfo tests[] = {
@@ -186,6 +205,7 @@ int main(void)
       {"mkdir -p", test_mkdir_p},
       {"a new run removes the previous run's files", test_outdir_clean},
       {"output folder checked before work", test_outdir_check},
+      {"one run per output folder", test_outdir_lock},
       CU_TEST_INFO_NULL,
   };
   static CU_SuiteInfo suites[] = {

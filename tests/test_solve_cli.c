@@ -3,6 +3,7 @@
  * converged, a bad bound name, and --check-derivatives. */
 #include "pkit.h"
 #include "testkit.h"
+#include "railopt/fileio.h"
 #include "railopt/nlp.h"
 
 #include <cjson/cJSON.h>
@@ -114,6 +115,26 @@ static void test_failed_keeps_iterate(void)
   CU_ASSERT(exists(out, "solution.csv"));
 done:
   cJSON_Delete(j);
+  free(so), free(se);
+}
+
+/* Two solves into one folder (issue 11, point 19): while another run holds the folder's
+ * lock, solve refuses before solving (exit 3, the folder named). */
+static void test_folder_lock(void)
+{
+  char out[700];
+  snprintf(out, sizeof out, "%s/out_locked", dir);
+  ro_error err;
+  int fd = -1;
+  CU_ASSERT_EQUAL_FATAL(ro_outdir_check(out, &err), RO_OK);
+  CU_ASSERT_EQUAL_FATAL(ro_outdir_lock(out, &fd, &err), RO_OK);
+  const char *args[] = {"solve", tk_path("problems/zboinski2021/case02.ini"), "--quiet", "-o",
+                        out, NULL};
+  char *so = NULL, *se = NULL;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 3);
+  CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "another railopt run is writing into this folder"));
+  CU_ASSERT(!exists(out, "summary.json"));
+  ro_outdir_unlock(fd);
   free(so), free(se);
 }
 
@@ -566,6 +587,7 @@ int main(void)
   CU_TestInfo tests[] = {{"converged: JSON and files", test_converged},
                          {"iteration limit: exit 1, last iterate written", test_failed_keeps_iterate},
                          {"unknown bound quantity: exit 2, one line", test_bad_bound},
+                         {"one run per output folder: exit 3", test_folder_lock},
                          {"--check-derivatives", test_check_derivatives},
                          {"derivative check in groups of columns", test_check_groups},
                          {"--mesh-study: both orders, '-' where none", test_mesh_study},

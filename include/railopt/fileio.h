@@ -57,6 +57,19 @@ ro_status ro_outdir_check(const char *dir, ro_error *err);
  *  a folder never shows one run's marker beside another run's files. */
 ro_status ro_outdir_clean(const char *dir, const char *const *names, int n, ro_error *err);
 
+/** Name of the lock file in an output folder (ro_outdir_lock). */
+#define RO_OUTDIR_LOCK ".railopt.lock"
+
+/** Take the lock of output folder dir (an existing folder: ro_outdir_check first) so that
+ *  two runs never write into one folder: an exclusive, non-blocking flock(2) on
+ *  dir/.railopt.lock, held until ro_outdir_unlock(*fd) or the end of the process (also
+ *  when it is killed).  RO_ERR_IO naming the folder when another run holds it.  The
+ *  lock file itself is left in the folder. */
+ro_status ro_outdir_lock(const char *dir, int *fd, ro_error *err);
+
+/** Release a lock of ro_outdir_lock (fd < 0: nothing). */
+void ro_outdir_unlock(int fd);
+
 #ifdef __cplusplus
 }
 #endif

@@ -148,7 +148,10 @@ int cli_cmd_shoot(int argc, char **argv)
   static ro_problem p;
   ro_error err;
   if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
-  if (ro_outdir_check(out ? out : p.output_dir, &err) != RO_OK) return cli_fail(&err);
+  int lock = -1;                                  /* held to the end of the process */
+  if (ro_outdir_check(out ? out : p.output_dir, &err) != RO_OK ||
+      ro_outdir_lock(out ? out : p.output_dir, &lock, &err) != RO_OK)
+    return cli_fail(&err);
   signal(SIGINT, on_sigint);
   ro_design_result r;
   int saved = cli_stdout_divert();

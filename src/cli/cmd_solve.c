@@ -358,7 +358,9 @@ int cli_cmd_solve(int argc, char **argv)
   if (study) return run_mesh_study(&p);
   if (polish && ro_shoot_check(&p, &err) != RO_OK) return cli_fail(&err);  /* before solving */
   const char *dir = out ? out : p.output_dir;
-  if (ro_outdir_check(dir, &err) != RO_OK) return cli_fail(&err);         /* before solving */
+  int lock = -1;                                  /* held to the end of the process */
+  if (ro_outdir_check(dir, &err) != RO_OK || ro_outdir_lock(dir, &lock, &err) != RO_OK)
+    return cli_fail(&err);                                               /* before solving */
   ro_warm_start *warm = NULL;
   if (warm_dir && ro_warm_start_load(warm_dir, &warm, &err) != RO_OK) return cli_fail(&err);
   ro_design_options dopt = {.warm = warm, .warm_mesh = 1};

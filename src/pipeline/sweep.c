@@ -306,7 +306,9 @@ ro_status ro_sweep_run(const char *problems_dir, const char *out_dir,
   stop_requested = 0;
   ro_status st = ro_sweep_ref_read_(problems_dir, &(ro_sweep_case){.case_number = 0}, err);
   if (st == RO_OK) st = ro_case_list_read(problems_dir, &all, err);
+  int lock = -1;
   if (st == RO_OK) st = ro_mkdir_p(out_dir, err);
+  if (st == RO_OK) st = ro_outdir_lock(out_dir, &lock, err);
   if (st == RO_OK) st = ro_shard_write(out_dir, problems_dir, &all, s->shard_k, s->shard_n, err);
   if (st == RO_OK) st = make_jobs(&w, problems_dir, &all, err);
   if (st == RO_OK && !(w.slots = ro_calloc((size_t)s->jobs, sizeof(slot))))
@@ -315,5 +317,6 @@ ro_status ro_sweep_run(const char *problems_dir, const char *out_dir,
   ro_free(w.slots);
   ro_free(w.jobs);
   ro_case_list_clear(&all);
+  ro_outdir_unlock(lock);
   return st;
 }

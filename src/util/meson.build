@@ -5,6 +5,7 @@ ro_sources += files(
   'fileio.c',
   'ini.c',
   'json_file.c',
+  'outdir_lock.c',
   'process.c',
   'status.c',
   'version.c',
