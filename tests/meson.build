@@ -1,5 +1,6 @@
 # CUnit test programs.  Each entry: [name, [sources], suite, library].  Long cases go in
-# suite 'slow' (kept out of .ci/run only when a faster test covers the same code).
+# suite 'slow' (kept out of .ci/run only when a faster test covers the same code;
+# docs/testing.md lists them).
 # library 'public': the test is a client of the public API (include/ only, the shared
 # librailopt, as a program using the installed package); 'internal': it tests private
 # pieces (src/*_impl.h) and links the static archive of the same objects
@@ -43,6 +44,8 @@ ro_tests += [['vehicle_cli', ['test_vehicle_cli.c', 'pkit.c'], 'fast', 'public']
 ro_tests += [['colloc', ['test_colloc.c'], 'fast', 'internal']]
 ro_tests += [['design', ['test_design.c'], 'fast', 'public']]
 ro_tests += [['refine', ['test_refine.c'], 'fast', 'internal']]
+# refine_case2 (slow): case 2 refined to mesh_tol; covered by refine (the refinement
+# loop to mesh_tol on abs-sine, every scheme; warm starts on case 2).
 ro_tests += [['refine_case2', ['test_refine_case2.c'], 'slow', 'public']]
 ro_tests += [['hessian', ['test_hessian.c'], 'fast', 'public']]
 ro_tests += [['solve_cli', ['test_solve_cli.c', 'pkit.c'], 'fast', 'public']]
@@ -54,6 +57,14 @@ ro_tests += [['shoot', ['test_shoot.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['sweep', ['test_sweep.c', 'pkit.c'], 'fast', 'public']]
 
 
+# Programs whose long cases are split off (tk_main, tests/testkit.h): the test NAME runs
+# the fast cases, NAME_slow (suite 'slow', `test_NAME --slow`) the long ones.  Each long
+# case and the fast case that covers the same code:
+#   shoot_slow   QF1 gradient, every column      <- shoot: the same check, 2 columns
+#   design_slow  design NLP derivatives, every   <- design: the same check on a sample
+#                column, every scheme               of 40 columns, every scheme
+ro_split = ['shoot', 'design']
+
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
   'internal': [railopt_internal_dep, cunit_dep],
@@ -63,6 +74,10 @@ foreach t : ro_tests
     dependencies: test_deps[t[3]])
   test(t[0], exe, suite: t[2], env: test_env, timeout: 600,
     workdir: meson.project_source_root())
+  if ro_split.contains(t[0])
+    test(t[0] + '_slow', exe, args: ['--slow'], suite: 'slow', env: test_env,
+      timeout: 600, workdir: meson.project_source_root())
+  endif
 endforeach
 
 

@@ -31,16 +31,18 @@ static int load_case2(ro_scheme sch, double h)
   return 0;
 }
 
-/* Every entry of the design NLP's Jacobian and Hessian at the initial point, for every
- * scheme on a coarse mesh.  The Hessian is a central difference of the hand-coded
- * Jacobian (docs/collocation.md): entries are compared above 1e-6 of their row's largest
- * (its rounding floor), and its stated accuracy is 1e-4 relative; the Jacobian's is that
- * of the model (1e-6). */
-static void test_derivatives(void)
+/* The design NLP's Jacobian and Hessian at the initial point, every entry of the
+ * columns checked (all of them, or the parameters' columns and `columns` others drawn
+ * with RO_DERIV_SEED), for every scheme on a coarse mesh.  The Hessian is a central
+ * difference of the hand-coded Jacobian (docs/collocation.md): entries are compared above
+ * 1e-6 of their row's largest (its rounding floor), and its stated accuracy is 1e-4
+ * relative; the Jacobian's is that of the model (1e-6). */
+static void check_derivatives(ro_int columns)
 {
   for (int sc = 0; sc < RO_SCHEME_COUNT; sc++) {
     CU_ASSERT_EQUAL_FATAL(load_case2(sc, 8.0), 0);
-    ro_design_options opt = {.check_derivatives = 1, .deriv_atol = 1e-9, .no_solve = 1};
+    ro_design_options opt = {.check_derivatives = 1, .deriv_atol = 1e-9, .no_solve = 1,
+                             .deriv_columns = columns};
     ro_design_result r;
     ro_error err;
     TK_ASSERT_OR(ro_design_solve(&case2, &opt, NULL, NULL, &r, &err) == RO_OK, next);
@@ -57,6 +59,14 @@ static void test_derivatives(void)
     ro_design_result_clear(&r);  /* also after a failed solve: it may hold an iterate */
   }
 }
+
+/* Fast: a sample of 40 columns besides the parameters' (every scheme, every row of each
+ * column, the same code and tolerances as the full check; 3659 to 10181 Jacobian
+ * entries). */
+static void test_derivatives_sample(void) { check_derivatives(40); }
+
+/* Slow: every column (0: all; 9622 to 36738 Jacobian entries). */
+static void test_derivatives(void) { check_derivatives(0); }
 
 /* The NLP of a design problem with its eval_f wrapped to record the boundary-condition
  * residual at every point Ipopt evaluates (trial points included). */
@@ -250,15 +260,18 @@ done:
   ro_design_result_clear(&free_r);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
   CU_TestInfo tests[] = {
-      {"design NLP derivatives, every entry, every scheme", test_derivatives},
+      {"design NLP derivatives, a sample of columns, every scheme", test_derivatives_sample},
       {"k(l0) = 1/R to rounding at every evaluated point", test_bc_every_iterate},
       {"case 2 coarse: converged, below standard and parabola, vs CVODES", test_case2_coarse},
       {"path bound on dh/ds, active", test_ramp_bound},
       {"objective on a_p: verified by CVODES", test_objective_a_p},
       CU_TEST_INFO_NULL};
-  CU_SuiteInfo suites[] = {{"design", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
-  return tk_run(suites);
+  CU_TestInfo slow[] = {{"design NLP derivatives, every entry, every scheme", test_derivatives},
+                        CU_TEST_INFO_NULL};
+  CU_SuiteInfo fast_suites[] = {{"design", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
+  CU_SuiteInfo slow_suites[] = {{"design (slow)", NULL, NULL, NULL, NULL, slow}, CU_SUITE_INFO_NULL};
+  return tk_main(argc, argv, fast_suites, slow_suites);
 }

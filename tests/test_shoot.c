@@ -112,6 +112,8 @@ done:
   ro_model_free(m);
 }
 
+/* Fast: the first two columns (the same code as every column); slow: every column. */
+static void test_gradient_qf1_two(void) { check_gradient(0, 2); }
 static void test_gradient_qf1(void) { check_gradient(0, RO_MAX_COEF); }
 static void test_gradient_ms(void) { check_gradient(1, 2); }
 
@@ -479,10 +481,10 @@ static void test_cli(void)
   pk_rmtree(out);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
   CU_TestInfo sens[] = {{"root exactly at a zero of a root function", test_root_at_exact_zero},
-                        {"QF1 gradient against central differences", test_gradient_qf1},
+                        {"QF1 gradient against central differences, 2 columns", test_gradient_qf1_two},
                         {"mean-square gradient against differences", test_gradient_ms},
                         {"value as the plain simulation's", test_value_consistent},
                         {"wheel lift and bad input", test_sens_failure},
@@ -497,9 +499,12 @@ int main(void)
   CU_TestInfo compare[] = {{"case 2, h = 1 m: optima converge and agree", test_compare_agree},
                            {"JSON keys", test_compare_json},
                            CU_TEST_INFO_NULL};
-  CU_SuiteInfo suites[] = {{"sensitivities", NULL, NULL, NULL, NULL, sens},
-                           {"shooting", NULL, NULL, NULL, NULL, shoot},
-                           {"compare", NULL, NULL, NULL, NULL, compare},
-                           CU_SUITE_INFO_NULL};
-  return tk_run(suites);
+  CU_TestInfo slow[] = {{"QF1 gradient against central differences, every column", test_gradient_qf1},
+                        CU_TEST_INFO_NULL};
+  CU_SuiteInfo fast_suites[] = {{"sensitivities", NULL, NULL, NULL, NULL, sens},
+                                {"shooting", NULL, NULL, NULL, NULL, shoot},
+                                {"compare", NULL, NULL, NULL, NULL, compare},
+                                CU_SUITE_INFO_NULL};
+  CU_SuiteInfo slow_suites[] = {{"shooting (slow)", NULL, NULL, NULL, NULL, slow}, CU_SUITE_INFO_NULL};
+  return tk_main(argc, argv, fast_suites, slow_suites);
 }

@@ -22,6 +22,15 @@ int tk_run(CU_SuiteInfo *suites)
   return (failed || suites_failed) ? 1 : 0;
 }
 
+int tk_main(int argc, char **argv, CU_SuiteInfo *fast, CU_SuiteInfo *slow)
+{
+  if (argc == 1) return tk_run(fast);
+  if (argc == 2 && strcmp(argv[1], "--slow") == 0) return tk_run(slow);
+  fprintf(stderr, "%s: unknown argument '%s' (allowed: none for the fast cases, --slow)\n",
+          argv[0], argv[1]);
+  return 2;
+}
+
 const char *tk_path(const char *rel)
 {
   static char buf[4096];

@@ -19,6 +19,12 @@
  *  (0 only if every assertion passed). */
 int tk_run(CU_SuiteInfo *suites);
 
+/** The main of a test program whose long cases are split off (docs/testing.md): no
+ *  argument runs the suites `fast` (meson's default suite), `--slow` runs the suites
+ *  `slow` (meson's suite 'slow', each case covered by a faster one, tests/meson.build).
+ *  Returns the process exit code of tk_run, 2 for any other argument. */
+int tk_main(int argc, char **argv, CU_SuiteInfo *fast, CU_SuiteInfo *slow);
+
 /** Absolute path of a file in the source tree (RAILOPT_SOURCE_ROOT); static buffer. */
 const char *tk_path(const char *rel);
 
