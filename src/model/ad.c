@@ -13,7 +13,18 @@
  * (no contraction into fused multiply-adds in ISO C mode), so the results are identical
  * to the last bit on either path.  The clones are static (an exported ifunc would ignore
  * -fvisibility=hidden), called by the tape's functions. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+/* A sanitizer build (GCC's __SANITIZE_ADDRESS__, docs/testing.md section 2) runs the same
+ * kernels with the stride a run-time value (the switch's default case) and without the
+ * AVX2 clone: instrumented, the ten unrolled copies took GCC over 13 minutes to compile.
+ * The loads and stores ASan checks are the same source lines. */
+#if defined(__SANITIZE_ADDRESS__)
+#define RO_AD_SANITIZED 1
+#else
+#define RO_AD_SANITIZED 0
+#endif
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !RO_AD_SANITIZED
 #define RO_AD_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define RO_AD_CLONES
@@ -330,6 +341,9 @@ RO_AD_KERNEL void reverse_ld(ro_ad_tape *T, const int ld)
 
 /* switch (T->ld) with a case for every stride, each running KERNEL(T, ld) with ld a
  * constant. */
+#if RO_AD_SANITIZED
+#define RO_AD_STRIDES(KERNEL) KERNEL(T, T->ld);
+#else
 #define RO_AD_STRIDES(KERNEL)                                                              \
   switch (T->ld) {                                                                        \
   case 4: KERNEL(T, 4); break;                                                            \
@@ -343,6 +357,7 @@ RO_AD_KERNEL void reverse_ld(ro_ad_tape *T, const int ld)
   case 36: KERNEL(T, 36); break;                                                          \
   default: KERNEL(T, T->ld); break;                                                       \
   }
+#endif
 
 RO_AD_CLONES static void forward_sweep(ro_ad_tape *T) { RO_AD_STRIDES(forward_ld) }
 RO_AD_CLONES static void reverse_sweep(ro_ad_tape *T) { RO_AD_STRIDES(reverse_ld) }
