@@ -9,6 +9,24 @@ test_env = environment()
 test_env.set('RAILOPT_SOURCE_ROOT', meson.project_source_root())
 test_env.set('RAILOPT_PROJECT_VERSION', meson.project_version())
 
+# Sanitizer builds (-Db_sanitize=address,undefined: build-asan of tools/test,
+# docs/testing.md): leaks checked, and any ASan, LSan or UBSan report ends the program
+# with a non-zero status (GCC's UBSan otherwise prints and continues: exit 0).  Leaks in
+# the uninstrumented third-party libraries only are suppressed (tests/lsan.supp).
+san_env = {}
+if get_option('b_sanitize') != 'none'
+  san_env = {
+    'ASAN_OPTIONS': 'detect_leaks=1:halt_on_error=1:abort_on_error=0:print_summary=1',
+    'UBSAN_OPTIONS': 'halt_on_error=1:print_stacktrace=1:print_summary=1',
+    'LSAN_OPTIONS': 'suppressions=' + meson.current_source_dir() / 'lsan.supp' +
+                    ':print_suppressions=0',
+  }
+endif
+foreach k, v : san_env
+  test_env.set(k, v)
+endforeach
+script_env = environment(san_env)
+
 ro_tests = []
 
 # --- util -----------------------------------------------------------------
@@ -65,6 +83,13 @@ ro_tests += [['sweep', ['test_sweep.c', 'pkit.c'], 'fast', 'public']]
 #                column, every scheme               of 40 columns, every scheme
 ro_split = ['shoot', 'design']
 
+# Suite 'asan': the test programs tools/test runs again in the sanitizer build
+# (build-asan/, docs/testing.md section 2, with each one's measured time there); the
+# others are not run under the sanitizers by CI.
+ro_asan = ['util', 'geometry', 'bc', 'problem', 'fileio', 'cli', 'wagon2', 'vehicle_kin',
+           'colloc', 'hessian', 'validate_cli', 'simulate_cli', 'sim_generic', 'vehicle',
+           'refine']
+
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
   'internal': [railopt_internal_dep, cunit_dep],
@@ -72,8 +97,8 @@ test_deps = {
 foreach t : ro_tests
   exe = executable('test_' + t[0], t[1] + ['testkit.c'],
     dependencies: test_deps[t[3]])
-  test(t[0], exe, suite: t[2], env: test_env, timeout: 600,
-    workdir: meson.project_source_root())
+  test(t[0], exe, suite: ro_asan.contains(t[0]) ? [t[2], 'asan'] : t[2], env: test_env,
+    timeout: 600, workdir: meson.project_source_root())
   if ro_split.contains(t[0])
     test(t[0] + '_slow', exe, args: ['--slow'], suite: 'slow', env: test_env,
       timeout: 600, workdir: meson.project_source_root())
@@ -85,16 +110,16 @@ endforeach
 test('exports', find_program(meson.project_source_root() / 'tools' / 'check-exports'),
   args: [librailopt, meson.project_source_root() / 'include',
          meson.project_build_root() / 'include'],
-  suite: 'fast', workdir: meson.project_source_root())
+  env: script_env, suite: 'fast', workdir: meson.project_source_root())
 
 # --- determinism: the same solve twice gives the same results (issue 11 point 23) ---
 test('determinism', find_program(meson.project_source_root() / 'tools' / 'check-determinism'),
   args: [railopt_exe, meson.project_source_root() / 'problems' / 'zboinski2021' / 'case02.ini'],
-  suite: 'fast', workdir: meson.project_source_root())
+  env: script_env, suite: 'fast', workdir: meson.project_source_root())
 
 # --- doc-refs: every docs/<name>.md that a source comment cites exists ------------
 test('doc-refs', find_program(meson.project_source_root() / 'tools' / 'check-doc-refs'),
-  args: [meson.project_source_root()], suite: 'fast', workdir: meson.project_source_root())
+  args: [meson.project_source_root()], env: script_env, suite: 'fast', workdir: meson.project_source_root())
 
 # --- layers: the folders of src/ call each other one way only; each public header ---
 # --- declares the functions of one folder ---------------------------------------
@@ -102,4 +127,4 @@ test('layers', find_program(meson.project_source_root() / 'tools' / 'check-layer
   args: [meson.project_build_root() / 'librailopt_internal.a.p',
          meson.project_source_root() / 'src', meson.project_source_root() / 'include',
          meson.project_build_root() / 'include'],
-  depends: ro_internal, suite: 'fast', workdir: meson.project_source_root())
+  depends: ro_internal, env: script_env, suite: 'fast', workdir: meson.project_source_root())
