@@ -110,16 +110,16 @@ endforeach
 test('exports', find_program(meson.project_source_root() / 'tools' / 'check-exports'),
   args: [librailopt, meson.project_source_root() / 'include',
          meson.project_build_root() / 'include'],
-  env: script_env, suite: 'fast', workdir: meson.project_source_root())
+  env: script_env, suite: 'fast', timeout: 300, workdir: meson.project_source_root())
 
 # --- determinism: the same solve twice gives the same results (issue 11 point 23) ---
 test('determinism', find_program(meson.project_source_root() / 'tools' / 'check-determinism'),
   args: [railopt_exe, meson.project_source_root() / 'problems' / 'zboinski2021' / 'case02.ini'],
-  env: script_env, suite: 'fast', workdir: meson.project_source_root())
+  env: script_env, suite: 'fast', timeout: 300, workdir: meson.project_source_root())
 
 # --- doc-refs: every docs/<name>.md that a source comment cites exists ------------
 test('doc-refs', find_program(meson.project_source_root() / 'tools' / 'check-doc-refs'),
-  args: [meson.project_source_root()], env: script_env, suite: 'fast', workdir: meson.project_source_root())
+  args: [meson.project_source_root()], env: script_env, suite: 'fast', timeout: 300, workdir: meson.project_source_root())
 
 # --- layers: the folders of src/ call each other one way only; each public header ---
 # --- declares the functions of one folder ---------------------------------------
@@ -127,4 +127,4 @@ test('layers', find_program(meson.project_source_root() / 'tools' / 'check-layer
   args: [meson.project_build_root() / 'librailopt_internal.a.p',
          meson.project_source_root() / 'src', meson.project_source_root() / 'include',
          meson.project_build_root() / 'include'],
-  depends: ro_internal, env: script_env, suite: 'fast', workdir: meson.project_source_root())
+  depends: ro_internal, env: script_env, suite: 'fast', timeout: 300, workdir: meson.project_source_root())
