@@ -375,6 +375,79 @@ done:
   free(so), free(se);
 }
 
+/* Case 2's file with the route and speed of issue 11 point 1 (R = 1200 m, cant 0.10 m,
+ * 36 m/s) and extra appended, as tree/zboinski2021/NAME.ini. */
+static const char *issue11_variant(const char *name, const char *extra)
+{
+  static const char *const from[] = {"radius = 600", "cant = 0.150", "speed = 24.26"};
+  static const char *const to[] = {"radius = 1200", "cant = 0.10", "speed = 36"};
+  char src[700];
+  snprintf(src, sizeof src, "%s/zboinski2021/case02.ini", tree);
+  char *text = pk_read(src);
+  if (!text) return NULL;
+  size_t n = strlen(text) + strlen(extra) + 64;
+  char *all = calloc(n, 1);
+  for (int k = 0; k < 3 && all; k++) {
+    char *at = strstr(text, from[k]);
+    if (!at) continue;
+    *at = '\0';
+    snprintf(all, n, "%s%s%s", text, to[k], at + strlen(from[k]));
+    free(text);
+    text = strdup(all);
+  }
+  snprintf(all, n, "%s\n%s", text, extra);
+  const char *f = variant(name, "");
+  FILE *fp = f ? fopen(f, "w") : NULL;
+  if (fp) fputs(all, fp), fclose(fp);
+  free(text), free(all);
+  return fp ? f : NULL;
+}
+
+/* Issue 11 point 1: u_1 within +-3.474 mm and dh within 1/1200, each feasible alone, on
+ * R = 1200 m at 36 m/s.  The steady arc runs at u_1 = -3.4705 mm and the entry overshoots
+ * it by at least 1.3 um whatever the curve when the ramp is held to 1/1200 (the phase's
+ * least violation, docs/collocation.md 15.4); without the phase the solve diverged
+ * (inf_du 1e10 after 41 iterations).  The phase must say so before solving and exit 1;
+ * `feasibility = 0` must skip it. */
+static void test_feasibility_conflict(void)
+{
+  const char *f = issue11_variant("i11feas", "[constraints]\nu_1 = -0.003474, 0.003474\n"
+                                             "dh = -0.000833333, 0.000833333\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  char out[700];
+  snprintf(out, sizeof out, "%s/out_feas", dir);
+  const char *args[] = {"solve", f, "--json", "--quiet", "-o", out, NULL};
+  char *so = NULL, *se = NULL;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 1);
+  cJSON *j = so ? cJSON_Parse(so) : NULL;
+  const cJSON *F = cJSON_GetObjectItem(j, "feasibility");
+  const cJSON *m = cJSON_GetObjectItem(F, "message");
+  CU_ASSERT_STRING_EQUAL(cJSON_GetStringValue(cJSON_GetObjectItem(j, "status")), "infeasible");
+  CU_ASSERT_TRUE(cJSON_IsTrue(cJSON_GetObjectItem(F, "conflict")));
+  CU_ASSERT_EQUAL(cJSON_GetNumberValue(cJSON_GetObjectItem(j, "iterations")), 0);
+  const char *t = cJSON_GetStringValue(m);
+  CU_ASSERT_PTR_NOT_NULL(t && strstr(t, "i11feas.ini:") && strstr(t, "[constraints] u_1 = ")
+                         && strstr(t, "more below lo") && strstr(t, "dh = ") ? t : NULL);
+  double need = cJSON_GetNumberValue(cJSON_GetObjectItem(
+      cJSON_GetObjectItem(cJSON_GetObjectItem(F, "violation"), "u_1"), "below_lo"));
+  CU_ASSERT_TRUE(need > 5e-7 && need < 5e-6);  /* 1.7 um on the phase's 10 m mesh */
+  CU_ASSERT_TRUE(exists(out, "summary.json"));
+  cJSON_Delete(j);
+  free(so), free(se);
+  const char *g = issue11_variant("i11nofeas", "[constraints]\nu_1 = -0.003474, 0.003474\n"
+                                               "dh = -0.000833333, 0.000833333\n"
+                                               "[solver]\nfeasibility = 0\nmax_iter = 1\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(g);
+  const char *a2[] = {"solve", g, "--json", "--quiet", "-o", out, NULL};
+  so = se = NULL;
+  CU_ASSERT_EQUAL(pk_run(a2, &so, &se), 1);
+  j = so ? cJSON_Parse(so) : NULL;
+  CU_ASSERT_TRUE(cJSON_IsNull(cJSON_GetObjectItem(j, "feasibility")));  /* false for j NULL */
+  CU_ASSERT_STRING_EQUAL(cJSON_GetStringValue(cJSON_GetObjectItem(j, "status")), "max_iter");
+  cJSON_Delete(j);
+  free(so), free(se);
+}
+
 /* A bound the arc's steady state violates (case 2's front wheelset runs at u_1 =
  * -6.56 mm on the R = 600 m arc, docs/model.md section 13, whatever the transition):
  * the summary names it as the likely cause ("hint"); a converged solve has none. */
@@ -572,6 +645,7 @@ int main(void)
                          {"text report: problem, comfort measure, QF1", test_report_text},
                          {"--polish: shooting from the optimum", test_polish},
                          {"a bound infeasible on the arc: hint", test_bound_hint},
+                         {"bounds that cannot hold together: feasibility phase", test_feasibility_conflict},
                          {"a failed write leaves no summary beside old files", test_no_mixed_runs},
                          {"unwritable -o: exit 3 before solving", test_unwritable_output},
                          {"plot DIR from another folder", test_plot_elsewhere},

@@ -48,6 +48,28 @@ typedef struct ro_nlp {
   void *data;       /**< passed to every callback */
 } ro_nlp;
 
+/** The elastic form of an NLP (docs/collocation.md section 15): every row r with
+ *  group[r] = b >= 0 relaxed by two slacks of its group, g_r + s_lo_b >= lo_r and
+ *  g_r - s_hi_b <= hi_r with s_lo_b, s_hi_b >= 0, minimising sum_b weight_b (s_lo_b +
+ *  s_hi_b); the base objective is dropped, every other row and bound kept.  Opaque. */
+typedef struct ro_elastic ro_elastic;
+
+/** The elastic form of base (borrowed: must outlive it) with ngroup groups: group[m]
+ *  (-1: row kept), weight[ngroup] (> 0).  Its variables are base's, then s_lo[ngroup],
+ *  then s_hi[ngroup]; its rows base's, then the upper sides of the grouped rows.
+ *  *out owned by the caller (ro_elastic_free). */
+ro_status ro_elastic_create(const ro_nlp *base, ro_int ngroup, const ro_int *group,
+                            const double *weight, ro_elastic **out, ro_error *err);
+
+/** The NLP view, for ro_solver_solve (borrowed). */
+const ro_nlp *ro_elastic_nlp(const ro_elastic *e);
+
+/** Starting point x[n + 2 ngroup] from base's point x0[n]: the slacks 0. */
+void ro_elastic_start(const ro_elastic *e, const double *x0, double *x);
+
+/** Free (NULL allowed). */
+void ro_elastic_free(ro_elastic *e);
+
 /** Entries kept in a check's lists of worst entries. */
 #define RO_DERIV_TOP 5
 /** Longest name of an NLP row or column (ro_colloc_var_name, ro_colloc_con_name). */

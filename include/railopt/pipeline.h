@@ -95,6 +95,25 @@ typedef struct ro_mesh_record {
   double wall_s;            /**< wall time of this NLP (Ipopt and the estimate), s */
 } ro_mesh_record;
 
+/** The feasibility phase of a solve (docs/collocation.md section 15): the least
+ *  violation of the path bounds of [constraints] over the curve, on a coarse mesh from
+ *  the starting curve, before the optimisation. */
+typedef struct ro_feasibility {
+  int ran;                      /**< 1 if the phase ran (path bounds among the NLP's rows,
+                                     [solver] feasibility = 1, no warm start) */
+  ro_solve_status status;       /**< outcome of its NLP (RO_SOLVE_NOT_RUN if not run) */
+  int iterations;               /**< its Ipopt iterations */
+  double wall_s;                /**< its wall time, s */
+  double h;                     /**< interval width of its mesh, m */
+  int conflict;                 /**< 1: the least violation is clearly positive: the bounds
+                                     cannot hold together and the optimisation was not run */
+  double viol_lo[RO_MAX_BOUNDS]; /**< violation below lo each bound needs at the minimum
+                                     (its unit; 0 unless clearly positive) */
+  double viol_hi[RO_MAX_BOUNDS]; /**< violation above hi each bound needs */
+  char message[1024];           /**< "" or the conflict: file:line, key and need of each
+                                     bound taking part */
+} ro_feasibility;
+
 /** Everything a solve produced (by collocation, ro_design_solve, or by shooting,
  *  ro_shoot_solve in shoot.h: then the collocation-only fields are empty or NaN). */
 typedef struct ro_design_result {
@@ -143,6 +162,7 @@ typedef struct ro_design_result {
                                     solve: a path bound violated at the end of the route,
                                     on the arc, where the state does not depend on the
                                     transition (docs/collocation.md section 12) */
+  ro_feasibility feas;         /**< the feasibility phase before the optimisation */
   int nmesh;                   /**< NLPs solved (collocation) */
   ro_mesh_record mesh[RO_MAX_MESH_RECORDS]; /**< each of them, in order */
   double mesh_tol;             /**< the refinement's target (0: none) */

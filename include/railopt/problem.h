@@ -80,6 +80,9 @@ typedef struct ro_problem {
   ro_mesh_settings mesh;         /**< [collocation] */
   ro_solver_settings solver;     /**< [solver] and [ipopt] */
   ro_sim_settings sim;           /**< [simulation] */
+  int feasibility;               /**< [solver] feasibility: 1 (default) runs the feasibility
+                                      phase before the optimisation when the problem has
+                                      path bounds (docs/collocation.md 15), 0 skips it */
   double verify_rtol;            /**< [simulation] verify_rtol: re-simulation of optima (1e-10) */
 
   char output_dir[RO_PATH_LEN];  /**< [output] dir, resolved against the problem file's

@@ -179,6 +179,10 @@ void ro_colloc_var_name(const ro_colloc *c, ro_int j, char *buf, size_t len);
  *  bound on u_1 at s = ...", "objective row 2 at s = ...", "endpoint condition 1". */
 void ro_colloc_con_name(const ro_colloc *c, ro_int i, char *buf, size_t len);
 
+/** The OCP output whose path bound NLP row i is (y_lo <= y <= y_hi at a point), -1 for
+ *  any other row: the rows the feasibility phase relaxes (docs/collocation.md 15). */
+ro_int ro_colloc_row_output(const ro_colloc *c, ro_int i);
+
 /** The NLP view of the transcription, for ro_solver_solve (borrowed). */
 const ro_nlp *ro_colloc_nlp(const ro_colloc *c);
 

@@ -131,6 +131,16 @@ static void print_measure(const ro_problem *p)
   printf("comfort     measure %s: %s (docs/model.md 10); QF1 is mean |a_b|\n", o, d);
 }
 
+/* The feasibility phase's line (docs/collocation.md 15), when it ran. */
+static void print_feasibility(const ro_feasibility *F)
+{
+  if (!F->ran) return;
+  printf("feasibility %s: %s, %d iterations, %.2f s on a %g m mesh\n",
+         F->conflict ? "CONFLICT" : "ok", ro_solve_status_name(F->status), F->iterations,
+         F->wall_s, F->h);
+  if (F->conflict) printf("            %s\n", F->message);
+}
+
 static void print_report(const ro_problem *p, const ro_design_result *r)
 {
   printf("\n");
@@ -140,6 +150,7 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
          r->converged ? "converged" : ro_solve_status_name(r->info.status),
          r->info.ipopt_status_name, r->info.iterations);
   if (r->hint[0]) printf("hint        %s\n", r->hint);
+  print_feasibility(&r->feas);
   printf("objective   %s of %s = %.10g (collocation)\n", ro_objective_name(p->objective.kind),
          p->objective.output, r->objective);
   printf("            %.10g (CVODES, rtol %g), relative difference %.2e\n", r->objective_sim,

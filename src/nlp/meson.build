@@ -1,6 +1,7 @@
 # NLP: the generic sparse NLP, the Ipopt adapter, KKT and derivative checks.
 ro_sources += files(
   'deriv_check.c',
+  'elastic.c',
   'ipopt_solve.c',
   'kkt.c',
   'settings.c',

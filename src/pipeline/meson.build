@@ -3,6 +3,7 @@
 ro_sources += files(
   'design_sim.c',
   'solve.c',
+  'feasibility.c',
   'solve_check.c',
   'solve_mesh.c',
   'solve_ocp.c',

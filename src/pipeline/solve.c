@@ -207,6 +207,21 @@ static ro_status verify(solve_ctx *c, ro_design_result *res, ro_error *err)
   return RO_OK;
 }
 
+/* 1 if the feasibility phase ends the solve before the optimisation: a conflict of the
+ * bounds (status infeasible) or an interrupt during the phase.  The last iterate is then
+ * the starting point (docs/collocation.md 15). */
+static int feasibility_stop(ro_design_result *res)
+{
+  const ro_feasibility *F = &res->feas;
+  if (!F->conflict && F->status != RO_SOLVE_INTERRUPTED && F->status != RO_SOLVE_TIME_LIMIT)
+    return 0;
+  res->info.status = F->conflict ? RO_SOLVE_INFEASIBLE : F->status;
+  snprintf(res->info.ipopt_status_name, sizeof res->info.ipopt_status_name, "%s",
+           F->conflict ? "not run: the feasibility phase found the bounds cannot hold together"
+                       : "not run: the feasibility phase was stopped");
+  return 1;
+}
+
 static void ctx_free(solve_ctx *c)
 {
   ro_free(c->v);
@@ -241,7 +256,8 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
     return RO_OK;
   }
   c.progress = progress, c.progress_ctx = progress_ctx;
-  if (st == RO_OK) st = ro_solve_mesh(&c, c.warm != NULL, res, err);
+  if (st == RO_OK) st = ro_solve_feasibility(&c, res, err);
+  if (st == RO_OK && !feasibility_stop(res)) st = ro_solve_mesh(&c, c.warm != NULL, res, err);
   res->t_solve = now() - t, t = now();
   if (st == RO_OK) {
     res->converged = res->info.status == RO_SOLVE_CONVERGED;

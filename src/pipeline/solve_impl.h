@@ -45,6 +45,10 @@ ro_status ro_solve_set_hessian(solve_ctx *c, ro_error *err);
 ro_status ro_solve_check_derivs(solve_ctx *c, const ro_design_options *opt,
                                 ro_design_result *res, ro_error *err);
 
+/* The feasibility phase (feasibility.c, docs/collocation.md 15) into res->feas: run when
+ * the problem has path bounds and asks for it; a conflict is res->feas.conflict. */
+ro_status ro_solve_feasibility(solve_ctx *c, ro_design_result *res, ro_error *err);
+
 /* Point and multipliers for the current transcription (the old ones freed). */
 ro_status ro_solve_alloc_point(solve_ctx *c, ro_error *err);
 

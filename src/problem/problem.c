@@ -26,7 +26,7 @@ static const ro_ini_key schema[] = {
     {"collocation", "mesh_max_refine"},
     {"solver", "tol"}, {"solver", "max_iter"}, {"solver", "time_limit"},
     {"solver", "hessian"}, {"solver", "print_level"}, {"solver", "progress"},
-    {"solver", "option_file"},
+    {"solver", "option_file"}, {"solver", "feasibility"},
     {"ipopt", "*"},
     {"simulation", "rtol"}, {"simulation", "atol"}, {"simulation", "linsol"},
     {"simulation", "ds_out"}, {"simulation", "max_steps"}, {"simulation", "verify_rtol"},
@@ -49,6 +49,7 @@ void ro_problem_default(ro_problem *p)
   p->solver = ro_solver_settings_default();
   p->sim = ro_sim_settings_default();
   p->verify_rtol = 1e-10;
+  p->feasibility = 1;
 }
 
 /* Folder of path into dir ("." when it has none). */

@@ -73,6 +73,9 @@ static ro_status read_solver(ro_pb_reader *rd)
                         &s->print_level, err);
   if (st == RO_OK)
     st = ro_ini_get_int(ini, "solver", "progress", 0, s->progress, 0, 1, &s->progress, err);
+  if (st == RO_OK)
+    st = ro_ini_get_int(ini, "solver", "feasibility", 0, rd->p->feasibility, 0, 1,
+                        &rd->p->feasibility, err);
   const ro_ini_entry *e = ro_ini_find(ini, "solver", "option_file");
   if (st == RO_OK && e) st = ro_pb_ipopt_file(rd, e);
   if (st == RO_OK && e) st = ro_pb_path(rd, e, s->option_file, sizeof s->option_file);

@@ -106,6 +106,32 @@ static void json_nlp(cJSON *root, const ro_problem *p, const ro_design_result *r
   cJSON_AddStringToObject(n, "hessian_used", r->hessian_used);
 }
 
+/* The feasibility phase (docs/collocation.md 15): whether it ran, its outcome, the
+ * conflict and each bound's need; null when it did not run. */
+static void add_feasibility(cJSON *root, const ro_problem *p, const ro_design_result *r)
+{
+  const ro_feasibility *F = &r->feas;
+  if (!F->ran) {
+    cJSON_AddNullToObject(root, "feasibility");
+    return;
+  }
+  cJSON *f = cJSON_AddObjectToObject(root, "feasibility");
+  if (!f) return;
+  cJSON_AddStringToObject(f, "status", ro_solve_status_name(F->status));
+  cJSON_AddNumberToObject(f, "iterations", F->iterations);
+  cJSON_AddNumberToObject(f, "wall_s", F->wall_s);
+  cJSON_AddNumberToObject(f, "h", F->h);
+  cJSON_AddBoolToObject(f, "conflict", F->conflict);
+  if (F->message[0]) cJSON_AddStringToObject(f, "message", F->message);
+  else cJSON_AddNullToObject(f, "message");
+  cJSON *v = cJSON_AddObjectToObject(f, "violation");
+  for (ro_int b = 0; v && b < p->nbounds; b++) {
+    cJSON *o = cJSON_AddObjectToObject(v, p->bounds[b].name);
+    if (o) cJSON_AddNumberToObject(o, "below_lo", F->viol_lo[b]);
+    if (o) cJSON_AddNumberToObject(o, "above_hi", F->viol_hi[b]);
+  }
+}
+
 /* The summary of one result as a JSON tree; NULL when out of memory. */
 static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
 {
@@ -118,6 +144,7 @@ static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
   cJSON_AddStringToObject(root, "method", r->method[0] ? r->method : "collocation");
   if (r->hint[0]) cJSON_AddStringToObject(root, "hint", r->hint);
   else cJSON_AddNullToObject(root, "hint");
+  add_feasibility(root, p, r);
   cJSON_AddStringToObject(root, "status", r->converged ? "converged" : ro_solve_status_name(r->info.status));
   cJSON_AddBoolToObject(root, "converged", r->converged);
   cJSON_AddStringToObject(root, "ipopt_status", r->info.ipopt_status_name);

@@ -77,3 +77,8 @@ void ro_colloc_con_name(const ro_colloc *c, ro_int i, char *buf, size_t len)
     snprintf(buf, len, "endpoint condition %d", (int)(i - c->row_end) + 1);
   else snprintf(buf, len, "row %d (none)", (int)i);
 }
+
+ro_int ro_colloc_row_output(const ro_colloc *c, ro_int i)
+{
+  return i >= c->row_path && i < c->row_slack ? c->path_out[i - c->row_path] : -1;
+}
