@@ -257,9 +257,38 @@ back:
   CU_ASSERT_EQUAL(solve_bench("bryson-denham", RO_SCHEME_RADAU3, 0.05, &set, NULL, &out), -1);
 }
 
+/* The divergence guard's rules (ro_solver_diverging, docs/collocation.md 9.1) on the
+ * history of issue 11 point 1's diverging solve (iterations 26-33 of `railopt solve` on
+ * u_1 within 3.474 mm and dh within 1/1200, R = 1200 m, 36 m/s, without the feasibility
+ * phase): it stops at iteration 32, the fourth growth above 1e8 being there; a converging
+ * history with one slow iteration of 2 s, or a spike that falls again, does not stop. */
+static void test_divergence_guard(void)
+{
+  static const double du[] = {7.31e4, 3.88e5, 4.42e5, 5.97e5, 7.03e6, 1.98e7, 4.26e8, 2.77e9};
+  ro_iter h[16];
+  char why[96] = "";
+  for (int k = 0; k < 8; k++)
+    h[k] = (ro_iter){.iter = 26 + k, .inf_du = du[k], .wall_s = 0.45 * k};
+  for (int n = 1; n < 7; n++) CU_ASSERT_FALSE(ro_solver_diverging(h, n, why, sizeof why));
+  CU_ASSERT_TRUE(ro_solver_diverging(h, 7, why, sizeof why));
+  CU_ASSERT_PTR_NOT_NULL(strstr(why, "inf_du 4.26e+08 grew 4"));
+  h[5].inf_du = 1e9; /* a spike that falls again is no trend */
+  CU_ASSERT_FALSE(ro_solver_diverging(h, 7, why, sizeof why));
+  for (int k = 0; k < 12; k++) /* converging, 0.4 s per iteration */
+    h[k] = (ro_iter){.iter = k, .inf_du = 1.0 / (k + 1), .wall_s = 0.4 * k};
+  h[11].wall_s = h[10].wall_s + 2.0;
+  CU_ASSERT_FALSE(ro_solver_diverging(h, 12, why, sizeof why));
+  h[11].wall_s = h[10].wall_s + 40.0; /* 100 x the median and above 30 s */
+  CU_ASSERT_TRUE(ro_solver_diverging(h, 12, why, sizeof why));
+  CU_ASSERT_PTR_NOT_NULL(strstr(why, "iteration 11 took 40.0 s"));
+  h[4].wall_s = h[3].wall_s + 40.0; /* too few iterations before it to judge */
+  CU_ASSERT_FALSE(ro_solver_diverging(h, 5, why, sizeof why));
+}
+
 int main(void)
 {
   CU_TestInfo tests[] = {
+      {"divergence guard: inf_du growth, slow iteration", test_divergence_guard},
       {"Jacobian and Hessian entry by entry", test_derivatives},
       {"Betts-Huffman: p -> pi at the scheme's order", test_order_betts_huffman},
       {"hypersensitive: J -> 1.6730940 at the scheme's order", test_order_hypersensitive},

@@ -126,6 +126,22 @@ typedef struct ro_solve_info {
 /** Free the history (NULL allowed). */
 void ro_solve_info_clear(ro_solve_info *info);
 
+/** Divergence guard (docs/collocation.md section 9.1): a solve stops, status
+ *  RO_SOLVE_DIVERGING with the last iterate kept, when Ipopt's (scaled) inf_du exceeds
+ *  RO_GUARD_DU and grew in each of the last RO_GUARD_GROWTH iterations, or when one
+ *  iteration took more than RO_GUARD_SLOW_S seconds and RO_GUARD_SLOW times the median
+ *  of the RO_GUARD_WINDOW before it (at least RO_GUARD_MIN_ITER of them). */
+#define RO_GUARD_DU 1e8
+#define RO_GUARD_GROWTH 4
+#define RO_GUARD_SLOW 50.0
+#define RO_GUARD_SLOW_S 30.0
+#define RO_GUARD_WINDOW 64
+#define RO_GUARD_MIN_ITER 5
+
+/** 1 if the guard's rules stop a solve whose history is h[n] (the last entry the
+ *  iteration just done); then why[len] says which rule, with its figures. */
+int ro_solver_diverging(const ro_iter *h, int n, char *why, size_t len);
+
 /** Solve an NLP with Ipopt.  x: in, the starting point; out, the last iterate (also when
  *  the solve fails).  mult_g[m], mult_xl[n], mult_xu[n]: final multipliers (may be NULL).
  *  Returns RO_OK whenever Ipopt ran (the outcome is info->status); RO_ERR_* if it could

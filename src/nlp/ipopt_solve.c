@@ -25,7 +25,8 @@ typedef struct ctx {
   ro_progress_fn progress;
   void *progress_ctx;
   double t0;         /* start of the solve */
-  int stop_reason;   /* 0 none, 1 interrupted, 2 time limit */
+  int stop_reason;   /* 0 none, 1 interrupted, 2 time limit, 3 divergence guard */
+  char why[96];      /* what stopped it (the guard's rule) */
 } ctx;
 
 static double now(void)
@@ -106,13 +107,16 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
   ro_iter it = {iter, alg_mod == 1, obj, inf_pr, inf_du, mu, d_norm, alpha_pr, alpha_du,
                 now() - c->t0};
   ro_solve_info *info = c->info;
-  if (info->hist && info->nhist < RO_SOLVER_HISTORY) info->hist[info->nhist++] = it;
+  int kept = info->hist && info->nhist < RO_SOLVER_HISTORY; /* the guard reads the history */
+  if (kept) info->hist[info->nhist++] = it;
   info->iterations = iter;
   info->inf_pr = inf_pr;
   info->inf_du = inf_du;
   if (c->progress) c->progress(c->progress_ctx, &it);
   if (stop_requested) c->stop_reason = 1;
   else if (c->set->time_limit > 0 && it.wall_s > c->set->time_limit) c->stop_reason = 2;
+  else if (kept && ro_solver_diverging(info->hist, info->nhist, c->why, sizeof c->why))
+    c->stop_reason = 3;
   return c->stop_reason == 0;
 }
 
@@ -188,7 +192,9 @@ static ro_solve_status map_status(int st, int stop_reason)
   case 2: return RO_SOLVE_INFEASIBLE;
   case 3: return RO_SOLVE_SMALL_STEP;
   case 4: return RO_SOLVE_DIVERGING;
-  case 5: return stop_reason == 2 ? RO_SOLVE_TIME_LIMIT : RO_SOLVE_INTERRUPTED;
+  case 5:
+    return stop_reason == 3 ? RO_SOLVE_DIVERGING
+           : stop_reason == 2 ? RO_SOLVE_TIME_LIMIT : RO_SOLVE_INTERRUPTED;
   case -1: return RO_SOLVE_MAX_ITER;
   case -2: return RO_SOLVE_RESTORATION_FAILED;
   case -4: return RO_SOLVE_TIME_LIMIT;
@@ -287,7 +293,7 @@ ro_status ro_solver_solve(const ro_nlp *nlp, const ro_solver_settings *set, doub
   if (st == RO_OK) st = set_options(p, nlp, set, err);
   if (st == RO_OK) st = set_scaling(p, nlp, w, err);
   if (st == RO_OK) {
-    ctx c = {nlp, set, info, progress, progress_ctx, now(), 0};
+    ctx c = {nlp, set, info, progress, progress_ctx, now(), 0, ""};
     stop_requested = 0;
     SetIntermediateCallback(p, cb_iter);
     double obj = NAN;
@@ -295,7 +301,9 @@ ro_status ro_solver_solve(const ro_nlp *nlp, const ro_solver_settings *set, doub
     info->t_total = now() - c.t0;
     info->t_solver = info->t_total - info->t_callbacks;
     info->ipopt_status = ist;
-    snprintf(info->ipopt_status_name, sizeof info->ipopt_status_name, "%s", ipopt_status_name(ist));
+    snprintf(info->ipopt_status_name, sizeof info->ipopt_status_name, "%s%s%s%s",
+             ipopt_status_name(ist), c.stop_reason == 3 ? " (" : "",
+             c.stop_reason == 3 ? c.why : "", c.stop_reason == 3 ? ")" : "");
     info->status = map_status(ist, c.stop_reason);
     info->obj = obj;
     finish_info(nlp, x, mg, ml, mu, info);

@@ -2,6 +2,7 @@
 ro_sources += files(
   'deriv_check.c',
   'elastic.c',
+  'guard.c',
   'ipopt_solve.c',
   'kkt.c',
   'settings.c',
