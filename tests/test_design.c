@@ -250,6 +250,30 @@ done:
   ro_design_result_clear(&free_r);
 }
 
+/* A NaN check is never reported as converged (issue 11 point 5): the verdict turns a
+ * solver success with a non-finite CVODES objective, or a failed re-simulation, into
+ * "unverified" / "simulation_failed"; a verified success stays converged. */
+static void test_verdict(void)
+{
+  ro_design_result r;
+  memset(&r, 0, sizeof r);
+  r.info.status = RO_SOLVE_CONVERGED, r.sim_opt.ok = 1, r.objective_sim = NAN;
+  ro_design_result_verdict(&r);
+  CU_ASSERT_FALSE(r.converged);
+  CU_ASSERT_STRING_EQUAL(ro_solve_status_name(r.info.status), "unverified");
+  r.info.status = RO_SOLVE_CONVERGED, r.sim_opt.ok = 0, r.objective_sim = 0.01;
+  ro_design_result_verdict(&r);
+  CU_ASSERT_FALSE(r.converged);
+  CU_ASSERT_EQUAL(r.info.status, RO_SOLVE_SIM_FAILED);
+  r.info.status = RO_SOLVE_CONVERGED, r.sim_opt.ok = 1;
+  ro_design_result_verdict(&r);
+  CU_ASSERT_TRUE(r.converged);
+  r.info.status = RO_SOLVE_ACCEPTABLE;
+  ro_design_result_verdict(&r);
+  CU_ASSERT_FALSE(r.converged);
+  CU_ASSERT_EQUAL(r.info.status, RO_SOLVE_ACCEPTABLE);
+}
+
 int main(void)
 {
   CU_TestInfo tests[] = {
@@ -258,6 +282,7 @@ int main(void)
       {"case 2 coarse: converged, below standard and parabola, vs CVODES", test_case2_coarse},
       {"path bound on dh/ds, active", test_ramp_bound},
       {"objective on a_p: verified by CVODES", test_objective_a_p},
+      {"a NaN check is never converged", test_verdict},
       CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"design", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

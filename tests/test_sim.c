@@ -87,7 +87,7 @@ static void test_qf1_trapezoid(void)
   TK_ASSERT_OR(run(m, &r, 1e-10, RO_LINSOL_DENSE, 0.01, &res), done);
   const ro_traj *t = &res.traj;
   const ro_int ia = ro_model_output_index(m, "a_b");
-  double sum = 0, sumsq = 0;
+  double sum = 0, sumsq = 0, sig = 0;
   for (ro_int k = 1; k < t->n; k++) {
     double h = t->s[k] - t->s[k - 1];
     double a0 = t->y[(k - 1) * t->ny + ia], a1 = t->y[k * t->ny + ia];
@@ -95,8 +95,18 @@ static void test_qf1_trapezoid(void)
     if (a0 * a1 >= 0) sum += 0.5 * h * (fabs(a0) + fabs(a1));
     else sum += 0.5 * h * (a0 * a0 + a1 * a1) / (fabs(a0) + fabs(a1));  /* linear zero */
     sumsq += 0.5 * h * (a0 * a0 + a1 * a1);
+    sig += 0.5 * h * (a0 + a1);
   }
   double L = ro_route_length(&r), q = sum / L;
+  /* every objective kind of the NLP has its CVODES figure (issue 11 point 5) */
+  ro_objective_spec o = {RO_OBJ_INTEGRAL, "a_b"};
+  double in = ro_sim_objective(&res, &o);
+  printf("\n    int a_b ds %.9f, trapezoid %.9f", in, sig);
+  CU_ASSERT(fabs(in - sig) < 1e-5 * sum);  /* trapezoid error relative to int |a_b| ds */
+  o.kind = RO_OBJ_MEAN_SQUARE;
+  CU_ASSERT_EQUAL(ro_sim_objective(&res, &o), res.ms_ab);
+  o.kind = RO_OBJ_MAX_ABS;
+  CU_ASSERT_EQUAL(ro_sim_objective(&res, &o), res.max_abs_ab);
   printf("\n    QF1 %.9f, trapezoid (h 10 mm) %.9f, rel %.2e; mean square %.6e / %.6e",
          res.qf1, q, fabs(q / res.qf1 - 1), res.ms_ab, sumsq / L);
   CU_ASSERT(fabs(q / res.qf1 - 1) < 1e-5);  /* trapezoid error O(h^2) ~ 1e-6 here */

@@ -377,7 +377,8 @@ done:
 
 /* A bound the arc's steady state violates (case 2's front wheelset runs at u_1 =
  * -6.56 mm on the R = 600 m arc, docs/model.md section 13, whatever the transition):
- * the summary names it as the likely cause ("hint"); a converged solve has none. */
+ * the summary names it as the likely cause ("hint") and the solve stops before Ipopt
+ * runs; a converged solve has none. */
 static void test_bound_hint(void)
 {
   const char *f = variant("c2hint", "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 2\n[solver]\nmax_iter = 2\n"
@@ -394,6 +395,10 @@ static void test_bound_hint(void)
   CU_ASSERT_TRUE(cJSON_IsString(h));
   CU_ASSERT_PTR_NOT_NULL(cJSON_IsString(h) && strstr(h->valuestring, "u_1") ? h : NULL);
   CU_ASSERT_PTR_NOT_NULL(cJSON_IsString(h) && strstr(h->valuestring, "probably infeasible") ? h : NULL);
+  /* found before solving: no iteration, status infeasible (issue 11 point 2) */
+  const cJSON *it = cJSON_GetObjectItem(j, "iterations"), *sj = cJSON_GetObjectItem(j, "status");
+  CU_ASSERT_TRUE(cJSON_IsNumber(it) && it->valueint == 0);
+  CU_ASSERT_TRUE(cJSON_IsString(sj) && strcmp(sj->valuestring, "infeasible") == 0);
 first:
   cJSON_Delete(j);
   free(so), free(se);

@@ -54,6 +54,7 @@ typedef enum ro_status { RO_STATUS_LIST(RO_STATUS_ENUM_) } ro_status;
   X(RO_SOLVE_DIVERGING, "diverging", "iterates diverging")                       \
   X(RO_SOLVE_EVAL_ERROR, "eval_error", "error in a function evaluation")          \
   X(RO_SOLVE_SIM_FAILED, "simulation_failed", "a simulation failed")              \
+  X(RO_SOLVE_UNVERIFIED, "unverified", "the independent check gave no finite objective") \
   X(RO_SOLVE_NOT_RUN, "not_run", "solver did not run")                            \
   X(RO_SOLVE_ERROR, "error", "solver error")
 

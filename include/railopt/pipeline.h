@@ -142,7 +142,9 @@ typedef struct ro_design_result {
   char hint[512];              /**< "" or a likely cause of failure found before the
                                     solve: a path bound violated at the end of the route,
                                     on the arc, where the state does not depend on the
-                                    transition (docs/collocation.md section 12) */
+                                    transition (docs/collocation.md section 12); when
+                                    set, Ipopt is not run: status RO_SOLVE_INFEASIBLE,
+                                    0 iterations, the starting point as last iterate */
   int nmesh;                   /**< NLPs solved (collocation) */
   ro_mesh_record mesh[RO_MAX_MESH_RECORDS]; /**< each of them, in order */
   double mesh_tol;             /**< the refinement's target (0: none) */
@@ -207,6 +209,12 @@ void ro_design_result_clear(ro_design_result *r);
 /** The boundary conditions of a result: nbc, and for each condition of bc its name
  *  (bc_name) and residual at the final coefficients res->A (bc_res).  bc NULL: nothing. */
 void ro_design_result_bc(ro_design_result *res, const ro_bc *bc);
+
+/** The verdict of a finished solve (docs/cli.md, "Exit status"): res->converged = 1 only
+ *  when res->info.status is RO_SOLVE_CONVERGED, the CVODES re-simulation completed
+ *  (sim_opt.ok) and its objective (objective_sim) is finite; a solver success that fails
+ *  the check becomes RO_SOLVE_SIM_FAILED or RO_SOLVE_UNVERIFIED.  Other statuses stay. */
+void ro_design_result_verdict(ro_design_result *res);
 
 /** Solve the design problem p.  Returns RO_OK whenever the solver ran (the outcome is
  *  in res: converged or not, with the last iterate); RO_ERR_* for bad input (a bound on

@@ -90,6 +90,7 @@ typedef struct ro_sim_mean {
   ro_int index;            /**< its index among the model's outputs */
   double mean_abs;         /**< (1/Lc) int |y| ds in y's unit (0 until the run completes) */
   double mean_square;      /**< (1/Lc) int y^2 ds in y's unit squared (likewise) */
+  double integral;         /**< int_0^Lc y ds, signed, in y's unit times m (likewise) */
   double max_abs;          /**< max |y| over the returned points and the extrema of y
                                 (located by root finding where dy/ds is available) */
   ro_int n_zero;           /**< zero crossings of y located */
@@ -146,9 +147,10 @@ ro_status ro_sim_rest_loads(const ro_model *m, double *qmin, double *qmax, ro_er
 const ro_sim_mean *ro_sim_find_mean(const ro_sim_result *r, const char *name);
 
 /** Objective value of a simulation that matches the objective spec: mean_abs,
- *  mean_square or max_abs of its output among the integrated outputs (ro_sim_find_mean;
- *  QF1 for mean_abs of a_b); NaN if the simulation has no such figure (the output was
- *  not integrated, or the kind is "integral").  The settings of a problem that integrate
+ *  mean_square, max_abs or integral of its output among the integrated outputs
+ *  (ro_sim_find_mean; QF1 for mean_abs of a_b), the same quantity as the NLP's objective
+ *  of that kind (docs/simulation.md section 4); NaN if the simulation has no such figure
+ *  (the output was not integrated, or the run did not complete).  The settings of a problem that integrate
  *  its objective's output: ro_design_sim_settings (pipeline.h). */
 double ro_sim_objective(const ro_sim_result *r, const ro_objective_spec *obj);
 

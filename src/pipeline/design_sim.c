@@ -2,6 +2,7 @@
  * output integrated (docs/simulation.md section 4), the starting curve's run. */
 #include "pipeline/pipeline_impl.h"
 
+#include <math.h>
 #include <stdio.h>
 
 ro_sim_settings ro_design_sim_settings(const ro_problem *p, const ro_model *m, double rtol)
@@ -27,4 +28,13 @@ ro_status ro_design_start_sim_(const ro_problem *p, const ro_model *m, const ro_
                         p->path, res->sim_init.message);
   res->objective_init_sim = ro_sim_objective(&res->sim_init, &p->objective);
   return RO_OK;
+}
+
+void ro_design_result_verdict(ro_design_result *res)
+{
+  res->converged = 0;
+  if (res->info.status != RO_SOLVE_CONVERGED) return;
+  if (!res->sim_opt.ok) res->info.status = RO_SOLVE_SIM_FAILED;
+  else if (!isfinite(res->objective_sim)) res->info.status = RO_SOLVE_UNVERIFIED;
+  else res->converged = 1;
 }

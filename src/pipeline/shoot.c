@@ -196,7 +196,7 @@ static void finish(shoot_ctx *c, ro_design_result *res, double t0)
   res->n_sim = (res->sim_init.steps > 0) + c->n_eval + (res->sim_opt.steps > 0);
   res->n_sim_sens = c->n_eval_sens;
   res->t_sim = res->sim_init.wall_s + c->t_eval + res->sim_opt.wall_s;
-  res->converged = res->info.status == RO_SOLVE_CONVERGED && res->sim_opt.ok;
+  ro_design_result_verdict(res);
   struct rusage ru;
   if (getrusage(RUSAGE_SELF, &ru) == 0) res->peak_rss_kb = ru.ru_maxrss;
   ro_sim_sens_free(c->sens);

@@ -107,10 +107,21 @@ static void bound_hint(const solve_ctx *c, ro_design_result *res)
     snprintf(res->hint, sizeof res->hint,
              "%.200s:%d: [constraints] %s: the starting curve gives %.6g at the end of the route "
              "(s = %.2f m, on the arc), outside [%g, %g]; the state on the arc does not depend "
-             "on the transition, so this bound is probably infeasible", p->path, B->line,
+             "on the transition, so this bound is probably infeasible: not solved", p->path, B->line,
              B->name, y, t->s[t->n - 1], B->lo, B->hi);
     return;
   }
+}
+
+/* A bound that cannot hold on the arc (bound_hint): no solve, the starting point is
+ * reported as the last iterate, status infeasible (docs/collocation.md section 12). */
+static void not_solved(ro_design_result *res)
+{
+  res->info.status = RO_SOLVE_INFEASIBLE;
+  snprintf(res->info.ipopt_status_name, sizeof res->info.ipopt_status_name,
+           "not run: a bound cannot hold on the arc");
+  res->info.kkt_primal = res->info.kkt_dual = res->info.kkt_compl = res->info.kkt_error = NAN;
+  res->info.inf_pr = res->info.inf_du = NAN;  /* not computed: no solve */
 }
 
 ro_status ro_solve_alloc_point(solve_ctx *c, ro_error *err)
@@ -241,11 +252,13 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
     return RO_OK;
   }
   c.progress = progress, c.progress_ctx = progress_ctx;
-  if (st == RO_OK) st = ro_solve_mesh(&c, c.warm != NULL, res, err);
+  if (st == RO_OK && res->hint[0]) not_solved(res);
+  else if (st == RO_OK) st = ro_solve_mesh(&c, c.warm != NULL, res, err);
   res->t_solve = now() - t, t = now();
   if (st == RO_OK) {
     res->converged = res->info.status == RO_SOLVE_CONVERGED;
     st = verify(&c, res, err);
+    ro_design_result_verdict(res);
   }
   res->t_verify = now() - t;
   res->t_total = now() - t0;

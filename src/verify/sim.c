@@ -65,7 +65,7 @@ typedef struct sim_run {
   int nq;                  /* quadratures: 2 nmean */
   double s_end;
   double qstart[RO_SIM_MAX_MEAN]; /* int y ds at the start of the open piece of y_k */
-  double abs_acc[RO_SIM_MAX_MEAN], sq_acc[RO_SIM_MAX_MEAN];
+  double abs_acc[RO_SIM_MAX_MEAN], sq_acc[RO_SIM_MAX_MEAN], int_acc[RO_SIM_MAX_MEAN];
   ro_int cap;              /* trajectory capacity */
   double next_out;         /* next output point */
 } sim_run;
@@ -357,7 +357,8 @@ static void segment_end(sim_run *R)
 {
   close_pieces(R, NULL);
   const double *q = N_VGetArrayPointer(R->q);
-  for (ro_int k = 0; k < R->c.roots.nmean; k++) R->sq_acc[k] += q[2 * k + 1], R->qstart[k] = 0;
+  for (ro_int k = 0; k < R->c.roots.nmean; k++)
+    R->sq_acc[k] += q[2 * k + 1], R->int_acc[k] += q[2 * k], R->qstart[k] = 0;
   N_VConst(0.0, R->q);
 }
 
@@ -398,6 +399,7 @@ static void finish(sim_run *R)
   for (ro_int k = 0; k < res->nmean; k++) {
     res->mean[k].mean_abs = R->abs_acc[k] / R->s_end;
     res->mean[k].mean_square = R->sq_acc[k] / R->s_end;
+    res->mean[k].integral = R->int_acc[k];
   }
   const ro_sim_mean *ab = ro_sim_find_mean(res, "a_b"), *at = ro_sim_find_mean(res, "a_t");
   if (ab) res->qf1 = ab->mean_abs, res->ms_ab = ab->mean_square;

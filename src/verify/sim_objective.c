@@ -12,6 +12,7 @@ double ro_sim_objective(const ro_sim_result *r, const ro_objective_spec *obj)
   case RO_OBJ_MEAN_ABS: return y->mean_abs;
   case RO_OBJ_MEAN_SQUARE: return y->mean_square;
   case RO_OBJ_MAX_ABS: return y->max_abs;
+  case RO_OBJ_INTEGRAL: return y->integral;
   default: return NAN;
   }
 }
