@@ -107,10 +107,26 @@ static void bound_hint(const solve_ctx *c, ro_design_result *res)
     snprintf(res->hint, sizeof res->hint,
              "%.200s:%d: [constraints] %s: the starting curve gives %.6g at the end of the route "
              "(s = %.2f m, on the arc), outside [%g, %g]; the state on the arc does not depend "
-             "on the transition, so this bound is probably infeasible", p->path, B->line,
+             "on the transition, so this bound is probably infeasible: not solved", p->path, B->line,
              B->name, y, t->s[t->n - 1], B->lo, B->hi);
     return;
   }
+}
+
+/* A bound that cannot hold on the arc (bound_hint): no solve, the starting point is
+ * reported as the last iterate, status infeasible (docs/collocation.md section 12). */
+/* Ipopt not run: why, and no KKT figures (nothing was solved). */
+static void not_run(ro_design_result *res, ro_solve_status status, const char *why)
+{
+  res->info.status = status;
+  snprintf(res->info.ipopt_status_name, sizeof res->info.ipopt_status_name, "not run: %s", why);
+  res->info.kkt_primal = res->info.kkt_dual = res->info.kkt_compl = res->info.kkt_error = NAN;
+  res->info.inf_pr = res->info.inf_du = NAN;
+}
+
+static void not_solved(ro_design_result *res)
+{
+  not_run(res, RO_SOLVE_INFEASIBLE, "a bound cannot hold on the arc");
 }
 
 ro_status ro_solve_alloc_point(solve_ctx *c, ro_error *err)
@@ -215,10 +231,9 @@ static int feasibility_stop(ro_design_result *res)
   const ro_feasibility *F = &res->feas;
   if (!F->conflict && F->status != RO_SOLVE_INTERRUPTED && F->status != RO_SOLVE_TIME_LIMIT)
     return 0;
-  res->info.status = F->conflict ? RO_SOLVE_INFEASIBLE : F->status;
-  snprintf(res->info.ipopt_status_name, sizeof res->info.ipopt_status_name, "%s",
-           F->conflict ? "not run: the feasibility phase found the bounds cannot hold together"
-                       : "not run: the feasibility phase was stopped");
+  not_run(res, F->conflict ? RO_SOLVE_INFEASIBLE : F->status,
+          F->conflict ? "the feasibility phase found the bounds cannot hold together"
+                      : "the feasibility phase was stopped");
   return 1;
 }
 
@@ -256,12 +271,15 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
     return RO_OK;
   }
   c.progress = progress, c.progress_ctx = progress_ctx;
-  if (st == RO_OK) st = ro_solve_feasibility(&c, res, err);
-  if (st == RO_OK && !feasibility_stop(res)) st = ro_solve_mesh(&c, c.warm != NULL, res, err);
+  if (st == RO_OK && res->hint[0]) not_solved(res);
+  else if (st == RO_OK) st = ro_solve_feasibility(&c, res, err);
+  if (st == RO_OK && !res->hint[0] && !feasibility_stop(res))
+    st = ro_solve_mesh(&c, c.warm != NULL, res, err);
   res->t_solve = now() - t, t = now();
   if (st == RO_OK) {
     res->converged = res->info.status == RO_SOLVE_CONVERGED;
     st = verify(&c, res, err);
+    ro_design_result_verdict(res);
   }
   res->t_verify = now() - t;
   res->t_total = now() - t0;
