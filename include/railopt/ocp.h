@@ -8,6 +8,7 @@
  * (Betts-Huffman parameter identification, Bryson-Denham, ...) are others.
  *
  *   minimise    objective over one output y_obj(s)          (transcription.h)
+ *               + phi(x(s1), p)                             (terminal cost, optional)
  *   subject to  dx/ds = f(s, x, u, p),   s in [s0, s1]
  *               y_lo <= y(s, x, u, p) <= y_hi               at every collocation point
  *               x_lo <= x <= x_hi, u_lo <= u <= u_hi, p_lo <= p <= p_hi
@@ -23,6 +24,11 @@
  * Second derivatives are optional (docs/collocation.md section 7): an OCP with a `hess`
  * callback and its lower-triangle pattern `pat_hess` gets an exact Hessian of the
  * Lagrangian; without one the transcription differences the Jacobians.
+ *
+ * A terminal (Mayer) cost phi(x(s1), p) comes with its exact gradient and Hessian
+ * (`terminal`, docs/collocation.md section 5.5).  A free final time is an OCP of its own
+ * (ro_ocp_free_time_create, section 1.1): the problem in t on [t0, tf] rescaled to
+ * tau in [0, 1] with tf appended to the parameters.
  */
 #ifndef RAILOPT_OCP_H
 #define RAILOPT_OCP_H
@@ -65,6 +71,15 @@ typedef int (*ro_ocp_hess_fn)(void *data, double s, int side, const double *x,
 /** 1 if f or y may depend on p at (s, side), 0 if structurally not (e.g. on the
  *  straight before the transition).  NULL callback: always 1. */
 typedef int (*ro_ocp_p_active_fn)(void *data, double s, int side);
+
+/** Optional terminal cost phi(x1, p) at x1 = x(s1) (docs/collocation.md section 5.5):
+ *  its value into *phi, its gradient into gx[nx] and gp[np], and the lower triangle of
+ *  its Hessian over W = (x1, p), nw = nx + np in that order, into H in the order of the
+ *  OCP's pat_terminal (pat_terminal->p[nw] entries; vanishing entries written as zero).
+ *  Any output may be NULL (not wanted).  data is the OCP's terminal_data.  Never
+ *  allocates.  Returns 0, > 0 recoverable (non-finite), < 0 fatal. */
+typedef int (*ro_ocp_terminal_fn)(void *data, const double *x1, const double *p,
+                                  double *phi, double *gx, double *gp, double *H);
 
 /** Largest number of breakpoints of one OCP. */
 #define RO_OCP_MAX_BREAKS 64
@@ -116,6 +131,13 @@ typedef struct ro_ocp {
                                        transcription's own differences, which need fewer
                                        evaluations, and says so; hess stays available for
                                        checks (RO_COLLOC_HESS_OCP).  0: hess is analytic */
+  ro_ocp_terminal_fn terminal;    /**< terminal cost phi(x(s1), p) added to the objective
+                                       (NULL: none; docs/collocation.md section 5.5) */
+  ro_csc *pat_terminal;           /**< (nx + np) x (nx + np) lower-triangle pattern of
+                                       terminal's Hessian over W = (x1, p), rows sorted in
+                                       each column (owned, freed by ro_ocp_free; required
+                                       with terminal, zero entries allowed) */
+  void *terminal_data;            /**< data passed to terminal (not freed by the OCP) */
   void (*destroy)(void *data);    /**< frees data and the arrays (NULL allowed) */
   void *data;                     /**< problem data */
 } ro_ocp;
@@ -129,6 +151,26 @@ void ro_ocp_free(ro_ocp *ocp);
  *  and may replace the patterns.  destroy must free data
  *  only: the arrays and patterns are freed by ro_ocp_free.  NULL on failure. */
 ro_ocp *ro_ocp_alloc(ro_int nx, ro_int nu, ro_int np, ro_int ny, ro_int nlinend);
+
+/** A free-final-time OCP from `inner`, a problem in time t on [t0, tf] (t0 = inner->s0;
+ *  inner->s1 is not used): the standard time
+ *  scaling t = t0 + tau (tf - t0), tau in [0, 1] (docs/collocation.md section 1.1).
+ *  The result has s in [0, 1], inner's states, controls, bounds, endpoint rows and
+ *  scales, the parameters (p, tf) with tf the last one, bounded by
+ *  tf_lo <= tf <= tf_hi (t0 < tf_lo < tf_hi, HUGE_VAL allowed for tf_hi), and
+ *      f'(tau, x, u, p, tf) = (tf - t0) f(t0 + tau (tf - t0), x, u, p),
+ *      y'_k = y_k (k < ny; path bounds unchanged),
+ *      y'_ny = (tf - t0) y_cost, named "dt*<name of y_cost>", when cost >= 0
+ *  (cost: the output of the running cost; the objective `integral` over y'_ny is then
+ *  int_t0^tf y_cost dt).  Jacobians and, when inner has hess, the Hessian of the
+ *  Lagrangian are exact, formed from inner's (dense patterns).  Limits: f and y must
+ *  not depend on t (autonomous: d/dtf of the time argument is not formed), inner has no
+ *  breakpoints, no rest piece and no terminal cost (give the result one: its p ends with
+ *  tf, so phi may depend on tf, e.g. phi = tf for minimum time).  Takes ownership of
+ *  inner (freed with the result, also on failure).  tf_scale > 0: tf's typical size.
+ *  RO_ERR_INPUT for a violated limit or bound, RO_ERR_NOMEM. */
+ro_status ro_ocp_free_time_create(ro_ocp *inner, ro_int cost, double tf_lo, double tf_hi,
+                                  double tf_scale, ro_ocp **out, ro_error *err);
 
 /** Index of an output by name, -1 if none. */
 ro_int ro_ocp_output_index(const ro_ocp *ocp, const char *name);

@@ -23,7 +23,8 @@ static ro_status alloc_buffers(ro_colloc *c, ro_error *err)
   c->wf = ro_malloc(sizeof(double) * (size_t)(c->npt * o->nx + 1));
   c->wy = ro_malloc(sizeof(double) * (size_t)(c->npt * o->ny + 1));
   c->hwork = ro_calloc(per + ro_colloc_hess_scratch(o) + 1, sizeof(double));
-  if (!c->buf || !blk || !c->vcache || !c->wf || !c->wy || !c->hwork) {
+  c->twork = ro_calloc(ro_colloc_term_scratch(o) + 1, sizeof(double));
+  if (!c->buf || !blk || !c->vcache || !c->wf || !c->wy || !c->hwork || !c->twork) {
     ro_free(blk);
     return ro_error_set(err, RO_ERR_NOMEM, "collocation: out of memory (%d points)", c->npt);
   }
@@ -75,7 +76,7 @@ static ro_status check_args(const ro_ocp *ocp, const ro_mesh_settings *ms,
                         obj, ocp->ny);
   if (obj >= 0 && ocp->linear_p[obj] && kind != RO_OBJ_INTEGRAL)
     return ro_error_set(err, RO_ERR_UNSUPPORTED, "collocation: objective on a geometry output");
-  return RO_OK;
+  return ro_colloc_term_check(ocp, err);
 }
 
 ro_status ro_colloc_create(const ro_ocp *ocp, const ro_mesh_settings *ms,
@@ -136,6 +137,7 @@ void ro_colloc_free(ro_colloc *c)
   ro_colloc_hess_pattern_free(c);
   if (c->buf) ro_free(c->buf[0].f);
   ro_free(c->buf), ro_free(c->vcache), ro_free(c->wf), ro_free(c->wy), ro_free(c->hwork);
+  ro_free(c->twork);
   ro_free(c);
 }
 

@@ -161,6 +161,8 @@ struct ro_colloc {
   ro_colloc_hessian hess_how;     /* requested method */
   int hess_ocp;                   /* 1: values from the OCP's hess, 0: differences */
   ro_int hess_obj;                /* first triplet of the objective's own block (obj_hess.c) */
+  ro_int hess_term;               /* first triplet of the terminal cost's (terminal.c) */
+  double *twork;                  /* terminal cost's scratch: gradient, Hessian values */
 
   /* evaluation state */
   cbuf *buf;                      /* [npt] */
@@ -238,5 +240,22 @@ void ro_colloc_obj_weights(ro_colloc *c, double obj_factor, const double *lam);
 ro_int ro_colloc_obj_hess_walk(ro_colloc *c, ro_int n);
 /* Hessian hook: the values of the objective's own triplets at v. */
 void ro_colloc_obj_hess(ro_colloc *c, const double *v, double obj_factor, double *vals);
+
+/* The terminal cost phi(x(s1), p) (terminal.c; docs/collocation.md section 5.5). */
+/* Its pattern against the OCP's sizes (RO_ERR_INPUT naming what is wrong). */
+ro_status ro_colloc_term_check(const ro_ocp *o, ro_error *err);
+/* Doubles of c->twork it needs. */
+size_t ro_colloc_term_scratch(const ro_ocp *o);
+/* phi at v (0 without a terminal cost); returns 0 or the OCP's error. */
+int ro_colloc_term_value(ro_colloc *c, const double *v, double *phi);
+/* Add its gradient to g[nvar]. */
+int ro_colloc_term_grad(ro_colloc *c, const double *v, double *g);
+/* Append its Hessian triplets from n on (count only when c->hrow is NULL). */
+ro_int ro_colloc_term_hess_walk(ro_colloc *c, ro_int n);
+/* The values of its triplets: obj_factor times the OCP's terminal Hessian. */
+int ro_colloc_term_hess(ro_colloc *c, const double *v, double obj_factor, double *vals);
+/* Objective recomputed from the outputs in the point buffers plus phi at v (verify.c,
+ * estimate.c). */
+double ro_colloc_obj_total(ro_colloc *c, const double *v);
 
 #endif

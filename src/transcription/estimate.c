@@ -160,7 +160,7 @@ ro_status ro_colloc_estimate(ro_colloc *c, const double *v, const double *mg, do
     if (eta_state) eta_state[k] = e;
   }
   ro_free(w.L.X);
-  est->objective = ro_colloc_obj_from_outputs(c);
+  est->objective = ro_colloc_obj_total(c, v);
   est->error = est->quad + est->dwr;
   double J = fabs(est->objective) > 0 ? fabs(est->objective) : 1.0;
   est->rel = fabs(est->error) / J;

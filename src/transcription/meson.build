@@ -5,6 +5,7 @@ ro_sources += files(
   'design_hess.c',
   'design_ocp.c',
   'estimate.c',
+  'free_time.c',
   'eval.c',
   'guess.c',
   'hess.c',
@@ -21,6 +22,7 @@ ro_sources += files(
   'polyabs.c',
   'refine.c',
   'scheme.c',
+  'terminal.c',
   'transfer.c',
   'verify.c',
 )

@@ -5,7 +5,8 @@
  *                          variables eta_q = y(x_q) at the interval's scheme points;
  *   mean_abs, slacks:      sum_q W_q sigma_q with sigma_q >= +-y_q;
  *   max_abs:               tau >= +-y_q;
- *   mean_square, integral: sum_q W_q y_q^2, sum_q W_q y_q. */
+ *   mean_square, integral: sum_q W_q y_q^2, sum_q W_q y_q;
+ * plus the terminal cost phi(x(s1), p) when the OCP has one (terminal.c, section 5.5). */
 #include "colloc_impl.h"
 #include "polyabs.h"
 #include "railopt/alloc.h"
@@ -139,7 +140,8 @@ double ro_colloc_obj_from_outputs(const ro_colloc *c)
   return f;
 }
 
-int ro_colloc_obj_value(ro_colloc *c, const double *v, double *f)
+/* The running part of the objective (the kind over the output). */
+static int running_value(ro_colloc *c, const double *v, double *f)
 {
   *f = 0.0;
   if (c->obj < 0) return 0;
@@ -180,7 +182,8 @@ static void add_output_grad(const ro_colloc *c, ro_int q, ro_int k, double a, do
   }
 }
 
-int ro_colloc_obj_grad(ro_colloc *c, const double *v, double *g)
+/* Its gradient into g[nvar] (zeroed first). */
+static int running_grad(ro_colloc *c, const double *v, double *g)
 {
   memset(g, 0, sizeof(double) * (size_t)c->nvar);
   if (c->obj < 0) return 0;
@@ -203,4 +206,24 @@ int ro_colloc_obj_grad(ro_colloc *c, const double *v, double *g)
     add_output_grad(c, q, c->obj, c->pt[q].w * (c->kind == RO_OBJ_MEAN_SQUARE ? 2.0 * y : 1.0), g);
   }
   return 0;
+}
+
+int ro_colloc_obj_value(ro_colloc *c, const double *v, double *f)
+{
+  double phi;
+  if (running_value(c, v, f) || ro_colloc_term_value(c, v, &phi)) return 1;
+  *f += phi;
+  return 0;
+}
+
+int ro_colloc_obj_grad(ro_colloc *c, const double *v, double *g)
+{
+  return running_grad(c, v, g) || ro_colloc_term_grad(c, v, g);
+}
+
+double ro_colloc_obj_total(ro_colloc *c, const double *v)
+{
+  double phi;
+  if (ro_colloc_term_value(c, v, &phi)) return NAN;
+  return ro_colloc_obj_from_outputs(c) + phi;
 }

@@ -39,6 +39,7 @@ void ro_ocp_free(ro_ocp *o)
   ro_csc_free(o->pat_fx), ro_csc_free(o->pat_fu), ro_csc_free(o->pat_fp);
   ro_csc_free(o->pat_yx), ro_csc_free(o->pat_yu), ro_csc_free(o->pat_yp);
   ro_csc_free(o->pat_hess);
+  ro_csc_free(o->pat_terminal);
   ro_free(o->linear_p);
   ro_free(o);
 }

@@ -62,7 +62,7 @@ ro_status ro_colloc_verify(ro_colloc *c, const double *v, ro_colloc_check *chk,
   chk->defect_max = defect_max(c, v);
   chk->bound_viol = path_viol(c);
   chk->endpoint_viol = endpoint_viol(c, v);
-  chk->objective = ro_colloc_obj_from_outputs(c);
+  chk->objective = ro_colloc_obj_total(c, v);
   ro_colloc_f_cb(c, v, 1, &chk->objective_nlp);
   double *b = ro_malloc(sizeof(double) * (size_t)(2 * c->nvar + 2 * c->ncon + 1));
   if (!b) return ro_error_set(err, RO_ERR_NOMEM, "verification: out of memory");
