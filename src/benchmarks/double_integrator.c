@@ -26,16 +26,6 @@ static int eval(void *d, double t, int side, const double *x, const double *u,
   return 0;
 }
 
-/* Hessian of wf^T f + wy^T y over V = (x1, x2, u): f is linear, y = u^2/2, so only
- * (u, u) = wy. */
-static int hess(void *d, double t, int side, const double *x, const double *u,
-                const double *p, const double *wf, const double *wy, int with_p, double *H)
-{
-  (void)d, (void)t, (void)side, (void)x, (void)u, (void)p, (void)wf, (void)with_p;
-  H[0] = wy[0];
-  return 0;
-}
-
 static void guess_zero(double t, double *x, double *u, double *p)
 {
   (void)t, (void)p;
@@ -51,8 +41,8 @@ static ro_status make(ro_ocp **out, ro_error *err)
   o->x_names = xn, o->u_names = un, o->y_names = yn;
   o->eval = eval;
   o->nlinend = 0;
-  static const ro_int diag[] = {2};
-  if (ro_bench_diag_hessian(o, hess, diag, 1, err) != RO_OK) {
+  static const ro_int diag[] = {2}; /* f linear, y = u^2/2: only (u, u) = wy */
+  if (ro_bench_diag_hessian(o, ro_bench_hess_half_u2, diag, 1, err) != RO_OK) {
     ro_ocp_free(o);
     return RO_ERR_NOMEM;
   }

@@ -4,8 +4,10 @@ ro_sources += files(
   'betts_huffman.c',
   'double_integrator.c',
   'hypersensitive.c',
+  'min_time.c',
   'pattern.c',
   'registry.c',
   'solve.c',
   'study.c',
+  'terminal_cost.c',
 )
