@@ -183,6 +183,57 @@ static void check_nlp(const ro_ocp *o, ro_int obj, const char *label)
   ro_colloc_free(c);
 }
 
+/* phi = 2 (x1 - 1)^2 + c x1^3 / 3 over W = (x1), c = *terminal_data. */
+static int phi_cubic(void *d, const double *x1, const double *p, double *phi, double *gx,
+                     double *gp, double *H)
+{
+  (void)p, (void)gp;
+  double e = x1[0] - 1.0, c = *(const double *)d;
+  if (phi) *phi = 2.0 * e * e + c * x1[0] * x1[0] * x1[0] / 3.0;
+  if (gx) gx[0] = 4.0 * e + c * x1[0] * x1[0];
+  if (H) H[0] = 4.0 + 2.0 * c * x1[0];
+  return 0;
+}
+
+/* hypersensitive with x(10) free and the terminal cost phi_cubic (c = 0: a QP): phi's
+ * (x1, x1) triplet repeats the (x, x) entry of the last point's block. */
+static ro_ocp *hyper_terminal(ro_benchmark *b, const double *c)
+{
+  ro_ocp *o;
+  ro_error err;
+  if (ro_benchmark_create("hypersensitive", &o, b, &err) != RO_OK) return NULL;
+  unsigned char one = 1;
+  o->x1_lo[0] = -HUGE_VAL, o->x1_hi[0] = HUGE_VAL;
+  o->terminal = phi_cubic, o->terminal_data = (void *)c;
+  o->pat_terminal = ro_csc_from_mask(1, 1, &one);
+  return o;
+}
+
+/* The repeated triplet summed by Ipopt: the QP (c = 0) is solved in one Newton step, as
+ * terminal-cost is (an entry lost or doubled would cost more iterations); the objective
+ * as verified equals Ipopt's. */
+static void test_repeated_triplets(void)
+{
+  static const double c0 = 0.0;
+  ro_benchmark b;
+  ro_ocp *o = hyper_terminal(&b, &c0);
+  CU_ASSERT_PTR_NOT_NULL_FATAL(o);
+  ro_mesh_settings ms = ro_mesh_settings_default();
+  ms.h_max = ms.h_min = 0.5, ms.tol = 0.0;
+  ro_solver_settings set = ro_solver_settings_default();
+  set.progress = 0;
+  ro_design_result r;
+  ro_error err;
+  guess_ctx g = {&b, o};
+  CU_ASSERT_EQUAL_FATAL(ro_ocp_solve(o, &ms, &set, RO_OBJ_INTEGRAL, 0, bench_init, &g, &r, &err), RO_OK);
+  CU_ASSERT(r.converged);
+  CU_ASSERT(r.info.iterations <= 1);
+  CU_ASSERT(fabs(r.check.objective - r.check.objective_nlp) <= 1e-12);
+  printf("\n    %d iteration(s), J = %.10f ", r.info.iterations, r.check.objective);
+  ro_design_result_clear(&r);
+  ro_ocp_free(o);
+}
+
 /* min-time's OCP (time-scaled f, y and their exact Hessian, tf a parameter) at random
  * points through the OCP checker, and three NLPs through check_nlp. */
 static void test_derivatives(void)
@@ -208,6 +259,11 @@ static void test_derivatives(void)
   o = mayer_min_time(&b);
   CU_ASSERT_PTR_NOT_NULL_FATAL(o);
   check_nlp(o, -1, "min-time, Mayer form");
+  ro_ocp_free(o);
+  static const double c1 = 1.0;
+  o = hyper_terminal(&b, &c1);
+  CU_ASSERT_PTR_NOT_NULL_FATAL(o);
+  check_nlp(o, 0, "hypersensitive + cubic phi (repeated triplet)");
   ro_ocp_free(o);
 }
 
@@ -372,6 +428,7 @@ int main(void)
       {"terminal-cost: J* analytic, orders 5 and 2", test_terminal_cost},
       {"min-time in Mayer form phi = tf", test_mayer},
       {"derivatives of the new terms against differences", test_derivatives},
+      {"repeated Hessian triplets summed: a QP in one step", test_repeated_triplets},
       {"free time of a nonlinear problem: derivatives", test_nonlinear_points},
       {"free time with t0 = 3, no hess", test_t0},
       {"refused inputs", test_refused},

@@ -243,7 +243,8 @@ typedef struct ro_colloc_check {
   double bound_viol;     /**< max violation of the output path bounds (units of the output) */
   double var_bound_viol; /**< max violation of the variable bounds */
   double endpoint_viol;  /**< max violation of the linear endpoint rows */
-  double objective;      /**< objective recomputed from the outputs (no slacks) */
+  double objective;      /**< objective recomputed from the outputs (no slacks), plus the
+                              terminal cost phi(x(s1), p) when the OCP has one */
   double objective_nlp;  /**< objective as the NLP sees it (with slacks) */
 } ro_colloc_check;
 
