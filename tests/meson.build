@@ -54,6 +54,10 @@ ro_tests += [['shoot', ['test_shoot.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['sweep', ['test_sweep.c', 'pkit.c'], 'fast', 'public']]
 
 
+# --- allocation failures: every allocation of a load and a small solve (issue 11) ---
+ro_tests += [['nomem', ['test_nomem.c', 'pkit.c'], 'fast', 'public']]
+
+
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
   'internal': [railopt_internal_dep, cunit_dep],

@@ -454,25 +454,30 @@ static void test_seed_cases(void)
   }
 }
 
-/* Allocation failures anywhere in a load give RO_ERR_NOMEM, never a crash or a leak. */
+/* Allocation failures anywhere in a load give exactly RO_ERR_NOMEM (never "bad input"),
+ * never a crash or a leak; with every allocation granted the file loads (issue 11; it
+ * names the files test_full wrote beside it: params/w.ini, my.opt). */
 static void test_nomem(void)
 {
   char path[1024];
   const char *f = pk_write(dir, "nomem.ini", full_text);
   CU_ASSERT_PTR_NOT_NULL_FATAL(f);
   snprintf(path, sizeof path, "%s", f);
-  int saw_nomem = 0;
-  for (long k = 0; k < 400; k++) {
+  long nomem = 0, k = 0;
+  ro_status st = RO_ERR_NOMEM;
+  for (; k < 1000 && st != RO_OK; k++) {
     ro_problem p;
     ro_error err;
     ro_alloc_fail_after(k);
-    ro_status st = ro_problem_load(path, &p, &err);
+    st = ro_problem_load_flags(path, RO_LOAD_ALLOW_IPOPT_FILES, &p, &err);
     ro_alloc_fail_after(-1);
-    CU_ASSERT(st == RO_ERR_NOMEM || st == RO_OK || st == RO_ERR_INPUT);
-    saw_nomem |= st == RO_ERR_NOMEM;
-    if (st == RO_OK) break;
+    CU_ASSERT(st == RO_ERR_NOMEM || st == RO_OK);
+    if (st != RO_ERR_NOMEM && st != RO_OK) printf("\n    allocation %ld: %s ", k, err.msg);
+    nomem += st == RO_ERR_NOMEM;
   }
-  CU_ASSERT_TRUE(saw_nomem);
+  CU_ASSERT_EQUAL(st, RO_OK);
+  CU_ASSERT_EQUAL(nomem, k - 1);
+  CU_ASSERT(nomem > 100);
 }
 
 static void test_derived(void)

@@ -35,8 +35,13 @@ int veh_hess_raw(veh_model *m, const double *x, const double *g, const double *w
 int veh_dyds_raw(veh_model *m, const double *x, const double *g, const double *xd,
                  const double *dg, double *f, double *y, double *yd);
 
+/* Return code of veh_tape_need() and of the rest-state evaluation of veh_statics.c when
+ * their work space cannot be allocated (distinct from -1, a tape overflow). */
+#define VEH_NOMEM (-2)
+
 /* Largest number of tape nodes or aliases of any group at a generic probe point (-1:
- * overflow of the current tape; veh_eval.c, probe point of veh_groups.c). */
+ * overflow of the current tape, VEH_NOMEM: out of memory; veh_eval.c, probe point of
+ * veh_groups.c). */
 int veh_tape_need(veh_model *m);
 /* A generic probe point: every state and sample nonzero (veh_groups.c). */
 void veh_probe_point(const veh_model *m, unsigned seed, double *x, double *g);

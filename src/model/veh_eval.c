@@ -299,7 +299,7 @@ int veh_hess_raw(veh_model *m, const double *x, const double *g, const double *w
 int veh_tape_need(veh_model *m)
 {
   double *z = ro_calloc((size_t)(m->nx + m->ng + 1), sizeof(double));
-  if (!z) return -1;
+  if (!z) return VEH_NOMEM;
   veh_probe_point(m, 7, z, z + m->nx);
   veh_ctx c;
   int need = 0, rc = 0;

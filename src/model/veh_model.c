@@ -102,6 +102,7 @@ static ro_status tapes(veh_model *m, ro_error *err)
     return ro_error_set(err, RO_ERR_INPUT, "%s: %d states and outputs (allowed at most %d)",
                         m->spec.path, m->nx + m->ny, VEH_MAX_ROWS);
   int need = veh_tape_need(m);
+  if (need == VEH_NOMEM) return ro_error_set(err, RO_ERR_NOMEM, "vehicle: out of memory (tape)");
   if (need < 0) return ro_error_set(err, RO_ERR_INTERNAL, "vehicle: a group needs more than %d tape nodes", 1 << 16);
   ro_ad_tape_free(m->T);
   m->T = ro_ad_tape_alloc(need + need / 2 + 256);

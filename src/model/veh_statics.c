@@ -113,11 +113,12 @@ static void bump_corners(veh_elem *E)
   }
 }
 
-/* Evaluate at rest (x = 0, straight track) without the division by v. */
+/* Evaluate at rest (x = 0, straight track) without the division by v; as veh_eval_raw,
+ * or VEH_NOMEM. */
 static int at_rest(veh_model *m, double *f)
 {
   double *z = ro_calloc((size_t)(m->nx + m->ng + 1), sizeof(double));
-  if (!z) return -1;
+  if (!z) return VEH_NOMEM;
   int rc = veh_eval_raw(m, z, z + m->nx, f, NULL, NULL, NULL, NULL, NULL);
   ro_free(z);
   return rc;
@@ -157,6 +158,7 @@ ro_status veh_statics(veh_model *m, ro_error *err)
   double worst = 0.0;
   for (int i = 0; rc == 0 && i < m->nx; i++) worst = fmax(worst, fabs(f[i]) / m->state_scale[i]);
   ro_free(f);
+  if (rc == VEH_NOMEM) return ro_error_set(err, RO_ERR_NOMEM, "vehicle: out of memory");
   if (rc) return ro_error_set(err, RO_ERR_NUMERIC, "vehicle: the rest state cannot be evaluated (%d)", rc);
   if (worst > 1e-9)
     return ro_error_set(err, RO_ERR_INPUT, "%s: the vehicle is not in equilibrium at rest on "
