@@ -11,6 +11,15 @@ project('railopt', 'c',
 cc = meson.get_compiler('c')
 add_project_arguments('-D_POSIX_C_SOURCE=200809L', language: 'c')
 
+# -Dfuzz=true: the whole library carries libFuzzer's coverage instrumentation, for the
+# fuzz target of tests/fuzz (clang only; docs/robustness.md).
+if get_option('fuzz')
+  if cc.get_id() != 'clang'
+    error('-Dfuzz=true needs clang (CC=clang-14 meson setup ...)')
+  endif
+  add_project_arguments('-fsanitize=fuzzer-no-link', language: 'c')
+endif
+
 # ---- dependencies (all from Debian packages; tools/setup installs them) ----
 m_dep = cc.find_library('m')
 ipopt_dep = dependency('ipopt')

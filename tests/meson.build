@@ -92,3 +92,18 @@ test('layers', find_program(meson.project_source_root() / 'tools' / 'check-layer
          meson.project_source_root() / 'src', meson.project_source_root() / 'include',
          meson.project_build_root() / 'include'],
   depends: ro_internal, suite: 'fast', workdir: meson.project_source_root())
+
+# --- fuzz: the problem-file and vehicle-file readers over a seed corpus and ---------
+# --- deterministic mutations of it (issue 11 point 21; docs/robustness.md) ----------
+fuzz_corpus = [meson.project_source_root() / 'problems' / 'zboinski2021',
+               meson.project_source_root() / 'problems' / 'vehicles',
+               meson.project_source_root() / 'tests' / 'fuzz' / 'corpus']
+fuzz_replay = executable('fuzz_replay',
+  ['fuzz/fuzz_replay.c', 'fuzz/fuzz_readers.c'], dependencies: [railopt_dep])
+test('fuzz_replay', fuzz_replay, args: ['-n', '20000'] + fuzz_corpus, suite: 'fast',
+  env: test_env, timeout: 300, workdir: meson.project_source_root())
+if get_option('fuzz')
+  executable('fuzz_readers', ['fuzz/fuzz_main.c', 'fuzz/fuzz_readers.c'],
+    dependencies: [railopt_dep], c_args: ['-fsanitize=fuzzer'],
+    link_args: ['-fsanitize=fuzzer'])
+endif
