@@ -166,7 +166,12 @@ static ro_status jacobian_patterns(veh_model *m, ro_error *err)
   size_t tot = sz[0] + sz[1] + sz[2] + sz[3];
   double *J = ro_malloc(sizeof(double) * (tot + (size_t)(nx + ng + nx + ny)));
   unsigned char *mask = ro_calloc(tot + 1, 1);
-  ro_status st = (J && mask) ? RO_OK : RO_ERR_NOMEM;
+  if (!J || !mask) { /* before any arithmetic on J: none on a null pointer */
+    ro_free(J);
+    ro_free(mask);
+    return ro_error_set(err, RO_ERR_NOMEM, "vehicle: out of memory (patterns)");
+  }
+  ro_status st = RO_OK;
   double *x = J + tot, *g = x + nx, *f = g + ng, *y = f + nx;
   for (unsigned k = 0; k < 3 && st == RO_OK; k++) {
     veh_probe_point(m, k, x, g);
