@@ -35,6 +35,7 @@ static long sweep(const char *what, op_fn op)
   CU_ASSERT_EQUAL_FATAL(st0, RO_OK);
   long n = ro_alloc_count(), wrong = 0;
   double t0 = now();
+  clock_t c0 = clock();
   for (long k = 0; k < n; k++) {
     ro_alloc_fail_after(k);
     ro_status st = op(&err);
@@ -45,7 +46,8 @@ static long sweep(const char *what, op_fn op)
              ro_status_str(st), err.msg);
     CU_ASSERT(ok);
   }
-  printf("\n    %s: %ld allocations swept in %.1f s, %ld wrong ", what, n, now() - t0, wrong);
+  printf("\n    %s: %ld allocations swept in %.1f s (%.1f s CPU), %ld wrong ", what, n,
+         now() - t0, (double)(clock() - c0) / CLOCKS_PER_SEC, wrong);
   return n;
 }
 
