@@ -56,6 +56,7 @@ subdir('include/railopt')
 ro_sources = []
 subdir('src/util')
 subdir('src/geometry')
+subdir('src/contact')
 subdir('src/model')
 subdir('src/problem')
 subdir('src/transcription')

@@ -1,0 +1,169 @@
+/**
+ * @file contact.h
+ * @brief Wheel and rail profiles, rigid 2-D contact geometry, Hertz and Kalker
+ *        (docs/contact.md).
+ *
+ * A profile is a graph over a lateral coordinate, both in mm, for wheels and rails alike:
+ * the lateral coordinate grows towards the field side (away from the track centre), the
+ * value grows downwards (wheel: radius increase over r0; rail: depth below the crown top).
+ * The contact search (docs/contact.md section 2) finds, for each lateral shift u of the
+ * wheelset, the roll with which both wheels touch their rails, and reports per wheel the
+ * contact point, angle, rolling radius, curvatures, Hertz semi-axes and Kalker's C11, C22,
+ * C23.  Units: mm, N, N/mm^2 (MPa), rad.
+ */
+#ifndef RAILOPT_CONTACT_H
+#define RAILOPT_CONTACT_H
+
+#include <stdio.h>
+
+#include "railopt/common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** How a profile's value is computed. */
+typedef enum ro_profile_kind {
+  RO_PROFILE_S1002,  /**< S1002 wheel, analytic (docs/contact.md section 1.1) */
+  RO_PROFILE_UIC60,  /**< UIC60 rail head, analytic arcs (section 1.2) */
+  RO_PROFILE_CONE,   /**< conical wheel F = -param * s, no flange (tests) */
+  RO_PROFILE_KNIFE,  /**< knife-edge rail: a crown of radius param, mm (tests) */
+  RO_PROFILE_SPLINE  /**< natural cubic spline through a point table (section 1.3) */
+} ro_profile_kind;
+
+/** A wheel or rail profile (see the file comment for orientation and units). */
+typedef struct ro_profile {
+  ro_profile_kind kind;  /**< how the value is computed */
+  double lo;             /**< smallest lateral coordinate of the profile, mm */
+  double hi;             /**< largest lateral coordinate, mm */
+  double param;          /**< cone: slope lambda (-); knife: crown radius (mm); else 0 */
+  ro_int n;              /**< spline: number of knots (0 otherwise) */
+  double *x;             /**< spline: [n] knots, strictly increasing, owned */
+  double *f;             /**< spline: [n] values at the knots, owned */
+  double *m;             /**< spline: [n] second derivatives at the knots, owned */
+} ro_profile;
+
+/** The S1002 wheel over S in [-70, 60] mm. */
+void ro_profile_s1002(ro_profile *p);
+
+/** The UIC60 rail head over y in [-37.3, 37.3] mm (to 40 mm below the crown), upright. */
+void ro_profile_uic60(ro_profile *p);
+
+/** A conical wheel of slope lambda (radius r0 - lambda s) over [-70, 60] mm. */
+void ro_profile_cone(ro_profile *p, double lambda);
+
+/** A knife-edge rail: depth y^2 / (2 rho) over |y| <= 0.5 mm (rho in mm, small). */
+void ro_profile_knife(ro_profile *p, double rho);
+
+/** A profile from a CSV point table (lateral, vertical in mm, orientation as in the file
+ *  comment; '#' comments and one header line allowed; at least 4 points, lateral strictly
+ *  increasing), as a natural cubic spline.  Errors name `file:line`. */
+ro_status ro_profile_load_csv(const char *path, ro_profile *p, ro_error *err);
+
+/** Free what a profile owns (NULL allowed); the struct may be reused. */
+void ro_profile_clear(ro_profile *p);
+
+/** Value, slope and second derivative at x: f[0], f[1], f[2].  Returns 0 inside
+ *  [lo, hi], -1 outside (f untouched). */
+int ro_profile_eval(const ro_profile *p, double x, double f[3]);
+
+/** A wheelset on its track: the input of the contact search.  Index 0 is the left side
+ *  (u > 0 moves the wheelset to the left), 1 the right. */
+typedef struct ro_contact_setup {
+  ro_profile wheel[2];   /**< wheel profiles, left and right, owned */
+  ro_profile rail[2];    /**< rail profiles (upright), left and right, owned */
+  double incline;        /**< rail inclination towards the track centre, rad (1:40: atan 0.025) */
+  double gauge;          /**< track gauge, mm (1435) */
+  double gauge_depth;    /**< depth below the rail top at which the gauge is measured, mm (14) */
+  double flange_back;    /**< distance between the flange backs, mm (1360) */
+  double s_back;         /**< wheel coordinate of the flange back, mm (-70) */
+  double r0;             /**< rolling radius at the taping line, mm (460) */
+  double load;           /**< normal load per wheel for Hertz, N (100000) */
+  double E;              /**< Young's modulus of wheel and rail, N/mm^2 (210000) */
+  double nu;             /**< Poisson's ratio of wheel and rail (0.28) */
+  double umax;           /**< tables cover u in [-umax, umax], mm (10) */
+} ro_contact_setup;
+
+/** Defaults: S1002 on UIC60 1:40, the values in ro_contact_setup's field comments. */
+void ro_contact_setup_default(ro_contact_setup *s);
+
+/** Read a contact file (INI, docs/contact.md section 6) over the defaults.  CSV profile
+ *  paths are relative to the file's folder.  Errors: `file:line: key: ...`. */
+ro_status ro_contact_setup_load(const char *path, ro_contact_setup *s, ro_error *err);
+
+/** Free the profiles of a setup (NULL allowed). */
+void ro_contact_setup_clear(ro_contact_setup *s);
+
+/** The contact of one wheel on its rail. */
+typedef struct ro_contact_point {
+  double s;       /**< wheel profile coordinate of the contact point, mm */
+  double y;       /**< rail profile coordinate (upright rail), mm */
+  double Y;       /**< lateral position from the track centre, outward positive, mm */
+  double gamma;   /**< contact angle to the track plane, rad, > 0 rising towards the flange */
+  double r;       /**< rolling radius r0 + F(s), mm */
+  double kw;      /**< lateral curvature of the wheel profile, 1/mm, convex > 0 */
+  double kr;      /**< lateral curvature of the rail profile, 1/mm, convex > 0 */
+  double a;       /**< Hertz semi-axis in the rolling direction, mm (NaN: not Hertzian) */
+  double b;       /**< Hertz semi-axis lateral, mm (NaN: not Hertzian) */
+  double c11;     /**< Kalker's C11 (longitudinal creepage) */
+  double c22;     /**< Kalker's C22 (lateral creepage) */
+  double c23;     /**< Kalker's C23 = C32 (lateral-spin coupling) */
+} ro_contact_point;
+
+/** One lateral shift. */
+typedef struct ro_contact_row {
+  double u;                  /**< lateral shift of the wheelset, to the left, mm */
+  double dr;                 /**< r_left - r_right, mm */
+  double phi;                /**< wheelset roll, rad, > 0 raises the left wheel */
+  double z;                  /**< axle centre above the rails' crown origins, mm (about r0) */
+  ro_contact_point side[2];  /**< left, right */
+} ro_contact_row;
+
+/** A contact table over an equidistant grid of u. */
+typedef struct ro_contact_table {
+  ro_int n;              /**< number of rows */
+  ro_contact_row *row;   /**< [n] rows, u increasing, owned */
+} ro_contact_table;
+
+/** The rigid contact at one shift u (docs/contact.md section 2).  RO_ERR_NUMERIC when no
+ *  roll in [-0.05, 0.05] rad makes both wheels touch or a wheel misses its rail. */
+ro_status ro_contact_at(const ro_contact_setup *s, double u, ro_contact_row *row,
+                        ro_error *err);
+
+/** The table over u = -umax, -umax + step, ..., umax (step in (0, umax]). */
+ro_status ro_contact_table_build(const ro_contact_setup *s, double step,
+                                 ro_contact_table *t, ro_error *err);
+
+/** Free a table's rows (NULL allowed). */
+void ro_contact_table_clear(ro_contact_table *t);
+
+/** delta r at u by linear interpolation in the table (u clamped to its range). */
+double ro_contact_dr(const ro_contact_table *t, double u);
+
+/** Equivalent conicity by harmonic linearisation at amplitude A, mm (docs/contact.md
+ *  section 4); NaN when the table does not cover [-A, A]. */
+double ro_conicity(const ro_contact_table *t, double A);
+
+/** Hertz semi-axes of an elliptic contact (docs/contact.md section 3): curvature sums
+ *  A (rolling direction) and B (lateral), 1/mm, both > 0; load N, N; E, nu of both
+ *  bodies.  *a is the semi-axis in the rolling direction.  RO_ERR_INPUT when A, B or N
+ *  is not positive. */
+ro_status ro_hertz(double A, double B, double N, double E, double nu, double *a,
+                   double *b);
+
+/** Kalker's C11, C22, C23 (c[0..2]) for semi-axes a (rolling) and b (lateral) and
+ *  Poisson's ratio nu in [0, 0.5] (docs/contact.md section 3; PROFILES.md section 4). */
+void ro_kalker(double a, double b, double nu, double c[3]);
+
+/** Write the table as CSV (one header line, docs/contact.md section 6). */
+void ro_contact_write_csv(FILE *fp, const ro_contact_table *t);
+
+/** Write a readable summary: the setup, the table at every `every`-th row, and the
+ *  equivalent conicity at A = 1..6 mm. */
+void ro_contact_write_text(FILE *fp, const ro_contact_setup *s, const ro_contact_table *t,
+                           ro_int every);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
