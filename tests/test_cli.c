@@ -84,7 +84,7 @@ static void test_usage(void)
 static void test_help_text(void)
 {
   const char *cmds[] = {"geometry", "cases", "validate", "simulate", "vehicle", "solve",
-                        "shoot", "compare", "sweep", "merge", "plot"};
+                        "shoot", "compare", "sweep", "merge", "plot", "contact"};
   for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
     char *out = NULL;
     CU_ASSERT_EQUAL(run((const char *[]){cmds[i], "--help", NULL}, &out, NULL), 0);
@@ -333,6 +333,30 @@ done:
   free(file);
 }
 
+/* railopt contact: the summary with the conicity, the CSV table, bad contact files
+ * (exit 2, file:line: key), unreadable files (exit 3). */
+static void test_contact_cli(void)
+{
+  char *out = NULL, *err = NULL;
+  CU_ASSERT_EQUAL(run((const char *[]){"contact", "--step", "0.5", NULL}, &out, NULL), 0);
+  CU_ASSERT_PTR_NOT_NULL(out ? strstr(out, "lambda_e") : NULL);
+  free(out);
+  CU_ASSERT_EQUAL(run((const char *[]){"contact", "--csv", "--step", "0.5", NULL}, &out, NULL), 0);
+  CU_ASSERT_EQUAL(pk_lines(out), 42);  /* header + u = -10, -9.5, ..., 10 */
+  CU_ASSERT_TRUE(out && strncmp(out, "u,dr,phi,z,s_L,", 15) == 0);
+  free(out);
+  const char *bad = pk_write(dir, "contact_bad.ini", "[contact]\nfoo = 1\n");
+  CU_ASSERT_EQUAL(run((const char *[]){"contact", bad, NULL}, &out, &err), 2);
+  CU_ASSERT_EQUAL(pk_lines(err), 1);
+  CU_ASSERT_PTR_NOT_NULL(err ? strstr(err, "contact_bad.ini:2: foo: unknown key") : NULL);
+  CU_ASSERT_EQUAL(pk_lines(out), 0);
+  free(out);
+  free(err);
+  const char *csv = pk_write(dir, "contact_csv.ini", "[contact]\nrail = missing.csv\n");
+  CU_ASSERT_EQUAL(run((const char *[]){"contact", csv, NULL}, NULL, NULL), 3);
+  CU_ASSERT_EQUAL(run((const char *[]){"contact", "--step", "20", NULL}, NULL, NULL), 2);
+}
+
 int main(void)
 {
   static CU_TestInfo tests[] = {
@@ -343,6 +367,7 @@ int main(void)
       {"full stdout, repeated options, integer counts", test_usage_rules},
       {"cases --json vs Table 1", test_cases_json},
       {"geometry CSV", test_geometry_csv},
+      {"contact tables", test_contact_cli},
       CU_TEST_INFO_NULL,
   };
   static CU_SuiteInfo suites[] = {
