@@ -8,6 +8,7 @@
 
 #include <gsl/gsl_sf_ellint.h>
 
+#include "railopt/alloc.h"
 #include "railopt/contact.h"
 
 #define DEG (180.0 / RO_PI)
@@ -304,6 +305,41 @@ static void test_contact_file(void)
   CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "railopt_test_contact.ini:2: rail: /tmp/uic61"));
 }
 
+/* Allocation failures: every allocation of a CSV load and a table build fails in turn;
+ * the call reports RO_ERR_NOMEM and leaves nothing allocated. */
+static void test_nomem(void)
+{
+  const char *path = "/tmp/railopt_test_nomem.csv";
+  FILE *fp = fopen(path, "w");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(fp);
+  for (int i = 0; i < 300; i++) fprintf(fp, "%d,%g\n", i, 0.001 * i * i);
+  fclose(fp);
+  int failures = 0;
+  for (long n = 0; n < 10; n++) {
+    ro_profile p;
+    ro_error err;
+    ro_alloc_fail_after(n);
+    ro_status st = ro_profile_load_csv(path, &p, &err);
+    ro_alloc_fail_after(-1);
+    if (st == RO_OK) {
+      ro_profile_clear(&p);
+      break;
+    }
+    CU_ASSERT_EQUAL(st, RO_ERR_NOMEM);
+    CU_ASSERT_PTR_NULL(p.x);
+    failures++;
+  }
+  CU_ASSERT(failures >= 3);  /* x, f (twice: growing past 256 points), m */
+  ro_contact_setup s;
+  ro_contact_table t;
+  ro_error err;
+  ro_contact_setup_default(&s);
+  ro_alloc_fail_after(0);
+  CU_ASSERT_EQUAL(ro_contact_table_build(&s, 1.0, &t, &err), RO_ERR_NOMEM);
+  ro_alloc_fail_after(-1);
+  CU_ASSERT_PTR_NULL(t.row);
+}
+
 int main(void)
 {
   CU_TestInfo basic[] = {{"cone on knife edges: exact delta r", test_cone_knife},
@@ -312,6 +348,7 @@ int main(void)
                          {"Hertz semi-axes", test_hertz},
                          {"S1002 flange angle 70 deg", test_s1002_flange},
                          {"contact files", test_contact_file},
+                         {"allocation failures", test_nomem},
                          CU_TEST_INFO_NULL};
   CU_TestInfo s1002[] = {{"delta r against PROFILES.md", test_s1002_uic60_dr},
                          {"equivalent conicity", test_conicity},

@@ -9,7 +9,6 @@
 #define COARSE_STEP 0.25   /* wheel sampling for the global minimum, mm */
 #define CAND_MAX 4         /* local minima refined */
 #define CAND_MARGIN 0.5    /* refine local minima within this of the lowest, mm */
-#define PHI_MAX 0.05       /* roll bracket, rad */
 
 /* Rail depth at track lateral Y (side frame): the rail coordinate y solving
  * Yc + y cd + z(y) sd = Y by Newton; returns the rail's height (up), HUGE_VAL outside. */
