@@ -93,7 +93,7 @@ ro_split = ['shoot', 'design']
 # others are not run under the sanitizers by CI.
 ro_asan = ['util', 'geometry', 'bc', 'problem', 'fileio', 'cli', 'wagon2', 'vehicle_kin',
            'colloc', 'hessian', 'validate_cli', 'simulate_cli', 'sim_generic', 'vehicle',
-           'refine', 'design']
+           'refine', 'design', 'ocp_terms', 'contact']
 
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
