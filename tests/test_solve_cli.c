@@ -27,22 +27,31 @@ static int setup(void)
 
 static int cleanup(void) { return pk_rmtree(dir) == 0 ? 0 : 1; }
 
-/* Case 2 with extra sections appended, written as tree/zboinski2021/<name>.ini. */
-static const char *variant(const char *name, const char *extra)
+/* Case 2 with the text `from` replaced by `to` (NULL: none) and extra sections appended,
+ * written as tree/zboinski2021/<name>.ini. */
+static const char *variant_edit(const char *name, const char *from, const char *to,
+                                const char *extra)
 {
   static char path[800];
   char src[700];
   snprintf(src, sizeof src, "%s/zboinski2021/case02.ini", tree);
   char *text = pk_read(src);
-  if (!text) return NULL;
-  size_t n = strlen(text) + strlen(extra) + 2;
+  char *at = text && from ? strstr(text, from) : NULL;
+  if (!text || (from && !at)) return free(text), NULL;
+  size_t n = strlen(text) + (to ? strlen(to) : 0) + strlen(extra) + 2;
   char *all = malloc(n);
-  snprintf(all, n, "%s\n%s", text, extra);
+  if (at) *at = '\0';
+  snprintf(all, n, "%s%s%s\n%s", text, at ? to : "", at ? at + strlen(from) : "", extra);
   snprintf(path, sizeof path, "%s/zboinski2021/%s.ini", tree, name);
   FILE *fp = fopen(path, "w");
   if (fp) fputs(all, fp), fclose(fp);
   free(text), free(all);
   return fp ? path : NULL;
+}
+
+static const char *variant(const char *name, const char *extra)
+{
+  return variant_edit(name, NULL, NULL, extra);
 }
 
 static int exists(const char *d, const char *name)
@@ -89,6 +98,37 @@ static void test_converged(void)
   CU_ASSERT(fabs(q - qs) < 0.02 * qs);
   const char *files[] = {"summary.json", "solution.csv", "simulation.csv", "history.csv"};
   for (int k = 0; k < 4; k++) CU_ASSERT(exists(out, files[k]));
+done:
+  cJSON_Delete(j);
+  free(so), free(se);
+}
+
+/* mean_square of a_p (issue 11 point 3): an objective whose gradient in the coefficients
+ * sums over every point of the mesh.  With the NLP's objective scaling alone Ipopt's
+ * scaled inf_du stalled at about 4e-8 (rounding) against tol 1e-9 and the solve ended
+ * "acceptable" after 38 iterations; the gradient rule (docs/collocation.md section 8.1)
+ * reduces the factor and Ipopt converges, to an optimum that CVODES confirms. */
+static void test_mean_square_converges(void)
+{
+  const char *f = variant_edit("c2msq", "kind = mean_abs\noutput = a_b",
+                               "kind = mean_square\noutput = a_p",
+                               "[collocation]\nmesh_tol = 0\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  const char *args[] = {"solve", f, "--json", "--quiet", "-o", NULL, NULL};
+  char out[700], *so = NULL, *se = NULL;
+  snprintf(out, sizeof out, "%s/out_msq", dir);
+  args[5] = out;
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 0);
+  cJSON *j = so ? cJSON_Parse(so) : NULL;
+  TK_ASSERT_OR(j != NULL, done);
+  CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(j, "ipopt_status")->valuestring, "Solve_Succeeded");
+  CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(j, "status")->valuestring, "converged");
+  CU_ASSERT(cJSON_GetObjectItem(j, "iterations")->valueint < 20);
+  const cJSON *sc = cJSON_GetObjectItem(j, "ipopt_obj_scaling"); /* the NLP's: 2.5e5 */
+  CU_ASSERT(sc && sc->valuedouble < 1e4);
+  double q = cJSON_GetObjectItem(j, "objective")->valuedouble;
+  double qs = cJSON_GetObjectItem(j, "objective_simulated")->valuedouble;
+  CU_ASSERT(fabs(q - qs) < 5e-4 * qs); /* the mesh's error: 9.0e-5 at h = 2 m (measured) */
 done:
   cJSON_Delete(j);
   free(so), free(se);
@@ -663,6 +703,7 @@ static void test_ipopt_files(void)
 int main(void)
 {
   CU_TestInfo tests[] = {{"converged: JSON and files", test_converged},
+                         {"mean_square of a_p converges", test_mean_square_converges},
                          {"iteration limit: exit 1, last iterate written", test_failed_keeps_iterate},
                          {"unknown bound quantity: exit 2, one line", test_bad_bound},
                          {"one run per output folder: exit 3", test_folder_lock},

@@ -80,6 +80,11 @@ typedef struct ro_solver_settings {
 /** Defaults. */
 ro_solver_settings ro_solver_settings_default(void);
 
+/** Largest component of the scaled objective gradient at the starting point: an NLP's
+ *  own objective scaling is reduced until it holds (Ipopt's nlp_scaling_max_gradient
+ *  rule on top of user scaling; docs/collocation.md section 8.1). */
+#define RO_SOLVER_MAX_GRADIENT 100.0
+
 /** One Ipopt iteration, as reported to the intermediate callback (scaled problem). */
 typedef struct ro_iter {
   int iter;          /**< iteration number */
@@ -110,6 +115,8 @@ typedef struct ro_solve_info {
   double obj;                 /**< final objective */
   double inf_pr;              /**< final primal infeasibility (Ipopt, scaled) */
   double inf_du;              /**< final dual infeasibility (Ipopt, scaled) */
+  double obj_scaling;         /**< objective scaling factor Ipopt ran with: the NLP's,
+                                   reduced by the gradient rule (RO_SOLVER_MAX_GRADIENT) */
   double kkt_primal;          /**< recomputed max constraint/bound violation (unscaled) */
   double kkt_dual;            /**< recomputed max |grad L| (unscaled) */
   double kkt_compl;           /**< recomputed max complementarity (unscaled) */

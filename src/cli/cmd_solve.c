@@ -170,7 +170,8 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
     printf("  boundary condition %-9s %.2e\n", r->bc_name[k], r->bc_res[k]);
   printf("  KKT: primal %.2e, dual %.2e, complementarity %.2e (unscaled)\n",
          r->info.kkt_primal, r->info.kkt_dual, r->info.kkt_compl);
-  printf("  Ipopt's last scaled inf_pr %.2e, inf_du %.2e\n", r->info.inf_pr, r->info.inf_du);
+  printf("  Ipopt's last scaled inf_pr %.2e, inf_du %.2e (objective scaled by %.3g)\n",
+         r->info.inf_pr, r->info.inf_du, r->info.obj_scaling);
   printf("  CVODES re-simulation: %s; max|a_b| %.4g m/s^2, max|u| %.4g m, min N %.4g N, max Y/Q %.3g\n",
          r->sim_opt.ok ? "completed" : r->sim_opt.message, r->sim_opt.max_abs_ab,
          r->sim_opt.max_abs_u, r->sim_opt.min_wheel_load, r->sim_opt.max_yq);

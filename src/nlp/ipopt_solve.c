@@ -249,11 +249,33 @@ static ro_status create_problem(const ro_nlp *nlp, double *w, IpoptProblem *out,
   return RO_OK;
 }
 
-static ro_status set_scaling(IpoptProblem p, const ro_nlp *nlp, double *w, ro_error *err)
+/* Ipopt's gradient-based rule on top of the NLP's own scaling (docs/collocation.md
+ * section 8.1): the factor <= 1 that brings the largest component of the scaled
+ * objective gradient at the starting point x down to RO_SOLVER_MAX_GRADIENT; fixed
+ * variables (parameters) do not count.  w: n numbers of workspace. */
+static double gradient_factor(const ro_nlp *nlp, const double *x, const double *xl,
+                              const double *xu, double obj, const double *xs, double *w)
 {
-  double obj = 1.0, *xs = w, *gs = w + nlp->n;
+  double gmax = 0.0;
+  if (nlp->eval_grad_f(nlp->data, x, 1, w)) return 1.0; /* Ipopt will say so itself */
+  for (ro_int j = 0; j < nlp->n; j++)
+    if (xl[j] < xu[j]) gmax = fmax(gmax, obj * fabs(w[j]) / xs[j]);
+  return gmax > RO_SOLVER_MAX_GRADIENT ? RO_SOLVER_MAX_GRADIENT / gmax : 1.0;
+}
+
+/* The NLP's scaling, the objective's reduced by gradient_factor; w: the solve's
+ * workspace (ro_solver_solve), the bounds as create_problem left them first. */
+static ro_status set_scaling(IpoptProblem p, const ro_nlp *nlp, const double *x, double *w,
+                             ro_solve_info *info, ro_error *err)
+{
+  ro_int n = nlp->n, m = nlp->m;
+  double obj = 1.0, *xs = w + 4 * n + 4 * m, *gs = xs + n;
+  info->obj_scaling = 1.0;
   if (!nlp->scaling) return RO_OK;
-  if (nlp->scaling(nlp->data, &obj, xs, gs) || !SetIpoptProblemScaling(p, obj, xs, gs))
+  if (nlp->scaling(nlp->data, &obj, xs, gs))
+    return ro_error_set(err, RO_ERR_INTERNAL, "ipopt: scaling failed");
+  info->obj_scaling = obj * gradient_factor(nlp, x, w, w + n, obj, xs, gs + m);
+  if (!SetIpoptProblemScaling(p, info->obj_scaling, xs, gs))
     return ro_error_set(err, RO_ERR_INTERNAL, "ipopt: scaling failed");
   return RO_OK;
 }
@@ -276,8 +298,9 @@ ro_status ro_solver_solve(const ro_nlp *nlp, const ro_solver_settings *set, doub
   memset(info, 0, sizeof *info);
   info->status = RO_SOLVE_NOT_RUN;
   ro_int n = nlp->n, m = nlp->m;
-  /* w: bounds (2n + 2m, reused for the scaling), g (m), local multipliers (m, n, n) */
-  double *w = ro_malloc(sizeof(double) * (size_t)(4 * n + 4 * m + 1));
+  /* w: bounds (2n + 2m), g (m), local multipliers (m, n, n), the scaling's workspace
+   * (2n + m) */
+  double *w = ro_malloc(sizeof(double) * (size_t)(6 * n + 5 * m + 1));
   info->hist = ro_malloc(sizeof(ro_iter) * RO_SOLVER_HISTORY);
   if (!w || !info->hist) {
     ro_free(w);
@@ -291,7 +314,7 @@ ro_status ro_solver_solve(const ro_nlp *nlp, const ro_solver_settings *set, doub
   IpoptProblem p = NULL;
   ro_status st = create_problem(nlp, w, &p, err);
   if (st == RO_OK) st = set_options(p, nlp, set, err);
-  if (st == RO_OK) st = set_scaling(p, nlp, w, err);
+  if (st == RO_OK) st = set_scaling(p, nlp, x, w, info, err);
   if (st == RO_OK) {
     ctx c = {nlp, set, info, progress, progress_ctx, now(), 0, ""};
     stop_requested = 0;

@@ -155,7 +155,7 @@ ro_status ro_shoot_nelder_mead(shoot_ctx *c, double *w, ro_progress_fn progress,
   c->start_f = c->last.value;
   d.penalty = 1e6 * fabs(c->last.value) + 1.0;
   info->kkt_primal = info->kkt_dual = info->kkt_compl = info->kkt_error = NAN;
-  info->inf_pr = info->inf_du = NAN;
+  info->inf_pr = info->inf_du = info->obj_scaling = NAN;
   for (ro_int k = 0; k < c->nz; k++) gsl_vector_set(W.x, (size_t)k, w[k]);
   gsl_multimin_function F = {nm_f, (size_t)c->nz, &d};
   gsl_error_handler_t *old = gsl_set_error_handler_off();  /* GSL's default aborts */

@@ -121,7 +121,7 @@ static void not_run(ro_design_result *res, ro_solve_status status, const char *w
   res->info.status = status;
   snprintf(res->info.ipopt_status_name, sizeof res->info.ipopt_status_name, "not run: %s", why);
   res->info.kkt_primal = res->info.kkt_dual = res->info.kkt_compl = res->info.kkt_error = NAN;
-  res->info.inf_pr = res->info.inf_du = NAN;
+  res->info.inf_pr = res->info.inf_du = res->info.obj_scaling = NAN;
 }
 
 static void not_solved(ro_design_result *res)

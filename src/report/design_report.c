@@ -164,6 +164,7 @@ static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
   ro_json_add_num_(root, "kkt_error", r->info.kkt_error);
   ro_json_add_num_(root, "ipopt_inf_pr", r->info.inf_pr);
   ro_json_add_num_(root, "ipopt_inf_du", r->info.inf_du);
+  ro_json_add_num_(root, "ipopt_obj_scaling", r->info.obj_scaling);
   ro_json_add_num_(root, "wall_s", r->t_total);
   cJSON_AddNumberToObject(root, "peak_rss_kb", (double)r->peak_rss_kb);
   cJSON *sim = cJSON_AddObjectToObject(root, "simulations");
