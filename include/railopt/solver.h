@@ -116,7 +116,9 @@ typedef struct ro_solve_info {
   double inf_pr;              /**< final primal infeasibility (Ipopt, scaled) */
   double inf_du;              /**< final dual infeasibility (Ipopt, scaled) */
   double obj_scaling;         /**< objective scaling factor Ipopt ran with: the NLP's,
-                                   reduced by the gradient rule (RO_SOLVER_MAX_GRADIENT) */
+                                   reduced by the gradient rule (RO_SOLVER_MAX_GRADIENT);
+                                   1 for an NLP without scaling (Ipopt then applies its
+                                   own gradient-based scaling); NaN when not run */
   double kkt_primal;          /**< recomputed max constraint/bound violation (unscaled) */
   double kkt_dual;            /**< recomputed max |grad L| (unscaled) */
   double kkt_compl;           /**< recomputed max complementarity (unscaled) */
