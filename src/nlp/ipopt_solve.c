@@ -297,6 +297,7 @@ ro_status ro_solver_solve(const ro_nlp *nlp, const ro_solver_settings *set, doub
 {
   memset(info, 0, sizeof *info);
   info->status = RO_SOLVE_NOT_RUN;
+  info->obj_scaling = NAN; /* until set_scaling */
   ro_int n = nlp->n, m = nlp->m;
   /* w: bounds (2n + 2m), g (m), local multipliers (m, n, n), the scaling's workspace
    * (2n + m) */
