@@ -155,6 +155,39 @@ ro_status ro_hertz(double A, double B, double N, double E, double nu, double *a,
  *  Poisson's ratio nu in [0, 0.5] (docs/contact.md section 3; PROFILES.md section 4). */
 void ro_kalker(double a, double b, double nu, double c[3]);
 
+/** Largest number of coefficients of a smooth contact function. */
+#define RO_CONTACT_FN_MAXN 1024
+
+/** A C4 function of u: the uniform quintic B-spline f(u) = sum_k c[k] B5(x - k),
+ *  x = (u - u0) / h + 3, B5 the quintic B-spline of support [0, 6] (docs/contact.md
+ *  section 8).
+ *  Beyond [lo, hi] it continues linearly. */
+typedef struct ro_contact_fn {
+  ro_int n;                       /**< number of coefficients (<= RO_CONTACT_FN_MAXN) */
+  double u0;                      /**< u of coefficient 0, mm */
+  double h;                       /**< knot spacing, mm */
+  double lo, hi;                  /**< range of the table behind it, mm */
+  double c[RO_CONTACT_FN_MAXN];   /**< coefficients (values near the knots) */
+} ro_contact_fn;
+
+/** The contact geometry smoothed for the vehicle models (docs/contact.md section 8): per
+ *  wheel (0 left, 1 right) the rolling-radius change rho(u) = r(u) - r(0) and the
+ *  tangent tg(u) = -F'(s(u)) of the wheel profile's slope at the contact point (the
+ *  contact angle to the wheelset axle), both smoothed over the width w. */
+typedef struct ro_contact_smooth {
+  double w;                       /**< smoothing width (support of the kernel), mm */
+  ro_contact_fn rho[2];           /**< r(u) - r(0), mm */
+  ro_contact_fn tg[2];            /**< tan of the contact angle to the axle (-) */
+} ro_contact_smooth;
+
+/** Build the smooth functions from the contact table over a grid of the given step (mm,
+ *  at most (RO_CONTACT_FN_MAXN - 7) / 2 steps per umax) smoothed over w >= 0 mm. */
+ro_status ro_contact_smooth_build(const ro_contact_setup *s, double step, double w,
+                                  ro_contact_smooth *out, ro_error *err);
+
+/** f and its first three derivatives at u (mm): d[0..3]. */
+void ro_contact_fn_eval(const ro_contact_fn *f, double u, double d[4]);
+
 /** Write the table as CSV (one header line, docs/contact.md section 6). */
 void ro_contact_write_csv(FILE *fp, const ro_contact_table *t);
 

@@ -8,6 +8,7 @@ ro_sources += files(
   's1002.c',
   'search.c',
   'setup.c',
+  'smooth.c',
   'spline.c',
   'table.c',
   'uic60.c',
