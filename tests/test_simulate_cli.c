@@ -101,6 +101,28 @@ done:
   free(err);
 }
 
+/* Case 2 with the coach on the profile contact (S1002 / UIC60, docs/vehicle-model.md
+ * 5.1): the simulation completes with a finite, positive QF1 and the wheelsets on their
+ * rails (|u| below the 70 deg flange contact at 6.26 mm plus the 0.25 mm half width). */
+static void test_profile_coach(void)
+{
+  char *err = NULL, veh[700];
+  int rc;
+  snprintf(veh, sizeof veh, "%s", tk_path("problems/vehicles/coach4-soft-profile.ini"));
+  const char *args[] = {"simulate", case_file(), "--curve", "parabola", "--vehicle", veh,
+                        "--json", "-o", dir, NULL};
+  cJSON *j = run_json(args, &rc, &err);
+  CU_ASSERT_EQUAL(rc, 0);
+  TK_ASSERT_OR(j != NULL, done);
+  double q = num(j, "qf1"), u = num(j, "max_abs_u");
+  printf("\n    coach4-soft-profile, parabola: QF1 %.8g m/s^2, max |u| %.3f mm", q, 1e3 * u);
+  CU_ASSERT(isfinite(q) && q > 0);
+  CU_ASSERT(u > 0 && u < 0.0065);
+done:
+  cJSON_Delete(j);
+  free(err);
+}
+
 /* A coefficients file holding the parabola gives the parabola's QF1; --curve clothoid,
  * the same curve (docs/geometry.md), too. */
 static void test_coefficients(void)
@@ -185,6 +207,7 @@ int main(void)
                      {"coefficients file", test_coefficients},
                      {"bad input", test_bad_input},
                      {"wheel lift exits 1", test_lift},
+                     {"coach on the profile contact", test_profile_coach},
                      CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"simulate", setup, cleanup, NULL, NULL, t}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

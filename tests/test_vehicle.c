@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "model/veh_build.h"
+#include "model/veh_phys.h"
 #include "railopt/alloc.h"
 #include "railopt/geometry.h"
 #include "railopt/model.h"
@@ -971,6 +972,10 @@ typedef struct bad_vehicle {
 #define VCAR "[body car]\nkind = carbody\nmass = 1e4\nIxx = 1e4\nIyy = 1e5\nIzz = 1e5\nx = 0\nheight = 1.5\n"
 #define VWS "[body ws]\nkind = wheelset\nmass = 1e3\nIxx = 500\nIyy = 100\nIzz = 500\nx = 4\nr0 = 0.46\ncontact = c\n"
 
+/* A contact section of the given extra keys. */
+#define VPROF(keys) "[vehicle]\nname = t\n[contact c]\n" keys "delta_f = 0.007\nf11 = 1e7\n" \
+                    "f22 = 1e7\nf23 = 1e4\nf33 = 20\nmu = 0.3\n"
+
 static const bad_vehicle bad_vehicles[] = {
     {VMIN VCAR VWS "[body x]\nkind = bogie\n", "kind", "is not allowed (allowed: carbody, frame, wheelset)"},
     {VMIN VCAR VWS "[element e]\ntype = spring\nbodies = car ws\nat = 4, 1, 0.6\nkz = -1\n", "kz", "out of range"},
@@ -994,6 +999,13 @@ static const bad_vehicle bad_vehicles[] = {
     {VMIN VCAR VWS "[element e]\ntype = spring\nbodies = car ws\nat = 4, 1, 0.6\nkz = 1e300\nmirror = yes\n", "kz", "out of range (allowed [0, 1e+10])"},
     {"[vehicle]\nname = t\n[contact c]\nlambda = 0.18\ndelta_f = 0.007\nf11 = 0\n"
      "f22 = 1e7\nf23 = 1e4\nf33 = 20\nmu = 0.3\n" VCAR VWS, "f11", "out of range (allowed [100000, 1000000000])"},
+    /* the contact models' keys (docs/vehicle-file.md) */
+    {VPROF("model = spline\n") VCAR VWS, "model", "is not allowed (allowed: cone, profile)"},
+    {VPROF("model = profile\nlambda = 0.18\n") VCAR VWS, "lambda", "not a key of model = profile"},
+    {VPROF("smoothing = 0.001\n") VCAR VWS, "smoothing", "not a key of model = cone"},
+    {VPROF("model = profile\nsmoothing = 0.01\n") VCAR VWS, "smoothing", "out of range (allowed [0, 0.005])"},
+    {VPROF("model = profile\ngauge = 1435\n") VCAR VWS, "gauge", "out of range (allowed [1, 2])"},
+    {VPROF("model = profile\nwheel = uic60\n") VCAR VWS, "wheel", "is not a wheel profile"},
 };
 
 static void test_bad_files(void)
@@ -1020,6 +1032,80 @@ static void test_bad_files(void)
   ro_vehicle_spec *s = NULL;
   ro_error err;
   CU_ASSERT_EQUAL(ro_vehicle_spec_load("/nonexistent/vehicle.ini", &s, &err), RO_ERR_IO);
+}
+
+/* The coach with the profile contact (S1002 / UIC60, docs/vehicle-model.md 5.1): its
+ * Jacobians on the tread (through the smoothed tread jump near 0.2 mm) and over the flange
+ * root, and its Hessian, against central differences, as the cone's. */
+static void test_profile_derivatives(void)
+{
+  ro_model *m = load("problems/vehicles/coach4-soft-profile.ini", 30.79);
+  CU_ASSERT_PTR_NOT_NULL_FATAL(m);
+  jacobians_of(m, 3, 0.004);
+  jacobians_of(m, 2, 0.0065);
+  hessians_of(m, 1);
+  ro_model_free(m);
+}
+
+/* Write text to dir/name; 0 on success. */
+static int write_in(const char *dir, const char *name, const char *text)
+{
+  char path[256];
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  FILE *fp = fopen(path, "w");
+  if (!fp) return -1;
+  fputs(text, fp);
+  return fclose(fp);
+}
+
+/* A conical wheel (lambda 0.05, no flange) on knife-edge rails (tip radius 0.01 mm) as
+ * CSV profiles through model = profile against model = cone of the same lambda (flange
+ * at 7 mm, 10 deg: its blend adds (tan 10 deg - lambda) sg(-11) / lambda = 4.2e-5 to
+ * tan gamma at |u| = 1.5 mm): tan gamma equal to 1e-4 (relative), r - r0 and its slope equal up to the rigid search's
+ * roll factor Yk / (Yk - lambda rc) = 1.0332 (docs/contact.md section 5) to 1e-3. */
+static void test_profile_cone(void)
+{
+  char dir[] = "/tmp/railopt_profile_XXXXXX", buf[8192], path[300];
+  CU_ASSERT_PTR_NOT_NULL_FATAL(mkdtemp(dir));
+  int n = snprintf(buf, sizeof buf, "# s, F\n");
+  for (int i = -70; i <= 60; i += 2) n += snprintf(buf + n, sizeof buf - n, "%d, %.6f\n", i, -0.05 * i);
+  CU_ASSERT_EQUAL(write_in(dir, "cone.csv", buf), 0);
+  n = snprintf(buf, sizeof buf, "# y, z\n");
+  for (int i = -20; i <= 20; i++) n += snprintf(buf + n, sizeof buf - n, "%.3f, %.8f\n", 0.01 * i, 1e-4 * i * i / 0.02);
+  CU_ASSERT_EQUAL(write_in(dir, "knife.csv", buf), 0);
+  const char *tail = "delta_f = 0.007\nf11 = 1e7\nf22 = 1e7\nf23 = 1e4\nf33 = 20\nmu = 0.3\n"
+                     VCAR VWS;
+  snprintf(buf, sizeof buf, "[vehicle]\nname = p\n[contact c]\nmodel = profile\nwheel = cone.csv\n"
+           "rail = knife.csv\ninclination = 0\ngauge_depth = 0.001\n%s", tail);
+  CU_ASSERT_EQUAL(write_in(dir, "p.ini", buf), 0);
+  snprintf(buf, sizeof buf, "[vehicle]\nname = c\n[contact c]\nlambda = 0.05\ngamma_f_deg = 10\n%s", tail);
+  CU_ASSERT_EQUAL(write_in(dir, "c.ini", buf), 0);
+  ro_vehicle_spec *sp = NULL, *sc = NULL;
+  ro_error err;
+  snprintf(path, sizeof path, "%s/p.ini", dir);
+  ro_status st = ro_vehicle_spec_load(path, &sp, &err);
+  if (st != RO_OK) printf("\n    %s", err.msg);
+  CU_ASSERT_EQUAL_FATAL(st, RO_OK);
+  snprintf(path, sizeof path, "%s/c.ini", dir);
+  CU_ASSERT_EQUAL_FATAL(ro_vehicle_spec_load(path, &sc, &err), RO_OK);
+  double Yk = 717.5 + sqrt(2 * 0.01 * 1.0), fac = Yk / (Yk - 0.05 * (460 + 0.05 * (750 - Yk)));
+  double worst_t = 0.0, worst_r = 0.0;
+  for (int w = 0; w < 2; w++)
+    for (double u = -0.0015; u <= 0.0015; u += 0.00017) {
+      double dp[4], tp[3], dc[4], tc[3];
+      veh_contact_geom(&sp->contact[0], w, u, dp, tp);
+      veh_contact_geom(&sc->contact[0], w, u, dc, tc);
+      worst_t = fmax(worst_t, fabs(tp[0] - tc[0]) / 0.05);
+      worst_r = fmax(worst_r, fabs(dp[1] / (fac * dc[1]) - 1.0));
+      worst_r = fmax(worst_r, fabs(dp[0] - fac * dc[0]) / (0.05 * fabs(u) + 1e-9));
+    }
+  printf("\n    profile against cone: tan gamma %.1e, rho / roll factor %.1e", worst_t, worst_r);
+  CU_ASSERT(worst_t < 1e-4);
+  CU_ASSERT(worst_r < 1e-3);
+  ro_vehicle_spec_free(sp), ro_vehicle_spec_free(sc);
+  const char *names[] = {"cone.csv", "knife.csv", "p.ini", "c.ini"};
+  for (int i = 0; i < 4; i++) snprintf(path, sizeof path, "%s/%s", dir, names[i]), remove(path);
+  remove(dir);
 }
 
 /* Allocation failures while a coach is assembled: clean errors, no crash, no leak. */
@@ -1060,7 +1146,10 @@ int main(void)
                          {"Hessians vs differences of the Jacobians", test_hessians},
                          {"dy/ds by the tangent pass vs the Jacobians and differences", test_dyds},
                          {"case-2 simulations with and without the dyds callback", test_sim_dyds},
-                         {"contract reproduces wagon2", test_contract}, CU_TEST_INFO_NULL};
+                         {"contract reproduces wagon2", test_contract},
+                         {"profile contact: Jacobians and Hessian", test_profile_derivatives},
+                         {"profile contact: cone on knife edges as model = cone", test_profile_cone},
+                         CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"files", NULL, NULL, NULL, NULL, files_t},
                            {"physics", NULL, NULL, NULL, NULL, phys_t},
                            {"derivatives", NULL, NULL, NULL, NULL, der_t}, CU_SUITE_INFO_NULL};

@@ -30,15 +30,14 @@ void ro_contact_setup_clear(ro_contact_setup *s)
   }
 }
 
-/* Profile named by key: the built-in name, or a CSV path relative to the file's folder. */
-static ro_status profile_key(const ro_ini *ini, const char *key, const char *builtin,
-                             ro_profile p[2], ro_error *err)
+ro_status ro_contact_profile_key(const ro_ini *ini, const char *sec, const char *key,
+                                 const char *builtin, ro_profile p[2], ro_error *err)
 {
   const char *v;
-  ro_status st = ro_ini_get_string(ini, "contact", key, 0, builtin, &v, err);
+  ro_status st = ro_ini_get_string(ini, sec, key, 0, builtin, &v, err);
   if (st != RO_OK || strcmp(v, builtin) == 0) return st;
   if (strcmp(v, "s1002") == 0 || strcmp(v, "uic60") == 0)
-    return ro_ini_error(ini, ro_ini_find(ini, "contact", key), err,
+    return ro_ini_error(ini, ro_ini_find(ini, sec, key), err,
                         "'%s' is not a %s profile (allowed %s or a CSV file)", v, key, builtin);
   char path[4096];
   const char *slash = strrchr(ini->path, '/');
@@ -50,7 +49,7 @@ static ro_status profile_key(const ro_ini *ini, const char *key, const char *bui
   if (st == RO_ERR_IO) {
     char msg[RO_ERROR_LEN];
     snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
-    const ro_ini_entry *e = ro_ini_find(ini, "contact", key);
+    const ro_ini_entry *e = ro_ini_find(ini, sec, key);
     ro_error_set(err, RO_ERR_IO, "%s:%d: %s: %s (allowed %s or a CSV file)", ini->path,
                  e ? e->line : 0, key, msg, builtin);
   }
@@ -90,8 +89,8 @@ ro_status ro_contact_setup_load(const char *path, ro_contact_setup *s, ro_error 
   ro_status st = ro_ini_load(path, &ini, err);
   if (st != RO_OK) return st;
   st = ro_ini_check_keys(ini, schema, 12, err);
-  if (st == RO_OK) st = profile_key(ini, "wheel", "s1002", s->wheel, err);
-  if (st == RO_OK) st = profile_key(ini, "rail", "uic60", s->rail, err);
+  if (st == RO_OK) st = ro_contact_profile_key(ini, "contact", "wheel", "s1002", s->wheel, err);
+  if (st == RO_OK) st = ro_contact_profile_key(ini, "contact", "rail", "uic60", s->rail, err);
   if (st == RO_OK) st = numbers(ini, s, err);
   ro_ini_free(ini);
   if (st != RO_OK) ro_contact_setup_clear(s);

@@ -132,5 +132,12 @@ ro_status ro_model_critical_speed(const char *name, const char *param_file, doub
                                   double vhi, int nscan, double *vcrit, ro_error *err)
 {
   named_model n = {name, param_file};
-  return critical_speed(make_named, &n, vlo, vhi, nscan, vcrit, err);
+  if (!name || strcmp(name, "vehicle") != 0 || !param_file)
+    return critical_speed(make_named, &n, vlo, vhi, nscan, vcrit, err);
+  /* a vehicle file is read once (a profile contact builds its tables while reading) */
+  ro_vehicle_spec *s = NULL;
+  ro_status st = ro_vehicle_spec_load(param_file, &s, err);
+  if (st == RO_OK) st = ro_vehicle_critical_speed(s, vlo, vhi, nscan, vcrit, err);
+  ro_vehicle_spec_free(s);
+  return st;
 }

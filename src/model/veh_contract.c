@@ -80,11 +80,11 @@ static cws ws_state(veh_ctx *c, double a_j)
   w.u = kv_div(T, kv_sub(T, w.Y, kv_scale(T, r0, w.t.s)), w.t.c);
   w.Z = kv_sub(T, kv_mul(T, w.u, w.t.s), kv_scale(T, r0, w.t.c));
   for (int i = 0; i < 2; i++) {
-    double sig = i == 0 ? 1.0 : -1.0, d[4];
-    veh_cone_rho(k, sig, w.u.x.v, d);
+    double sig = i == 0 ? 1.0 : -1.0, d[4], g[3];
+    veh_contact_geom(k, i, w.u.x.v, d, g);
     ro_ad drho = ro_ad_f1(T, w.u.x, d[1], d[2], d[3]);
     w.rho[i] = kv_make(ro_ad_f1(T, w.u.x, d[0], d[1], d[2]), ro_ad_mul(T, drho, w.u.d));
-    w.tg[i] = ro_ad_scale(T, sig, drho);
+    w.tg[i] = k->model == VC_CONE ? ro_ad_scale(T, sig, drho) : ro_ad_f1(T, w.u.x, g[0], g[1], g[2]);
   }
   kv phir = kv_scale(T, -0.5 / k->b0, kv_sub(T, w.rho[0], w.rho[1]));
   w.w = kv_angle(T, kv_add(T, w.t.a, phir));

@@ -1,5 +1,5 @@
 /* The wheel-rail contact laws of the vehicle models: the smooth cone + flange profile
- * (MODEL.md 4) and Kalker's linear creep with its smooth saturation (MODEL.md 7), with
+ * (MODEL.md 4) or the smoothed profile tables (docs/vehicle-model.md 5.1) and Kalker's linear creep with its smooth saturation (MODEL.md 7), with
  * the derivatives the tape needs (docs/vehicle-model.md 5). */
 #include "veh_phys.h"
 
@@ -23,6 +23,22 @@ void veh_cone_rho(const veh_contact *k, double sigma, double u, double d[4])
   d[1] = sigma * (k->lambda + c * sg);
   d[2] = c * q / k->w_f;
   d[3] = sigma * c * q * (1.0 - 2.0 * sg) / (k->w_f * k->w_f);
+}
+
+void veh_contact_geom(const veh_contact *k, int w, double u, double d[4], double t[3])
+{
+  double sig = w == 0 ? 1.0 : -1.0;
+  if (k->model == VC_CONE) {
+    veh_cone_rho(k, sig, u, d);
+    for (int j = 0; j < 3; j++) t[j] = sig * d[j + 1];  /* tan gamma = sigma rho' */
+    return;
+  }
+  /* the tables are in mm: rho = f(1000 u)/1000, rho^(j) = 1000^(j-1) f^(j) */
+  double f[4], g[4];
+  ro_contact_fn_eval(&k->prof.rho[w], 1000.0 * u, f);
+  ro_contact_fn_eval(&k->prof.tg[w], 1000.0 * u, g);
+  d[0] = 1e-3 * f[0], d[1] = f[1], d[2] = 1e3 * f[2], d[3] = 1e6 * f[3];
+  t[0] = g[0], t[1] = 1e3 * g[1], t[2] = 1e6 * g[2];
 }
 
 /* Coefficients of tanh(r)/r = sum c_n q^n, q = r^2 (from the Bernoulli numbers:

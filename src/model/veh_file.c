@@ -4,6 +4,7 @@
  * one `file:line: key: ...` message. */
 #include "veh_build.h"
 #include "railopt/alloc.h"
+#include "contact/contact_impl.h"
 #include "railopt/ini.h"
 #include "util/util_impl.h"
 
@@ -22,7 +23,14 @@ static const char *const sec_kind[] = {"vehicle", "contact", "body", "element", 
 static const char *const keys_vehicle[] = {"name", "description", "physics", "transport",
                                            "car_body", NULL};
 static const char *const keys_contact[] = {"model", "b0", "lambda", "gamma_f_deg", "delta_f",
-                                           "w_f", "f11", "f22", "f23", "f33", "mu", NULL};
+                                           "w_f", "f11", "f22", "f23", "f33", "mu", "wheel",
+                                           "rail", "inclination", "gauge", "gauge_depth",
+                                           "flange_back", "r0", "smoothing", "step", NULL};
+/* The keys of one contact model only (docs/vehicle-file.md). */
+static const char *const keys_cone[] = {"lambda", "gamma_f_deg", "w_f", NULL};
+static const char *const keys_profile[] = {"wheel", "rail", "inclination", "gauge",
+                                           "gauge_depth", "flange_back", "r0", "smoothing",
+                                           "step", NULL};
 static const char *const keys_body[] = {"kind", "mass", "Ixx", "Iyy", "Izz", "x", "height",
                                         "dofs", "r0", "contact", NULL};
 static const char *const keys_elem[] = {"type", "bodies", "at", "at_a", "at_b", "mirror",
@@ -131,24 +139,72 @@ static ro_status read_vehicle(rd *r)
   return st;
 }
 
+/* A key of the other contact model given: an error. */
+static ro_status foreign_keys(rd *r, const char *sec, const char *const *keys, const char *mdl)
+{
+  for (int i = 0; keys[i]; i++) {
+    const ro_ini_entry *e = ro_ini_find(r->ini, sec, keys[i]);
+    if (e) return ro_ini_error(r->ini, e, r->err, "not a key of model = %s (allowed only with "
+                               "model = %s)", mdl, strcmp(mdl, "cone") == 0 ? "profile" : "cone");
+  }
+  return RO_OK;
+}
+
+/* model = profile: the contact setup from the keys (SI units, converted to the contact
+ * search's mm) and its smoothed tables (docs/contact.md section 8). */
+static ro_status read_profile(rd *r, const char *sec, veh_contact *C)
+{
+  ro_contact_setup cs;
+  ro_contact_setup_default(&cs);
+  double ti = tan(cs.incline), g = 1.435, gd = 0.014, fb = 1.36, r0 = 0.46, w = 5e-4, h = 5e-5;
+  ro_status st = ro_contact_profile_key(r->ini, sec, "wheel", "s1002", cs.wheel, r->err);
+  if (st == RO_OK) st = ro_contact_profile_key(r->ini, sec, "rail", "uic60", cs.rail, r->err);
+  if (st == RO_OK) st = num(r, sec, "inclination", 0, ti, ro_range_closed(0, 0.1), &ti);
+  if (st == RO_OK) st = num(r, sec, "gauge", 0, g, ro_range_closed(1.0, 2.0), &g);
+  if (st == RO_OK) st = num(r, sec, "gauge_depth", 0, gd, ro_range_closed(0, 0.03), &gd);
+  if (st == RO_OK) st = num(r, sec, "flange_back", 0, fb, ro_range_closed(0.9, 1.9), &fb);
+  if (st == RO_OK) st = num(r, sec, "r0", 0, r0, ro_range_closed(0.1, 1.0), &r0);
+  if (st == RO_OK) st = num(r, sec, "smoothing", 0, w, ro_range_closed(0, 0.005), &w);
+  if (st == RO_OK) st = num(r, sec, "step", 0, h, ro_range_closed(2e-5, 2e-4), &h);
+  cs.incline = atan(ti), cs.gauge = 1e3 * g, cs.gauge_depth = 1e3 * gd;
+  cs.flange_back = 1e3 * fb, cs.r0 = 1e3 * r0;
+  if (st == RO_OK && (st = ro_contact_smooth_build(&cs, 1e3 * h, 1e3 * w, &C->prof, r->err)) != RO_OK) {
+    char msg[RO_ERROR_LEN];
+    snprintf(msg, sizeof msg, "%s", r->err ? r->err->msg : "");
+    ro_error_set(r->err, st, "%s:%d: [%s] model: profile contact tables: %s", r->ini->path,
+                 C->line, sec, msg);
+  }
+  ro_contact_setup_clear(&cs);
+  return st;
+}
+
+/* model = cone: the cone + flange keys (MODEL.md 4). */
+static ro_status read_cone(rd *r, const char *sec, veh_contact *C)
+{
+  double gf;
+  ro_status st = num(r, sec, "lambda", 1, 0, ro_range_closed(0.01, 0.5), &C->lambda);
+  if (st == RO_OK) st = num(r, sec, "gamma_f_deg", 0, 70, ro_range_closed(10, 89), &gf);
+  if (st == RO_OK) C->gamma_f = gf * RO_PI / 180.0;
+  if (st == RO_OK) st = num(r, sec, "w_f", 0, 0.0005, ro_range_left_open(0, 0.01), &C->w_f);
+  return st;
+}
+
 static ro_status read_contact(rd *r, const char *sec, const char *name)
 {
-  static const char *const models[] = {"cone", NULL};
+  static const char *const models[] = {"cone", "profile", NULL};
   ro_vehicle_spec *s = r->s;
   if (s->ncontact == VEH_MAX_CONTACT)
     return ro_error_set(r->err, RO_ERR_INPUT, "%s: more than %d [contact] sections", r->ini->path, VEH_MAX_CONTACT);
   veh_contact *C = &s->contact[s->ncontact++];
   if (!copy_name(C->name, name)) return name_error(r, sec);
   C->line = ro_ini_section_line(r->ini, sec);
-  int mdl = 0;
-  double gf;
-  ro_status st = ro_ini_get_choice(r->ini, sec, "model", 0, 0, models, &mdl, r->err);
+  int mdl = VC_CONE;
+  ro_status st = ro_ini_get_choice(r->ini, sec, "model", 0, VC_CONE, models, &mdl, r->err);
+  C->model = mdl;
+  if (st == RO_OK) st = foreign_keys(r, sec, mdl == VC_CONE ? keys_profile : keys_cone, models[mdl]);
   if (st == RO_OK) st = num(r, sec, "b0", 0, 0.75, ro_range_closed(0.5, 1.0), &C->b0);
-  if (st == RO_OK) st = num(r, sec, "lambda", 1, 0, ro_range_closed(0.01, 0.5), &C->lambda);
-  if (st == RO_OK) st = num(r, sec, "gamma_f_deg", 0, 70, ro_range_closed(10, 89), &gf);
-  if (st == RO_OK) C->gamma_f = gf * RO_PI / 180.0;
+  if (st == RO_OK) st = mdl == VC_CONE ? read_cone(r, sec, C) : read_profile(r, sec, C);
   if (st == RO_OK) st = num(r, sec, "delta_f", 1, 0, ro_range_left_open(0, 0.1), &C->delta_f);
-  if (st == RO_OK) st = num(r, sec, "w_f", 0, 0.0005, ro_range_left_open(0, 0.01), &C->w_f);
   if (st == RO_OK) st = num(r, sec, "f11", 1, 0, ro_range_closed(1e5, 1e9), &C->f11);
   if (st == RO_OK) st = num(r, sec, "f22", 1, 0, ro_range_closed(1e5, 1e9), &C->f22);
   if (st == RO_OK) st = num(r, sec, "f23", 1, 0, ro_range_closed(0, 1e7), &C->f23);

@@ -107,11 +107,13 @@ static void wheelset(veh_ctx *c, int slot, veh_bst *b, const veh_body *B)
   ro_ad u = veh_q(c, slot, 0, 0), psi = veh_q(c, slot, 3, 0);
   ro_ad wy = veh_q(c, slot, 0, 1), rho[2], drho[2];
   for (int w = 0; w < 2; w++) {
-    double sig = w == 0 ? 1.0 : -1.0, d[4];
-    veh_cone_rho(k, sig, u.v, d);
+    double sig = w == 0 ? 1.0 : -1.0, d[4], g[3];
+    veh_contact_geom(k, w, u.v, d, g);
     rho[w] = ro_ad_f1(T, u, d[0], d[1], d[2]);
     drho[w] = ro_ad_f1(T, u, d[1], d[2], d[3]);
-    b->tg[w] = kv_make(ro_ad_scale(T, sig, drho[w]), ro_ad_c(0.0)); /* tan gamma = sigma r' */
+    ro_ad tg = k->model == VC_CONE ? ro_ad_scale(T, sig, drho[w])  /* tan gamma = sigma r' */
+                                   : ro_ad_f1(T, u, g[0], g[1], g[2]);
+    b->tg[w] = kv_make(tg, ro_ad_c(0.0));
   }
   /* z = -(r0 + (rho_+ + rho_-)/2), u' = w_y + phi_t' z */
   ro_ad zc = ro_ad_sub(T, ro_ad_scale(T, -0.5, ro_ad_add(T, rho[0], rho[1])), ro_ad_c(B->h));

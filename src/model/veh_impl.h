@@ -14,6 +14,7 @@
 #define RAILOPT_VEH_IMPL_H
 
 #include "ad.h"
+#include "railopt/contact.h"
 #include "railopt/csc.h"
 #include "railopt/geometry.h"
 #include "railopt/model.h"
@@ -78,10 +79,15 @@ typedef struct veh_elem {
   int line;
 } veh_elem;
 
-/* The smooth cone + flange wheel-rail contact with Kalker's linear theory and
- * saturation (MODEL.md 4 and 7). */
+/* Contact models of a [contact] section. */
+enum { VC_CONE = 0, VC_PROFILE };
+
+/* A wheel-rail contact with Kalker's linear theory and saturation (MODEL.md 4 and 7): the
+ * smooth cone + flange, or the smoothed profile tables (docs/vehicle-model.md 5.1). */
 typedef struct veh_contact {
   char name[VEH_NAME];
+  int model;                /* VC_CONE or VC_PROFILE */
+  ro_contact_smooth prof;   /* VC_PROFILE: rho and tan gamma of both wheels (mm) */
   double b0;                /* half distance between the contact points, m */
   double lambda;            /* tread conicity */
   double gamma_f;           /* flange contact angle, rad */

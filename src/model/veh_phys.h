@@ -82,6 +82,10 @@ void veh_wheelset_group(veh_ctx *c);
 /* Contact geometry of wheel sigma at lateral displacement u (cone + flange, MODEL.md 4):
  * r - r0 and its first three u-derivatives. */
 void veh_cone_rho(const veh_contact *k, double sigma, double u, double d[4]);
+/* Contact geometry of wheel w (0 left, 1 right) of either model (docs/vehicle-model.md
+ * 5.1): r - r0 and its first three u-derivatives d[4], tan of the contact angle to the
+ * axle and its first two derivatives t[3]; u in m. */
+void veh_contact_geom(const veh_contact *k, int w, double u, double d[4], double t[3]);
 /* Kalker's linear creep forces with the smooth saturation of MODEL.md 7:
  * Tx, Ty, Msp of wheel sigma from the creepages and the normal force N. */
 void veh_creep(ro_ad_tape *T, const veh_contact *k, ro_ad xx, ro_ad xy, ro_ad xs, ro_ad N,
