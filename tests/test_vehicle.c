@@ -1062,7 +1062,8 @@ static int write_in(const char *dir, const char *name, const char *text)
  * CSV profiles through model = profile against model = cone of the same lambda (flange
  * at 7 mm, 10 deg: its blend adds (tan 10 deg - lambda) sg(-11) / lambda = 4.2e-5 to
  * tan gamma at |u| = 1.5 mm): tan gamma equal to 1e-4 (relative), r - r0 and its slope equal up to the rigid search's
- * roll factor Yk / (Yk - lambda rc) = 1.0332 (docs/contact.md section 5) to 1e-3. */
+ * roll factor Yk / (Yk - lambda rc) = 1.0332 (docs/contact.md section 5) to 1e-3; the
+ * table's roll (r_L - r_R) / (2 Yk) to 1e-3 of its size. */
 static void test_profile_cone(void)
 {
   char dir[] = "/tmp/railopt_profile_XXXXXX", buf[8192], path[300];
@@ -1089,7 +1090,7 @@ static void test_profile_cone(void)
   snprintf(path, sizeof path, "%s/c.ini", dir);
   CU_ASSERT_EQUAL_FATAL(ro_vehicle_spec_load(path, &sc, &err), RO_OK);
   double Yk = 717.5 + sqrt(2 * 0.01 * 1.0), fac = Yk / (Yk - 0.05 * (460 + 0.05 * (750 - Yk)));
-  double worst_t = 0.0, worst_r = 0.0;
+  double worst_t = 0.0, worst_r = 0.0, worst_p = 0.0;
   for (int w = 0; w < 2; w++)
     for (double u = -0.0015; u <= 0.0015; u += 0.00017) {
       double dp[4], tp[3], dc[4], tc[3];
@@ -1098,10 +1099,17 @@ static void test_profile_cone(void)
       worst_t = fmax(worst_t, fabs(tp[0] - tc[0]) / 0.05);
       worst_r = fmax(worst_r, fabs(dp[1] / (fac * dc[1]) - 1.0));
       worst_r = fmax(worst_r, fabs(dp[0] - fac * dc[0]) / (0.05 * fabs(u) + 1e-9));
+      double ph[4], rl[4], rr[4];  /* the table's roll: (r_L - r_R) / (2 Yk), first order */
+      ro_contact_fn_eval(&sp->contact[0].prof.phi, 1e3 * u, ph);
+      ro_contact_fn_eval(&sp->contact[0].prof.rho[0], 1e3 * u, rl);
+      ro_contact_fn_eval(&sp->contact[0].prof.rho[1], 1e3 * u, rr);
+      worst_p = fmax(worst_p, fabs(ph[0] - (rl[0] - rr[0]) / (2 * Yk)) / (0.05 * fabs(u) / 0.7 + 1e-12));
     }
-  printf("\n    profile against cone: tan gamma %.1e, rho / roll factor %.1e", worst_t, worst_r);
+  printf("\n    profile against cone: tan gamma %.1e, rho / roll factor %.1e, roll %.1e",
+         worst_t, worst_r, worst_p);
   CU_ASSERT(worst_t < 1e-4);
   CU_ASSERT(worst_r < 1e-3);
+  CU_ASSERT(worst_p < 1e-3);
   ro_vehicle_spec_free(sp), ro_vehicle_spec_free(sc);
   const char *names[] = {"cone.csv", "knife.csv", "p.ini", "c.ini"};
   for (int i = 0; i < 4; i++) snprintf(path, sizeof path, "%s/%s", dir, names[i]), remove(path);

@@ -82,12 +82,13 @@ void ro_contact_fn_eval(const ro_contact_fn *f, double u, double d[4])
   d[0] += d[1] * (u - e), d[2] = d[3] = 0.0;  /* linear beyond the table */
 }
 
-/* The four tables of the functions: rho and tg per wheel. */
-static ro_status columns(const ro_contact_setup *s, const ro_contact_table *t, double *col[4],
+/* The five tables of the functions: rho and tg per wheel, the roll. */
+static ro_status columns(const ro_contact_setup *s, const ro_contact_table *t, double *col[5],
                          ro_error *err)
 {
   ro_int half = t->n / 2;
-  for (ro_int i = 0; i < t->n; i++)
+  for (ro_int i = 0; i < t->n; i++) {
+    col[4][i] = t->row[i].phi;
     for (int w = 0; w < 2; w++) {
       const ro_contact_point *p = &t->row[i].side[w];
       double F[3];
@@ -96,6 +97,7 @@ static ro_status columns(const ro_contact_setup *s, const ro_contact_table *t, d
       col[w][i] = p->r - t->row[half].side[w].r;
       col[2 + w][i] = -F[1];
     }
+  }
   return RO_OK;
 }
 
@@ -108,13 +110,13 @@ ro_status ro_contact_smooth_build(const ro_contact_setup *s, double step, double
   ro_contact_table t;
   ro_status st = ro_contact_table_build(s, step, &t, err);
   if (st != RO_OK) return st;
-  double *buf = ro_malloc(sizeof(double) * 4 * (size_t)t.n), *col[4];
+  double *buf = ro_malloc(sizeof(double) * 5 * (size_t)t.n), *col[5];
   if (!buf) st = ro_error_set(err, RO_ERR_NOMEM, "out of memory");
-  for (int k = 0; k < 4 && buf; k++) col[k] = buf + k * t.n;
+  for (int k = 0; k < 5 && buf; k++) col[k] = buf + k * t.n;
   if (st == RO_OK) st = columns(s, &t, col, err);
   out->w = w;
-  for (int k = 0; k < 4 && st == RO_OK; k++) {
-    ro_contact_fn *f = k < 2 ? &out->rho[k] : &out->tg[k - 2];
+  for (int k = 0; k < 5 && st == RO_OK; k++) {
+    ro_contact_fn *f = k < 2 ? &out->rho[k] : k < 4 ? &out->tg[k - 2] : &out->phi;
     fit(col[k], t.n, t.row[0].u, t.row[1].u - t.row[0].u, w, f);
     if (k < 2) {  /* rho(0) = 0 after smoothing (partition of unity) */
       double d[4];

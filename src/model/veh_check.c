@@ -46,7 +46,7 @@ static ro_status check_contact(const ro_vehicle_spec *s, int k, ro_error *err)
   const char *n = C->name;
   if (!pos(C->b0) || C->b0 > 2.0) return bad(s, C->line, "contact", n, "b0", err, "allowed (0, 2] m");
   if (C->model == VC_CONE && !(C->lambda > 0 && C->lambda < 1)) return bad(s, C->line, "contact", n, "lambda", err, "allowed (0, 1)");
-  if (C->model == VC_CONE && !(C->gamma_f > 0 && C->gamma_f <= 89 * RO_PI / 180 && tan(C->gamma_f) > C->lambda))
+  if (!(C->gamma_f > 0 && C->gamma_f <= 89 * RO_PI / 180 && (C->model != VC_CONE || tan(C->gamma_f) > C->lambda)))
     return bad(s, C->line, "contact", n, "gamma_f_deg", err, "allowed (0, 89] with tan(gamma_f) > lambda");
   if (!pos(C->delta_f) || C->delta_f > 0.1) return bad(s, C->line, "contact", n, "delta_f", err, "allowed (0, 0.1] m");
   if (C->model == VC_CONE && (!pos(C->w_f) || C->w_f > 0.01)) return bad(s, C->line, "contact", n, "w_f", err, "allowed (0, 0.01] m");

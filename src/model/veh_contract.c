@@ -86,7 +86,7 @@ static cws ws_state(veh_ctx *c, double a_j)
     w.rho[i] = kv_make(ro_ad_f1(T, w.u.x, d[0], d[1], d[2]), ro_ad_mul(T, drho, w.u.d));
     w.tg[i] = k->model == VC_CONE ? ro_ad_scale(T, sig, drho) : ro_ad_f1(T, w.u.x, g[0], g[1], g[2]);
   }
-  kv phir = kv_scale(T, -0.5 / k->b0, kv_sub(T, w.rho[0], w.rho[1]));
+  kv phir = veh_contact_roll(T, k, w.u.x, w.u.d, kv_sub(T, w.rho[0], w.rho[1]));
   w.w = kv_angle(T, kv_add(T, w.t.a, phir));
   /* e_j = Y(s_j) - Y(s) - a_j Psi(s), e' = v (Psi_j - Psi - a_j k); Dpsi_j and v (k_j - k) */
   ro_ad dps = ro_ad_sub(T, veh_s(c, 0, RO_GS_PSI), veh_s(c, 1, RO_GS_PSI));

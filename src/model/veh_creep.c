@@ -41,6 +41,16 @@ void veh_contact_geom(const veh_contact *k, int w, double u, double d[4], double
   t[0] = g[0], t[1] = 1e3 * g[1], t[2] = 1e6 * g[2];
 }
 
+kv veh_contact_roll(ro_ad_tape *T, const veh_contact *k, ro_ad u, ro_ad ud, kv rdif)
+{
+  if (k->model == VC_CONE) return kv_scale(T, -0.5 / k->b0, rdif);  /* (5.1) */
+  /* the table's roll, > 0 raising the left wheel: phi_r = -phi(1000 u) */
+  double f[4];
+  ro_contact_fn_eval(&k->prof.phi, 1000.0 * u.v, f);
+  ro_ad p1 = ro_ad_f1(T, u, -1e3 * f[1], -1e6 * f[2], -1e9 * f[3]);
+  return kv_make(ro_ad_f1(T, u, -f[0], -1e3 * f[1], -1e6 * f[2]), ro_ad_mul(T, p1, ud));
+}
+
 /* Coefficients of tanh(r)/r = sum c_n q^n, q = r^2 (from the Bernoulli numbers:
  * c_n = 2^(2n+2) (2^(2n+2) - 1) B_(2n+2) / (2n+2)!). */
 static const double sat_c[12] = {1.0, -1.0 / 3.0, 2.0 / 15.0, -17.0 / 315.0,

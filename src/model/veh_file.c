@@ -27,7 +27,7 @@ static const char *const keys_contact[] = {"model", "b0", "lambda", "gamma_f_deg
                                            "rail", "inclination", "gauge", "gauge_depth",
                                            "flange_back", "r0", "smoothing", "step", NULL};
 /* The keys of one contact model only (docs/vehicle-file.md). */
-static const char *const keys_cone[] = {"lambda", "gamma_f_deg", "w_f", NULL};
+static const char *const keys_cone[] = {"lambda", "w_f", NULL};
 static const char *const keys_profile[] = {"wheel", "rail", "inclination", "gauge",
                                            "gauge_depth", "flange_back", "r0", "smoothing",
                                            "step", NULL};
@@ -181,10 +181,7 @@ static ro_status read_profile(rd *r, const char *sec, veh_contact *C)
 /* model = cone: the cone + flange keys (MODEL.md 4). */
 static ro_status read_cone(rd *r, const char *sec, veh_contact *C)
 {
-  double gf;
   ro_status st = num(r, sec, "lambda", 1, 0, ro_range_closed(0.01, 0.5), &C->lambda);
-  if (st == RO_OK) st = num(r, sec, "gamma_f_deg", 0, 70, ro_range_closed(10, 89), &gf);
-  if (st == RO_OK) C->gamma_f = gf * RO_PI / 180.0;
   if (st == RO_OK) st = num(r, sec, "w_f", 0, 0.0005, ro_range_left_open(0, 0.01), &C->w_f);
   return st;
 }
@@ -202,7 +199,10 @@ static ro_status read_contact(rd *r, const char *sec, const char *name)
   ro_status st = ro_ini_get_choice(r->ini, sec, "model", 0, VC_CONE, models, &mdl, r->err);
   C->model = mdl;
   if (st == RO_OK) st = foreign_keys(r, sec, mdl == VC_CONE ? keys_profile : keys_cone, models[mdl]);
+  double gf = 70;
   if (st == RO_OK) st = num(r, sec, "b0", 0, 0.75, ro_range_closed(0.5, 1.0), &C->b0);
+  if (st == RO_OK) st = num(r, sec, "gamma_f_deg", 0, 70, ro_range_closed(10, 89), &gf);
+  C->gamma_f = gf * RO_PI / 180.0;
   if (st == RO_OK) st = mdl == VC_CONE ? read_cone(r, sec, C) : read_profile(r, sec, C);
   if (st == RO_OK) st = num(r, sec, "delta_f", 1, 0, ro_range_left_open(0, 0.1), &C->delta_f);
   if (st == RO_OK) st = num(r, sec, "f11", 1, 0, ro_range_closed(1e5, 1e9), &C->f11);

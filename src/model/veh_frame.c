@@ -119,9 +119,9 @@ static void wheelset(veh_ctx *c, int slot, veh_bst *b, const veh_body *B)
   ro_ad zc = ro_ad_sub(T, ro_ad_scale(T, -0.5, ro_ad_add(T, rho[0], rho[1])), ro_ad_c(B->h));
   ro_ad ud = ro_ad_add(T, wy, ro_ad_mul(T, t->om[0], zc));
   for (int w = 0; w < 2; w++) b->rho[w] = kv_make(rho[w], ro_ad_mul(T, drho[w], ud));
-  /* phi_r = -(rho_+ - rho_-)/(2 b0) */
+  /* phi_r = -(rho_+ - rho_-)/(2 b0), or the profile table's */
   kv rsum = kv_add(T, b->rho[0], b->rho[1]), rdif = kv_sub(T, b->rho[0], b->rho[1]);
-  kv phi = kv_scale(T, -0.5 / k->b0, rdif);
+  kv phi = veh_contact_roll(T, k, u, ud, rdif);
   b->y = kv_make(u, ud);
   b->z = kv_make(zc, ro_ad_scale(T, -0.5, rsum.d));
   b->w[1] = wy;

@@ -86,6 +86,10 @@ void veh_cone_rho(const veh_contact *k, double sigma, double u, double d[4]);
  * 5.1): r - r0 and its first three u-derivatives d[4], tan of the contact angle to the
  * axle and its first two derivatives t[3]; u in m. */
 void veh_contact_geom(const veh_contact *k, int w, double u, double d[4], double t[3]);
+/* The wheelset's roll phi_r relative to the track and its rate (docs/vehicle-model.md
+ * 5.1): the cone's -(rho_+ - rho_-)/(2 b0) from rdif = rho_+ - rho_- with its rate, or
+ * the profile table's roll at u (rate ud). */
+kv veh_contact_roll(ro_ad_tape *T, const veh_contact *k, ro_ad u, ro_ad ud, kv rdif);
 /* Kalker's linear creep forces with the smooth saturation of MODEL.md 7:
  * Tx, Ty, Msp of wheel sigma from the creepages and the normal force N. */
 void veh_creep(ro_ad_tape *T, const veh_contact *k, ro_ad xx, ro_ad xy, ro_ad xs, ro_ad N,
