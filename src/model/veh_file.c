@@ -3,6 +3,7 @@
  * validation: unknown keys, missing keys, bad values and out-of-range numbers each give
  * one `file:line: key: ...` message. */
 #include "veh_build.h"
+#include "veh_load.h"
 #include "railopt/alloc.h"
 #include "contact/contact_impl.h"
 #include "railopt/ini.h"
@@ -17,6 +18,7 @@ typedef struct rd {
   ro_ini *ini;
   ro_vehicle_spec *s;
   ro_error *err;
+  int tables;               /* 0: profile contacts validated, their tables not built */
 } rd;
 
 static const char *const sec_kind[] = {"vehicle", "contact", "body", "element", "point"};
@@ -168,7 +170,8 @@ static ro_status read_profile(rd *r, const char *sec, veh_contact *C)
   if (st == RO_OK) st = num(r, sec, "step", 0, h, ro_range_closed(2e-5, 2e-4), &h);
   cs.incline = atan(ti), cs.gauge = 1e3 * g, cs.gauge_depth = 1e3 * gd;
   cs.flange_back = 1e3 * fb, cs.r0 = 1e3 * r0;
-  if (st == RO_OK && (st = ro_contact_smooth_build(&cs, 1e3 * h, 1e3 * w, &C->prof, r->err)) != RO_OK) {
+  if (st == RO_OK && r->tables &&
+      (st = ro_contact_smooth_build(&cs, 1e3 * h, 1e3 * w, &C->prof, r->err)) != RO_OK) {
     char msg[RO_ERROR_LEN];
     snprintf(msg, sizeof msg, "%s", r->err ? r->err->msg : "");
     ro_error_set(r->err, st, "%s:%d: [%s] model: profile contact tables: %s", r->ini->path,
@@ -463,13 +466,14 @@ static ro_status parse(rd *r)
   return st;
 }
 
-ro_status ro_vehicle_spec_load(const char *path, ro_vehicle_spec **out, ro_error *err)
+ro_status veh_spec_load_opts(const char *path, int tables, ro_vehicle_spec **out,
+                             ro_error *err)
 {
   *out = NULL;
   ro_vehicle_spec *s = ro_calloc(1, sizeof *s);
   if (!s) return ro_error_set(err, RO_ERR_NOMEM, "vehicle: out of memory");
   snprintf(s->path, sizeof s->path, "%s", path);
-  rd r = {NULL, s, err};
+  rd r = {NULL, s, err, tables};
   ro_status st = ro_ini_load(path, &r.ini, err);
   if (st == RO_OK) st = parse(&r);
   ro_ini_free(r.ini);
@@ -479,6 +483,11 @@ ro_status ro_vehicle_spec_load(const char *path, ro_vehicle_spec **out, ro_error
   }
   *out = s;
   return RO_OK;
+}
+
+ro_status ro_vehicle_spec_load(const char *path, ro_vehicle_spec **out, ro_error *err)
+{
+  return veh_spec_load_opts(path, 1, out, err);
 }
 
 void ro_vehicle_spec_free(ro_vehicle_spec *s) { ro_free(s); }
