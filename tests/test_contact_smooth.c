@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "railopt/alloc.h"
 #include "railopt/contact.h"
 
 /* Largest |f^(r) - central difference of f^(r-1)| / (|f^(r)| + scale), r = 1..3, over
@@ -92,10 +93,31 @@ static void test_cone(void)
   }
 }
 
+/* Allocation failures while the tables are built: out of memory, nothing leaked (the
+ * table's rows and the smoothing's columns are the only allocations). */
+static void test_nomem(void)
+{
+  ro_contact_setup s;
+  ro_contact_setup_default(&s);
+  s.umax = 1.0;
+  int failed = 0;
+  for (long n = 0; n < 4; n++) {
+    ro_contact_smooth sm;
+    ro_error err;
+    ro_alloc_fail_after(n);
+    ro_status st = ro_contact_smooth_build(&s, 0.5, 0.5, &sm, &err);
+    ro_alloc_fail_after(-1);
+    if (st == RO_ERR_NOMEM) failed++;
+    else CU_ASSERT_EQUAL(st, RO_OK);
+  }
+  CU_ASSERT_EQUAL(failed, 2);
+}
+
 int main(void)
 {
   CU_TestInfo basic[] = {{"cone on knife edges kept", test_cone},
                          {"S1002 / UIC60: derivatives, mirror, delta r", test_s1002},
+                         {"allocation failures", test_nomem},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"contact_smooth", NULL, NULL, NULL, NULL, basic},
                            CU_SUITE_INFO_NULL};
