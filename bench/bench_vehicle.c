@@ -1,8 +1,8 @@
 /* bench_vehicle: cost of one evaluation of the vehicle models (wagon2 and the
- * element-based wagon2c, coach4-soft, coach4-stiff) at a generic state on a canted
- * transition, f only, f + df/dx, f + y + all four Jacobians, the Hessian callback and
- * the dyds callback (f, y and dy/ds in one tangent pass), with ratios to wagon2 measured
- * in the same run; then the CVODES simulation of case 2
+ * element-based wagon2c, coach4-soft, coach4-stiff, coach4-soft-profile) at a generic
+ * state on a canted transition, f only, f + df/dx, f + y + all four Jacobians, the
+ * Hessian callback and the dyds callback (f, y and dy/ds in one tangent pass), with
+ * ratios to wagon2 measured in the same run; then the CVODES simulation of case 2
  * (problems/zboinski2021/case02.ini, the vehicle replaced) for each vehicle.
  * Times are process CPU times, best of 5 rounds; the load average is printed with them
  * (the machine's cores are shared: compare ratios, and counts from callgrind).
@@ -10,7 +10,7 @@
  * Usage (from the source root):
  *   build/bench/bench_vehicle                        the table and the simulations
  *   build/bench/bench_vehicle count VEHICLE WHAT N   N evaluations of one kind only
- *     VEHICLE: wagon2, wagon2c, coach4-soft, coach4-stiff; WHAT: f, fx, all, hess, dyds
+ *     VEHICLE: wagon2, wagon2c, coach4-soft, coach4-stiff, coach4-soft-profile; WHAT: f, fx, all, hess, dyds
  *     (dyds: the optional callback of model.h, along f; wagon2 has none)
  *   build/bench/bench_vehicle sim VEHICLE [nodyds]   one simulation of case 2 (its
  *     evaluations by kind, e.g. for callgrind; nodyds: the model's dyds callback
@@ -34,10 +34,11 @@
 #include "railopt/sim.h"
 #include "railopt/vehicle.h"
 
-#define NVEH 4
+#define NVEH 5
 #define NKIND 5
 #define MAXV 512
-static const char *const veh_name[NVEH] = {"wagon2", "wagon2c", "coach4-soft", "coach4-stiff"};
+static const char *const veh_name[NVEH] = {"wagon2", "wagon2c", "coach4-soft", "coach4-stiff",
+                                           "coach4-soft-profile"};
 static const char *const kind_name[NKIND] = {"f", "fx", "all", "hess", "dyds"};
 static const char *const kind_label[NKIND] = {"f only", "f + df/dx", "f, y, all Jacobians",
                                               "Hessian", "f, y, dy/ds (dyds)"};
@@ -187,7 +188,7 @@ static void eval_table(void)
          "vehicle's all-Jacobians call, wagon2 has no dyds); best of 5 rounds\n");
   printf("| %-20s |", "kind");
   for (int v = 0; v < NVEH; v++) printf(" %-19s |", veh_name[v]);
-  printf("\n| --- |%s\n", " --- | --- | --- | --- |");
+  printf("\n| --- |%s\n", " --- | --- | --- | --- | --- |");
   for (int k = 0; k < NKIND; k++) {
     printf("| %-20s |", kind_label[k]);
     for (int v = 0; v < NVEH; v++)
