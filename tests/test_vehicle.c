@@ -1006,6 +1006,7 @@ static const bad_vehicle bad_vehicles[] = {
     {VPROF("model = profile\nsmoothing = 0.01\n") VCAR VWS, "smoothing", "out of range (allowed [0, 0.005])"},
     {VPROF("model = profile\ngauge = 1435\n") VCAR VWS, "gauge", "out of range (allowed [1, 2])"},
     {VPROF("model = profile\nwheel = uic60\n") VCAR VWS, "wheel", "is not a wheel profile"},
+    {VPROF("model = profile\ngauge = 1.0\n") VCAR VWS, "model", "profile contact tables: "},
 };
 
 static void test_bad_files(void)
@@ -1111,6 +1112,14 @@ static void test_profile_cone(void)
   CU_ASSERT(worst_r < 1e-3);
   CU_ASSERT(worst_p < 1e-3);
   ro_vehicle_spec_free(sp), ro_vehicle_spec_free(sc);
+  /* read for checks only: the same validation, no tables, no model */
+  snprintf(path, sizeof path, "%s/p.ini", dir);
+  ro_model *m = NULL;
+  CU_ASSERT_EQUAL_FATAL(ro_vehicle_spec_load_checks(path, &sp, &err), RO_OK);
+  CU_ASSERT_EQUAL(ro_vehicle_create(sp, 24.26, &m, &err), RO_ERR_INPUT);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "profile tables not built"));
+  CU_ASSERT_PTR_NULL(m);
+  ro_vehicle_spec_free(sp);
   const char *names[] = {"cone.csv", "knife.csv", "p.ini", "c.ini"};
   for (int i = 0; i < 4; i++) snprintf(path, sizeof path, "%s/%s", dir, names[i]), remove(path);
   remove(dir);

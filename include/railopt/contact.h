@@ -17,6 +17,7 @@
 #include <stdio.h>
 
 #include "railopt/common.h"
+#include "railopt/ini.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -90,6 +91,13 @@ void ro_contact_setup_default(ro_contact_setup *s);
 /** Read a contact file (INI, docs/contact.md section 6) over the defaults.  CSV profile
  *  paths are relative to the file's folder.  Errors: `file:line: key: ...`. */
 ro_status ro_contact_setup_load(const char *path, ro_contact_setup *s, ro_error *err);
+
+/** The profile named by key in section sec of an INI file (a contact file, a vehicle
+ *  file's [contact NAME]): the built-in name builtin (p left as it is), or a CSV file,
+ *  its path relative to the INI file's folder, loaded into both p[0] and p[1].  Errors:
+ *  `file:line: key: ...` (RO_ERR_INPUT; RO_ERR_IO for an unreadable CSV file). */
+ro_status ro_contact_profile_key(const ro_ini *ini, const char *sec, const char *key,
+                                 const char *builtin, ro_profile p[2], ro_error *err);
 
 /** Free the profiles of a setup (NULL allowed). */
 void ro_contact_setup_clear(ro_contact_setup *s);

@@ -30,6 +30,12 @@ typedef struct ro_vehicle_spec ro_vehicle_spec;
  *  (ro_vehicle_spec_free). */
 ro_status ro_vehicle_spec_load(const char *path, ro_vehicle_spec **out, ro_error *err);
 
+/** ro_vehicle_spec_load without building the tables of `model = profile` contacts
+ *  (docs/contact.md section 8.2: about 1 s each): every key is validated, a contact
+ *  search that fails is not seen.  For checks of the file (b0, the front offset);
+ *  ro_vehicle_create refuses such a specification (RO_ERR_INPUT). */
+ro_status ro_vehicle_spec_load_checks(const char *path, ro_vehicle_spec **out, ro_error *err);
+
 /** Free a specification (NULL allowed). */
 void ro_vehicle_spec_free(ro_vehicle_spec *s);
 

@@ -3,13 +3,6 @@
 #define RAILOPT_CONTACT_IMPL_H
 
 #include "railopt/contact.h"
-#include "railopt/ini.h"
-
-/** The profile named by key in section sec: the built-in name (p left as it is), or a
- *  CSV file, its path relative to the INI file's folder, loaded into both p[0] and p[1]
- *  (setup.c; docs/contact.md section 6). */
-ro_status ro_contact_profile_key(const ro_ini *ini, const char *sec, const char *key,
-                                 const char *builtin, ro_profile p[2], ro_error *err);
 
 /** S1002's F(S) and its two derivatives (s1002.c). */
 void ro_s1002_eval(double S, double f[3]);

@@ -3,9 +3,8 @@
  * validation: unknown keys, missing keys, bad values and out-of-range numbers each give
  * one `file:line: key: ...` message. */
 #include "veh_build.h"
-#include "veh_load.h"
 #include "railopt/alloc.h"
-#include "contact/contact_impl.h"
+#include "railopt/contact.h"
 #include "railopt/ini.h"
 #include "util/util_impl.h"
 
@@ -174,6 +173,7 @@ static ro_status read_profile(rd *r, const char *sec, veh_contact *C)
       (st = ro_contact_smooth_build(&cs, 1e3 * h, 1e3 * w, &C->prof, r->err)) != RO_OK) {
     char msg[RO_ERROR_LEN];
     snprintf(msg, sizeof msg, "%s", r->err ? r->err->msg : "");
+    if (st != RO_ERR_NOMEM) st = RO_ERR_INPUT;  /* profiles that do not make a table */
     ro_error_set(r->err, st, "%s:%d: [%s] model: profile contact tables: %s", r->ini->path,
                  C->line, sec, msg);
   }
@@ -466,8 +466,8 @@ static ro_status parse(rd *r)
   return st;
 }
 
-ro_status veh_spec_load_opts(const char *path, int tables, ro_vehicle_spec **out,
-                             ro_error *err)
+/* Read a vehicle file, with or without the profile contact tables. */
+static ro_status load(const char *path, int tables, ro_vehicle_spec **out, ro_error *err)
 {
   *out = NULL;
   ro_vehicle_spec *s = ro_calloc(1, sizeof *s);
@@ -487,7 +487,12 @@ ro_status veh_spec_load_opts(const char *path, int tables, ro_vehicle_spec **out
 
 ro_status ro_vehicle_spec_load(const char *path, ro_vehicle_spec **out, ro_error *err)
 {
-  return veh_spec_load_opts(path, 1, out, err);
+  return load(path, 1, out, err);
+}
+
+ro_status ro_vehicle_spec_load_checks(const char *path, ro_vehicle_spec **out, ro_error *err)
+{
+  return load(path, 0, out, err);
 }
 
 void ro_vehicle_spec_free(ro_vehicle_spec *s) { ro_free(s); }

@@ -140,10 +140,22 @@ static ro_status build(veh_model *m, ro_error *err)
   return st;
 }
 
+/* A profile contact read without its tables (ro_vehicle_spec_load_checks): an error. */
+static ro_status tables_built(const ro_vehicle_spec *s, ro_error *err)
+{
+  for (int k = 0; k < s->ncontact; k++)
+    if (s->contact[k].model == VC_PROFILE && s->contact[k].prof.rho[0].n == 0)
+      return ro_error_set(err, RO_ERR_INPUT, "%s:%d: [contact %s] model: profile tables not "
+                          "built (read by ro_vehicle_spec_load_checks)", s->path,
+                          s->contact[k].line, s->contact[k].name);
+  return RO_OK;
+}
+
 ro_status ro_vehicle_create(const ro_vehicle_spec *s, double v, ro_model **out, ro_error *err)
 {
   *out = NULL;
   ro_status st = veh_spec_check(s, err);
+  if (st == RO_OK) st = tables_built(s, err);
   if (st != RO_OK) return st;
   if (!(v > 0.0) || !isfinite(v))
     return ro_error_set(err, RO_ERR_INPUT, "%s: speed v = %g m/s (allowed (0, inf))", s->path, v);

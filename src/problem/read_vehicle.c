@@ -1,7 +1,6 @@
 /* [vehicle] of a problem file: model, parameter file or vehicle file, speed
  * (docs/problem-file.md). */
 #include "problem_impl.h"
-#include "model/veh_load.h"
 #include "railopt/model.h"
 #include "railopt/vehicle.h"
 #include "railopt/wagon2.h"
@@ -103,7 +102,7 @@ static ro_status check_elements(ro_pb_reader *rd)
 {
   ro_problem *p = rd->p;
   ro_vehicle_spec *s = NULL;
-  ro_status st = veh_spec_load_opts(p->vehicle_file, 0, &s, rd->err);
+  ro_status st = ro_vehicle_spec_load_checks(p->vehicle_file, &s, rd->err);
   if (st != RO_OK) return st;
   double b0 = 0;
   char name[64] = "";
@@ -151,7 +150,7 @@ static ro_status load_cli_vehicle(const ro_problem *p, const char *path, int kin
     return st != RO_OK ? st : check_cli_vehicle(p, path, w.b0, w.a, err);
   }
   ro_vehicle_spec *s = NULL;
-  ro_status st = veh_spec_load_opts(path, 0, &s, err);
+  ro_status st = ro_vehicle_spec_load_checks(path, &s, err);
   if (st != RO_OK) return st;
   double b0 = p->route.b0;
   char name[64];
