@@ -107,19 +107,21 @@ static void wheelset(veh_ctx *c, int slot, veh_bst *b, const veh_body *B)
   ro_ad u = veh_q(c, slot, 0, 0), psi = veh_q(c, slot, 3, 0);
   ro_ad wy = veh_q(c, slot, 0, 1), rho[2], drho[2];
   for (int w = 0; w < 2; w++) {
-    double sig = w == 0 ? 1.0 : -1.0, d[4];
-    veh_cone_rho(k, sig, u.v, d);
+    double sig = w == 0 ? 1.0 : -1.0, d[4], g[3];
+    veh_contact_geom(k, w, u.v, d, g);
     rho[w] = ro_ad_f1(T, u, d[0], d[1], d[2]);
     drho[w] = ro_ad_f1(T, u, d[1], d[2], d[3]);
-    b->tg[w] = kv_make(ro_ad_scale(T, sig, drho[w]), ro_ad_c(0.0)); /* tan gamma = sigma r' */
+    ro_ad tg = k->model == VC_CONE ? ro_ad_scale(T, sig, drho[w])  /* tan gamma = sigma r' */
+                                   : ro_ad_f1(T, u, g[0], g[1], g[2]);
+    b->tg[w] = kv_make(tg, ro_ad_c(0.0));
   }
   /* z = -(r0 + (rho_+ + rho_-)/2), u' = w_y + phi_t' z */
   ro_ad zc = ro_ad_sub(T, ro_ad_scale(T, -0.5, ro_ad_add(T, rho[0], rho[1])), ro_ad_c(B->h));
   ro_ad ud = ro_ad_add(T, wy, ro_ad_mul(T, t->om[0], zc));
   for (int w = 0; w < 2; w++) b->rho[w] = kv_make(rho[w], ro_ad_mul(T, drho[w], ud));
-  /* phi_r = -(rho_+ - rho_-)/(2 b0) */
+  /* phi_r = -(rho_+ - rho_-)/(2 b0), or the profile table's */
   kv rsum = kv_add(T, b->rho[0], b->rho[1]), rdif = kv_sub(T, b->rho[0], b->rho[1]);
-  kv phi = kv_scale(T, -0.5 / k->b0, rdif);
+  kv phi = veh_contact_roll(T, k, u, ud, rdif);
   b->y = kv_make(u, ud);
   b->z = kv_make(zc, ro_ad_scale(T, -0.5, rsum.d));
   b->w[1] = wy;
