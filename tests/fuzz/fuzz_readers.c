@@ -85,14 +85,19 @@ static int check(const char *reader, ro_status st, const ro_error *err)
   return 1;
 }
 
-static int run_vehicle(void)
+/* The vehicle-file reader, then the model built from what it accepted.  tables = 0 (an
+ * input that mentions `profile`): every key is validated but the profile contact tables
+ * are not built (ro_vehicle_spec_load_checks; about 1 s each, docs/contact.md 8.2), and
+ * so no model either: it would cost the replay its time budget (docs/robustness.md). */
+static int run_vehicle(int tables)
 {
   ro_error err;
   ro_vehicle_spec *s = NULL;
-  ro_status st = ro_vehicle_spec_load(input, &s, &err);
+  ro_status st = tables ? ro_vehicle_spec_load(input, &s, &err)
+                        : ro_vehicle_spec_load_checks(input, &s, &err);
   int bad = check("vehicle file", st, &err) | ((st == RO_OK) != (s != NULL));
   accepted[1] += st == RO_OK;
-  if (st == RO_OK) {
+  if (st == RO_OK && tables) {
     ro_model *m = NULL;
     st = ro_vehicle_create(s, 20.0, &m, &err);
     if ((st == RO_OK) != (m != NULL) || (st != RO_OK && !err.msg[0]) ||
@@ -107,6 +112,15 @@ static int run_vehicle(void)
   return bad;
 }
 
+/* 1 if word occurs in data[0..size) (memmem is not POSIX). */
+static int mentions(const uint8_t *data, size_t size, const char *word)
+{
+  size_t n = strlen(word);
+  for (size_t i = 0; i + n <= size; i++)
+    if (memcmp(data + i, word, n) == 0) return 1;
+  return 0;
+}
+
 int fz_one(const uint8_t *data, size_t size)
 {
   if (write_input(data, size) != 0) return 1;
@@ -117,7 +131,7 @@ int fz_one(const uint8_t *data, size_t size)
   accepted[0] += st == RO_OK;
   bad |= check("problem file (Ipopt files allowed)",
                ro_problem_load_flags(input, RO_LOAD_ALLOW_IPOPT_FILES, &p, &err), &err);
-  bad |= run_vehicle();
+  bad |= run_vehicle(!mentions(data, size, "profile"));
   ro_wagon2_params w = ro_wagon2_params_default();
   st = ro_wagon2_params_load(input, &w, &err);
   bad |= check("wagon2 parameter file", st, &err);
