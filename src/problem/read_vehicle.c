@@ -51,11 +51,30 @@ ro_status ro_pb_read_vehicle(ro_pb_reader *rd)
                            &p->v, rd->err);
 }
 
-/* wagon2's b0 (the file's, or the default) against the route's rail_spacing = 2 b0:
- * the cant angle asin(h / (2 b0)) and the contact geometry use the same points. */
-static int b0_matches(const ro_problem *p, const ro_wagon2_params *w)
+/* A vehicle's b0 against the route's rail_spacing = 2 b0 (relative 1e-9, as
+ * ro_vehicle_spec_b0_mismatch): the cant angle asin(h / (2 b0)) and the contact geometry
+ * use the same points. */
+static int b0_matches(const ro_problem *p, double b0)
 {
-  return fabs(2.0 * p->route.b0 - 2.0 * w->b0) <= 1e-9 * 2.0 * p->route.b0;
+  return fabs(p->route.b0 - b0) <= 1e-9 * p->route.b0;
+}
+
+/* What the route needs of a vehicle file, read without its contact tables: the first
+ * contact law whose b0 differs from the route's (*line 0: none; its b0 and name), and
+ * the front offset. */
+static ro_status elements_fit(const ro_problem *p, const char *path, int *line, double *b0,
+                              char *name, size_t nname, double *front, ro_error *err)
+{
+  ro_vehicle_spec *s = NULL;
+  ro_status st = ro_vehicle_spec_load_checks(path, &s, err);
+  if (st != RO_OK) return st;
+  ro_vehicle_info info;
+  *b0 = p->route.b0;
+  *line = ro_vehicle_spec_b0_mismatch(s, p->route.b0, b0, name, nname);
+  ro_vehicle_spec_info(s, &info);
+  *front = info.front;
+  ro_vehicle_spec_free(s);
+  return RO_OK;
 }
 
 /* The [route] entry of key, or the [route] section line when the key is absent (its
@@ -86,7 +105,7 @@ static ro_status check_wagon2(ro_pb_reader *rd)
   ro_wagon2_params w = ro_wagon2_params_default();
   ro_status st = p->vehicle_file[0] ? ro_wagon2_params_load(p->vehicle_file, &w, rd->err) : RO_OK;
   if (st != RO_OK) return st;
-  if (!b0_matches(p, &w)) {
+  if (!b0_matches(p, w.b0)) {
     const ro_ini_entry *e = ro_ini_find(rd->ini, "route", "rail_spacing");
     if (!e) e = ro_ini_find(rd->ini, "vehicle", "parameters");
     return ro_ini_error(rd->ini, e, rd->err, "rail_spacing = %g m but the wagon2 parameters have "
@@ -101,15 +120,12 @@ static ro_status check_wagon2(ro_pb_reader *rd)
 static ro_status check_elements(ro_pb_reader *rd)
 {
   ro_problem *p = rd->p;
-  ro_vehicle_spec *s = NULL;
-  ro_status st = ro_vehicle_spec_load_checks(p->vehicle_file, &s, rd->err);
-  if (st != RO_OK) return st;
-  double b0 = 0;
+  int line = 0;
+  double b0 = 0, front = 0;
   char name[64] = "";
-  int line = ro_vehicle_spec_b0_mismatch(s, p->route.b0, &b0, name, sizeof name);
-  ro_vehicle_info info;
-  ro_vehicle_spec_info(s, &info);
-  ro_vehicle_spec_free(s);
+  ro_status st = elements_fit(p, p->vehicle_file, &line, &b0, name, sizeof name, &front,
+                              rd->err);
+  if (st != RO_OK) return st;
   if (line) {
     ro_ini_entry e = route_entry(rd, "rail_spacing");
     return ro_error_set(rd->err, RO_ERR_INPUT, "%s:%d: [contact %s] b0: %g m but %s:%d: "
@@ -117,7 +133,7 @@ static ro_status check_elements(ro_pb_reader *rd)
                         "between the contact points)", p->vehicle_file, line, name, b0,
                         rd->ini->path, e.line, 2.0 * p->route.b0, p->route.b0);
   }
-  return check_front(rd, info.front);
+  return check_front(rd, front);
 }
 
 ro_status ro_pb_check_vehicle(ro_pb_reader *rd)
@@ -129,7 +145,7 @@ ro_status ro_pb_check_vehicle(ro_pb_reader *rd)
 static ro_status check_cli_vehicle(const ro_problem *p, const char *path, double b0,
                                    double front, ro_error *err)
 {
-  if (fabs(b0 - p->route.b0) > 1e-9 * p->route.b0)
+  if (!b0_matches(p, b0))
     return ro_error_set(err, RO_ERR_INPUT, "--vehicle %s: b0: 2 b0 = %g m but the problem's "
                         "rail_spacing is %g m (allowed: equal)", path, 2.0 * b0,
                         2.0 * p->route.b0);
@@ -149,16 +165,11 @@ static ro_status load_cli_vehicle(const ro_problem *p, const char *path, int kin
     ro_status st = ro_wagon2_params_load(path, &w, err);
     return st != RO_OK ? st : check_cli_vehicle(p, path, w.b0, w.a, err);
   }
-  ro_vehicle_spec *s = NULL;
-  ro_status st = ro_vehicle_spec_load_checks(path, &s, err);
-  if (st != RO_OK) return st;
-  double b0 = p->route.b0;
+  int line = 0;
+  double b0 = 0, front = 0;
   char name[64];
-  ro_vehicle_info info;
-  ro_vehicle_spec_b0_mismatch(s, p->route.b0, &b0, name, sizeof name);
-  ro_vehicle_spec_info(s, &info);
-  ro_vehicle_spec_free(s);
-  return check_cli_vehicle(p, path, b0, info.front, err);
+  ro_status st = elements_fit(p, path, &line, &b0, name, sizeof name, &front, err);
+  return st != RO_OK ? st : check_cli_vehicle(p, path, b0, front, err);
 }
 
 ro_status ro_problem_set_vehicle(ro_problem *p, const char *path, ro_error *err)
