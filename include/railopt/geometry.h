@@ -181,6 +181,35 @@ ro_int ro_route_junctions(const ro_route *r, double *s_out);
 ro_int ro_route_breakpoints(const ro_route *r, const double *off, ro_int noff, double s_lo,
                             double s_hi, double *bp, ro_int maxbp);
 
+/** Gauss-Legendre nodes per panel of the coordinate quadrature (ro_route_point). */
+#define RO_XY_NODES 16
+/** Longest panel of the coordinate quadrature, m (panels are also at most 0.1 R). */
+#define RO_XY_PANEL 10.0
+
+/** A point of the centre line in the plane of the main tangent (docs/geometry.md
+ *  section 10): origin at s = 0, x along the straight, y towards the curve's centre. */
+typedef struct ro_point {
+  double x;        /**< abscissa along the main tangent, m: int_0^s cos Psi */
+  double y;        /**< true offset from the main tangent, m: int_0^s sin Psi */
+  double y_small;  /**< the small-angle offset Y = int_0^s Psi (ro_geom.y), m, beside it */
+  double psi;      /**< heading Psi (ro_geom.psi; exact), rad */
+} ro_point;
+
+/** True coordinates of the centre line at route position s (any real s), from the
+ *  curvature in arc length: x = int_0^s cos Psi, y = int_0^s sin Psi
+ *  (docs/geometry.md section 10).  Straight and arc in closed form; the transition by
+ *  composite Gauss-Legendre quadrature (RO_XY_NODES nodes on panels of at most
+ *  RO_XY_PANEL m and 0.1 R, split at the family's interior joints), measured accurate
+ *  to 1e-12 m against the clothoid's Fresnel series.  Each call integrates from Ls
+ *  (no accumulation along a table); no allocation. */
+void ro_route_point(const ro_route *r, double s, ro_point *pt);
+
+/** Curvature of the seed's offset y(l) read as a Cartesian graph y(x) with x = l:
+ *  y''/(1 + y'^2)^(3/2) with y' = g->psi and y'' = g->k, 1/m.  Its difference from
+ *  g->k is the error of reading the seed's small-angle form as plane coordinates
+ *  (docs/geometry.md section 10). */
+double ro_geom_graph_curvature(const ro_geom *g);
+
 /** Normalised shape of a curve at x in [0, 1]: f, its derivatives and integrals. */
 typedef struct ro_shape {
   double f;     /**< f(x) = R k */

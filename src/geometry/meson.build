@@ -2,6 +2,7 @@
 ro_sources += files(
   'bc.c',
   'bc_cond.c',
+  'coords.c',
   'curve.c',
   'eft.c',
   'junctions.c',
