@@ -29,6 +29,17 @@ extern "C" {
  * Problems and routes (`railopt geometry`)
  * ------------------------------------------------------------------------------- */
 
+/** The problem of a solve folder and its curves (dir/summary.json of `railopt solve`):
+ *  the problem file named by its "file" (or `problem` when not NULL), loaded with
+ *  RO_LOAD_ALLOW_IPOPT_FILES (nothing of it runs Ipopt), and its "initial_coefficients"
+ *  and "coefficients" as polynomial curves of the problem's degree (initial and optimum
+ *  may be NULL).  status (NULL or nstatus bytes) receives summary.json's "status" ("?"
+ *  if none).  RO_ERR_UNSUPPORTED when the problem's family is not the polynomial one;
+ *  RO_ERR_IO when summary.json cannot be read; messages name the file. */
+ro_status ro_solve_dir_load(const char *dir, const char *problem, ro_problem *p,
+                            ro_curve *initial, ro_curve *optimum, char *status, size_t nstatus,
+                            ro_error *err);
+
 /** Largest number of rows ro_route_write_csv() writes (guards against a tiny ds). */
 #define RO_ROUTE_CSV_MAX_ROWS 10000000.0
 

@@ -27,53 +27,14 @@ typedef struct plot_ctx {
   char history[600];   /* history.csv, relative to the figure folder ("" if none) */
 } plot_ctx;
 
-/* Coefficients object {"A3": ...} into a POLY curve of degree n. */
-static ro_status json_curve(const cJSON *o, const char *key, int n, ro_curve *c, ro_error *err)
-{
-  ro_status st = ro_curve_init(c, RO_FAM_POLY, n, 0.0, err);
-  const cJSON *a = cJSON_GetObjectItemCaseSensitive(o, key);
-  for (ro_int i = 0; st == RO_OK && i < c->ncoef; i++) {
-    char name[16];
-    snprintf(name, sizeof name, "A%d", (int)i + 3);
-    const cJSON *v = cJSON_GetObjectItemCaseSensitive(a, name);
-    if (!cJSON_IsNumber(v)) return ro_error_set(err, RO_ERR_INPUT, "summary.json: %s.%s: missing", key, name);
-    c->A[i] = v->valuedouble;
-  }
-  return st;
-}
-
 /* Problem and the three curves from dir/summary.json. */
 static ro_status read_solve(const char *dir, const ro_plot_options *opt, plot_ctx *c, ro_error *err)
 {
-  char path[600];
-  snprintf(path, sizeof path, "%s/summary.json", dir);
-  cJSON *o = NULL;
-  ro_status st = ro_json_read_(path, &o, err);
-  if (st != RO_OK) {
-    cJSON_Delete(o);
-    return st;
-  }
-  const cJSON *file = cJSON_GetObjectItemCaseSensitive(o, "file");
-  const char *pf = opt->problem ? opt->problem : cJSON_IsString(file) ? file->valuestring : NULL;
-  if (!pf) st = ro_error_set(err, RO_ERR_INPUT, "%s: no \"file\" (give the problem file with --problem)", path);
-  /* plot runs no Ipopt: a problem solved with --allow-ipopt-files loads as it is */
-  if (st == RO_OK) st = ro_problem_load_flags(pf, RO_LOAD_ALLOW_IPOPT_FILES, &c->p, err);
-  if (st != RO_OK && !opt->problem && pf) {
-    char msg[sizeof err->msg];
-    snprintf(msg, sizeof msg, "%s", err->msg);
-    st = ro_error_set(err, err->status, "%s (the problem file named by \"file\" in %s; give "
-                      "it with --problem FILE)", msg, path);
-  }
-  if (st == RO_OK && c->p.route.curve.family != RO_FAM_POLY)
-    st = ro_error_set(err, RO_ERR_UNSUPPORTED, "%s: plot: only the polynomial family has an optimum to plot", pf);
-  int n = c->p.route.curve.degree;
-  if (st == RO_OK) st = json_curve(o, "initial_coefficients", n, &c->curve[CV_INITIAL], err);
-  if (st == RO_OK) st = json_curve(o, "coefficients", n, &c->curve[CV_OPTIMUM], err);
-  if (st == RO_OK) st = ro_curve_parabola(n, &c->curve[CV_PARABOLA], err);
-  const cJSON *status = cJSON_GetObjectItemCaseSensitive(o, "status");
-  snprintf(c->title, sizeof c->title, "%s (%s)", c->p.name,
-           cJSON_IsString(status) ? status->valuestring : "?");
-  cJSON_Delete(o);
+  char status[64];
+  ro_status st = ro_solve_dir_load(dir, opt->problem, &c->p, &c->curve[CV_INITIAL],
+                                   &c->curve[CV_OPTIMUM], status, sizeof status, err);
+  if (st == RO_OK) st = ro_curve_parabola(c->p.route.curve.degree, &c->curve[CV_PARABOLA], err);
+  snprintf(c->title, sizeof c->title, "%.80s (%.40s)", c->p.name, status);
   return st;
 }
 
