@@ -20,6 +20,7 @@
 #include "railopt/ini.h"
 #include "railopt/fileio.h"
 #include "railopt/geometry.h"
+#include "railopt/setout.h"
 #include "railopt/contact.h"
 #include "railopt/bc.h"
 #include "railopt/model.h"

@@ -10,6 +10,7 @@ ro_sources += files(
   'poly.c',
   'route.c',
   'route_da.c',
+  'setout.c',
   'shape.c',
   'standard.c',
 )

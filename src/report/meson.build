@@ -11,6 +11,7 @@ ro_sources += files(
   'plot_sweep.c',
   'problem_summary.c',
   'route_csv.c',
+  'setout_report.c',
   'solve_dir.c',
   'sweep_collect.c',
   'sweep_md.c',
