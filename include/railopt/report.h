@@ -18,6 +18,7 @@
 #include "railopt/compare.h"
 #include "railopt/pipeline.h"
 #include "railopt/problem.h"
+#include "railopt/setout.h"
 #include "railopt/sim.h"
 #include "railopt/sweep.h"
 
@@ -28,6 +29,20 @@ extern "C" {
 /* ---------------------------------------------------------------------------------
  * Problems and routes (`railopt geometry`)
  * ------------------------------------------------------------------------------- */
+
+/** Output formats of ro_setout_write(). */
+typedef enum ro_setout_format {
+  RO_SETOUT_TEXT = 0, /**< aligned table and the arc's shift, for reading */
+  RO_SETOUT_CSV,      /**< one header line and one line per row */
+  RO_SETOUT_JSON      /**< object with the route, the arc and the rows */
+} ro_setout_format;
+
+/** Write the setting-out table of route r (speed v for the cant rate, label: the source
+ *  named in the output, e.g. the file) to fp in the given format (docs/cli.md,
+ *  "railopt setout").  RO_ERR_INPUT for a bad step (as ro_setout_table), RO_ERR_NOMEM
+ *  when the rows cannot be allocated (ro_malloc; freed before return). */
+ro_status ro_setout_write(FILE *fp, const ro_route *r, double v, double step,
+                          ro_setout_format format, const char *label, ro_error *err);
 
 /** The problem of a solve folder and its curves (dir/summary.json of `railopt solve`):
  *  the problem file named by its "file" (or `problem` when not NULL), loaded with

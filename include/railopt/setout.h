@@ -10,8 +10,6 @@
 #ifndef RAILOPT_SETOUT_H
 #define RAILOPT_SETOUT_H
 
-#include <stdio.h>
-
 #include "railopt/geometry.h"
 
 #ifdef __cplusplus
@@ -84,20 +82,6 @@ void ro_setout_arc_eval(const ro_route *r, ro_setout_arc *a);
  *  more than RO_SETOUT_MAX_ROWS rows.  No allocation. */
 ro_int ro_setout_table(const ro_route *r, double v, double step, ro_setout_row *rows,
                        ro_int max, ro_error *err);
-
-/** Output formats of ro_setout_write(). */
-typedef enum ro_setout_format {
-  RO_SETOUT_TEXT = 0, /**< aligned table and the arc's shift, for reading */
-  RO_SETOUT_CSV,      /**< one header line and one line per row */
-  RO_SETOUT_JSON      /**< object with the route, the arc and the rows */
-} ro_setout_format;
-
-/** Write the setting-out table of route r (speed v for the cant rate, label: the source
- *  named in the output, e.g. the file) to fp in the given format (docs/cli.md,
- *  "railopt setout").  RO_ERR_INPUT for a bad step (as ro_setout_table), RO_ERR_NOMEM
- *  when the rows cannot be allocated (ro_malloc; freed before return). */
-ro_status ro_setout_write(FILE *fp, const ro_route *r, double v, double step,
-                          ro_setout_format format, const char *label, ro_error *err);
 
 #ifdef __cplusplus
 }

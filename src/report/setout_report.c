@@ -1,6 +1,6 @@
-/* The setting-out table as text, CSV or JSON (setout.h, ro_setout_write; `railopt
+/* The setting-out table as text, CSV or JSON (report.h, ro_setout_write; `railopt
  * setout`, docs/cli.md). */
-#include "railopt/setout.h"
+#include "railopt/report.h"
 #include "railopt/alloc.h"
 #include "report/json_util.h"
 
