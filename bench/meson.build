@@ -21,3 +21,5 @@ executable('bench_vehicle', 'bench_vehicle.c',
   dependencies: [railopt_dep, m_dep])
 executable('bench_refine', ['bench_refine.c', 'child.c', 'shootkit.c'],
   dependencies: [railopt_dep, m_dep])
+executable('bench_contact', 'bench_contact.c',
+  dependencies: [railopt_dep, m_dep])

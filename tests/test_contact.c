@@ -163,14 +163,14 @@ static void test_s1002_flange(void)
 
 /* The table of S1002 / UIC60 1:40 (step 0.02 mm, +-6.5 mm) shared by the next tests. */
 static ro_contact_table tab;
+static ro_contact_setup tab_setup;
 
 static int tab_init(void)
 {
-  ro_contact_setup s;
   ro_error err;
-  ro_contact_setup_default(&s);
-  s.umax = 6.5;
-  return ro_contact_table_build(&s, 0.02, &tab, &err) == RO_OK ? 0 : 1;
+  ro_contact_setup_default(&tab_setup);
+  tab_setup.umax = 6.5;
+  return ro_contact_table_build(&tab_setup, 0.02, &tab, &err) == RO_OK ? 0 : 1;
 }
 
 static int tab_clean(void)
@@ -208,6 +208,30 @@ static void test_s1002_uic60_dr(void)
   CU_ASSERT(ujump >= 0.15 && ujump <= 0.3);
   CU_ASSERT(fabs(uflange - 7.0) <= 1.0);
   CU_ASSERT_DOUBLE_EQUAL(at(0.0)->side[0].gamma * DEG, 1.39, 0.1);
+}
+
+/* The table build starts each row's search from the previous row's (docs/contact.md
+ * section 2.1); every row must equal the global search of ro_contact_at: every 5th row,
+ * and every row within 0.1 mm of the three contact jumps (u = 0.2, 4.85, 6.26 mm). */
+static void test_table_vs_global(void)
+{
+  static const double jump[] = {0.2, 4.85, 6.26};
+  double worst = 0;
+  for (ro_int i = 0; i < tab.n; i++) {
+    const ro_contact_row *r = &tab.row[i];
+    int near = 0;
+    for (int k = 0; k < 3; k++) near |= fabs(fabs(r->u) - jump[k]) <= 0.1;
+    if (i % 5 && !near) continue;
+    ro_contact_row g;
+    ro_error err;
+    CU_ASSERT_EQUAL_FATAL(ro_contact_at(&tab_setup, r->u, &g, &err), RO_OK);
+    CU_ASSERT_DOUBLE_EQUAL(r->dr, g.dr, 1e-8);
+    CU_ASSERT_DOUBLE_EQUAL(r->phi, g.phi, 1e-12);
+    CU_ASSERT_DOUBLE_EQUAL(r->z, g.z, 1e-9);
+    for (int k = 0; k < 2; k++) CU_ASSERT_DOUBLE_EQUAL(r->side[k].s, g.side[k].s, 1e-8);
+    worst = fmax(worst, fabs(r->dr - g.dr));
+  }
+  printf("worst delta r difference %.1e mm ", worst);
 }
 
 /* Equivalent conicity: the cone's own lambda on knife edges (to the roll factor), and
@@ -351,6 +375,7 @@ int main(void)
                          {"allocation failures", test_nomem},
                          CU_TEST_INFO_NULL};
   CU_TestInfo s1002[] = {{"delta r against PROFILES.md", test_s1002_uic60_dr},
+                         {"table rows = global search", test_table_vs_global},
                          {"equivalent conicity", test_conicity},
                          {"CSV profile as spline", test_csv_profile},
                          CU_TEST_INFO_NULL};

@@ -27,19 +27,42 @@ static void ke(double e, double *km, double *bm)
   *bm = (E.val / (1 - e2) - K.val) / e2;
 }
 
+/* bm / km - ratio at e: it grows from 1 - ratio (e = 0) to infinity (e -> 1). */
+static double excess(double e, double ratio)
+{
+  double km, bm;
+  ke(e, &km, &bm);
+  return bm / km - ratio;
+}
+
+/* The eccentricity of the curvature ratio (>= 1) by Illinois regula falsi in e. */
+static double eccentricity(double ratio)
+{
+  double lo = 0, hi = 1 - 1e-15, flo = excess(lo, ratio), fhi = excess(hi, ratio), e = lo;
+  if (flo >= 0) return 0;
+  for (int it = 0, side = 0; it < 200 && hi - lo > 1e-15; it++) {
+    e = (lo * fhi - hi * flo) / (fhi - flo);
+    double fe = excess(e, ratio);
+    if (fabs(fe) <= 1e-14 * ratio) break;
+    if (fe < 0) {
+      lo = e, flo = fe;
+      if (side == -1) fhi *= 0.5;
+      side = -1;
+    } else {
+      hi = e, fhi = fe;
+      if (side == 1) flo *= 0.5;
+      side = 1;
+    }
+  }
+  return e;
+}
+
 ro_status ro_hertz(double A, double B, double N, double E, double nu, double *a,
                    double *b)
 {
   if (!(A > 0 && B > 0 && N > 0 && E > 0)) return RO_ERR_INPUT;
-  double lo = 0, hi = 1 - 1e-15, ratio = fmax(A, B) / fmin(A, B), km, bm;
-  /* bisection in e: the ratio bm / km grows from 1 (e = 0) to infinity (e -> 1) */
-  for (int it = 0; it < 200 && hi - lo > 1e-15; it++) {
-    double mid = 0.5 * (lo + hi);
-    ke(mid, &km, &bm);
-    if (bm / km < ratio) lo = mid;
-    else hi = mid;
-  }
-  double e = 0.5 * (lo + hi), Es = E / (2 * (1 - nu * nu));
+  double km, bm;
+  double e = eccentricity(fmax(A, B) / fmin(A, B)), Es = E / (2 * (1 - nu * nu));
   ke(e, &km, &bm);
   double major = cbrt(3 * N * km / (2 * RO_PI * fmin(A, B) * Es));
   double minor = major * sqrt(1 - e * e);

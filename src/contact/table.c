@@ -16,8 +16,9 @@ ro_status ro_contact_table_build(const ro_contact_setup *s, double step,
   ro_int half = (ro_int)floor(s->umax / step + 1e-9), n = 2 * half + 1;
   if (!(t->row = ro_calloc((size_t)n, sizeof(ro_contact_row))))
     return ro_error_set(err, RO_ERR_NOMEM, "out of memory");
+  ro_contact_hint h = {0};
   for (ro_int i = 0; i < n; i++) {
-    ro_status st = ro_contact_at(s, (i - half) * step, &t->row[i], err);
+    ro_status st = ro_contact_at_hint(s, (i - half) * step, &h, &t->row[i], err);
     if (st != RO_OK) {
       ro_contact_table_clear(t);
       return st;

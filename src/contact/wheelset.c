@@ -45,22 +45,35 @@ static ro_side side_of(const ro_contact_setup *s, int k)
   return sd;
 }
 
-/* Gap difference left - right at roll phi; the contact coordinates in s[2]. */
-static double gap_diff(const ro_side sd[2], double u, double phi, double s[2], double *gl)
+/* The roll search of one shift u: the gaps of both sides, either global (cand NULL) or
+ * near the candidates cand[2]; the last evaluation's results. */
+typedef struct roll_ctx {
+  const ro_side *sd;   /* [2] sides */
+  double u;            /* shift, mm */
+  ro_cands *cand;      /* [2] candidates of the local search, or NULL: global */
+  ro_cands full[2];    /* the candidates of the last global search */
+  double s[2], g[2];   /* contact coordinates and gaps, left and right */
+} roll_ctx;
+
+/* Gap difference left - right at roll phi. */
+static double gap_diff(roll_ctx *q, double phi)
 {
-  *gl = ro_side_gap(&sd[0], u, phi, &s[0]);
-  return *gl - ro_side_gap(&sd[1], -u, -phi, &s[1]);
+  for (int k = 0; k < 2; k++) {
+    double uk = k ? -q->u : q->u, pk = k ? -phi : phi;
+    q->g[k] = q->cand ? ro_side_gap_near(&q->sd[k], uk, pk, &q->cand[k], &q->s[k])
+                      : ro_side_gap(&q->sd[k], uk, pk, &q->s[k], &q->full[k]);
+  }
+  return q->g[0] - q->g[1];
 }
 
-/* Roll phi in [-PHI_MAX, PHI_MAX] with equal gaps (Illinois regula falsi); 0 on success. */
-static int solve_roll(const ro_side sd[2], double u, double *phi, double s[2], double *gl)
+/* The root of gap_diff in [a, b] (fa < 0 < fb) by Illinois regula falsi; 0 on success. */
+static int illinois(roll_ctx *q, double a, double fa, double b, double fb, double *phi)
 {
-  double a = -PHI_MAX, b = PHI_MAX, fa = gap_diff(sd, u, a, s, gl), fb = gap_diff(sd, u, b, s, gl);
-  if (!(fa < 0 && fb > 0)) return -1;
   int side = 0;
   for (int it = 0; it < 200; it++) {
-    double c = (a * fb - b * fa) / (fb - fa), fc = gap_diff(sd, u, c, s, gl);
+    double c = (a * fb - b * fa) / (fb - fa), fc = gap_diff(q, c);
     *phi = c;
+    if (!isfinite(fc)) return -1;
     if (fabs(fc) < 1e-11 || b - a < 1e-15) return 0;
     if (fc < 0) {
       a = c, fa = fc;
@@ -73,6 +86,56 @@ static int solve_roll(const ro_side sd[2], double u, double *phi, double s[2], d
     }
   }
   return 0;
+}
+
+/* Roll phi in [-PHI_MAX, PHI_MAX] with equal gaps, bracketed from phi0 outwards (the
+ * difference increases with phi); 0 on success. */
+static int solve_roll(roll_ctx *q, double phi0, double *phi)
+{
+  double d = 1e-4, a = fmax(phi0 - d, -PHI_MAX), b = fmin(phi0 + d, PHI_MAX);
+  double fa = gap_diff(q, a), fb = gap_diff(q, b);
+  while (!(fa < 0 && fb > 0)) {
+    d *= 8;
+    if (fa >= 0 && a > -PHI_MAX && fb > 0)
+      b = a, fb = fa, a = fmax(phi0 - d, -PHI_MAX), fa = gap_diff(q, a);
+    else if (fb <= 0 && b < PHI_MAX && fa < 0)
+      a = b, fa = fb, b = fmin(phi0 + d, PHI_MAX), fb = gap_diff(q, b);
+    else
+      return -1;
+  }
+  return illinois(q, a, fa, b, fb, phi);
+}
+
+/* The local search's result at roll phi checked by the global one: 1 when both gaps
+ * agree to 1e-9 mm and are equal to 1e-9 mm (q then holds the global results), else 0
+ * (q->cand replaced by the global candidates). */
+static int verified(roll_ctx *q, double phi)
+{
+  double g[2] = {q->g[0], q->g[1]};
+  ro_cands *near = q->cand;
+  q->cand = NULL;
+  gap_diff(q, phi);
+  q->cand = near;
+  int ok = fabs(q->g[0] - g[0]) <= 1e-9 && fabs(q->g[1] - g[1]) <= 1e-9
+           && fabs(q->g[0] - q->g[1]) <= 1e-9;
+  if (!ok) near[0] = q->full[0], near[1] = q->full[1];
+  return ok;
+}
+
+/* The roll from the hint's candidates (at most 3 rounds of local search + check); 0 on
+ * success, q holding the global results at *phi. */
+static int roll_from_hint(roll_ctx *q, const ro_contact_hint *h, double *phi)
+{
+  ro_cands cand[2] = {h->cand[0], h->cand[1]};
+  double phi0 = h->phi;
+  q->cand = cand;
+  for (int round = 0; round < 3; round++) {
+    if (solve_roll(q, phi0, phi)) break;
+    if (verified(q, *phi)) return q->cand = NULL, 0;
+    phi0 = *phi;
+  }
+  q->cand = NULL;
+  return -1;
 }
 
 /* The contact quantities of one side (side frame: shift us, roll ps) at wheel coordinate s. */
@@ -103,20 +166,29 @@ static void point_of(const ro_contact_setup *cs, const ro_side *sd, double us, d
   }
 }
 
-ro_status ro_contact_at(const ro_contact_setup *s, double u, ro_contact_row *row,
-                        ro_error *err)
+ro_status ro_contact_at_hint(const ro_contact_setup *s, double u, ro_contact_hint *h,
+                             ro_contact_row *row, ro_error *err)
 {
   ro_side sd[2] = {side_of(s, 0), side_of(s, 1)};
   if (isnan(sd[0].Yc) || isnan(sd[1].Yc))
     return ro_error_set(err, RO_ERR_INPUT, "contact: a rail profile does not reach %g mm "
                         "below its top (gauge_depth)", s->gauge_depth);
-  double phi = 0, sc[2], gl;
-  if (solve_roll(sd, u, &phi, sc, &gl) || !isfinite(gl))
+  roll_ctx q = {.sd = sd, .u = u};
+  double phi = 0;
+  if (!(h && h->valid && roll_from_hint(&q, h, &phi) == 0)
+      && (solve_roll(&q, 0.0, &phi) || !isfinite(q.g[0])))
     return ro_error_set(err, RO_ERR_NUMERIC, "contact: u = %g mm: no roll in [-%g, %g] rad "
                         "lets both wheels touch their rails", u, PHI_MAX, PHI_MAX);
-  row->u = u, row->phi = phi, row->z = -gl;
-  point_of(s, &sd[0], u, phi, sc[0], &row->side[0]);
-  point_of(s, &sd[1], -u, -phi, sc[1], &row->side[1]);
+  if (h) *h = (ro_contact_hint){1, phi, {q.full[0], q.full[1]}};
+  row->u = u, row->phi = phi, row->z = -q.g[0];
+  point_of(s, &sd[0], u, phi, q.s[0], &row->side[0]);
+  point_of(s, &sd[1], -u, -phi, q.s[1], &row->side[1]);
   row->dr = row->side[0].r - row->side[1].r;
   return RO_OK;
+}
+
+ro_status ro_contact_at(const ro_contact_setup *s, double u, ro_contact_row *row,
+                        ro_error *err)
+{
+  return ro_contact_at_hint(s, u, NULL, row, err);
 }
