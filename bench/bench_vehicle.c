@@ -1,5 +1,5 @@
 /* bench_vehicle: cost of one evaluation of the vehicle models (wagon2 and the
- * element-based wagon2c, coach4-soft, coach4-stiff, coach4-soft-profile) at a generic
+ * element-based wagon2c, coach4-soft-cone, coach4-stiff-cone, coach4-soft) at a generic
  * state on a canted transition, f only, f + df/dx, f + y + all four Jacobians, the
  * Hessian callback and the dyds callback (f, y and dy/ds in one tangent pass), with
  * ratios to wagon2 measured in the same run; then the CVODES simulation of case 2
@@ -10,7 +10,8 @@
  * Usage (from the source root):
  *   build/bench/bench_vehicle                        the table and the simulations
  *   build/bench/bench_vehicle count VEHICLE WHAT N   N evaluations of one kind only
- *     VEHICLE: wagon2, wagon2c, coach4-soft, coach4-stiff, coach4-soft-profile; WHAT: f, fx, all, hess, dyds
+ *     VEHICLE: wagon2, wagon2c, coach4-soft-cone, coach4-stiff-cone, coach4-soft (the
+ *     profile contact), coach4-stiff; WHAT: f, fx, all, hess, dyds
  *     (dyds: the optional callback of model.h, along f; wagon2 has none)
  *   build/bench/bench_vehicle sim VEHICLE [nodyds]   one simulation of case 2 (its
  *     evaluations by kind, e.g. for callgrind; nodyds: the model's dyds callback
@@ -37,8 +38,8 @@
 #define NVEH 5
 #define NKIND 5
 #define MAXV 512
-static const char *const veh_name[NVEH] = {"wagon2", "wagon2c", "coach4-soft", "coach4-stiff",
-                                           "coach4-soft-profile"};
+static const char *const veh_name[NVEH] = {"wagon2", "wagon2c", "coach4-soft-cone",
+                                           "coach4-stiff-cone", "coach4-soft"};
 static const char *const kind_name[NKIND] = {"f", "fx", "all", "hess", "dyds"};
 static const char *const kind_label[NKIND] = {"f only", "f + df/dx", "f, y, all Jacobians",
                                               "Hessian", "f, y, dy/ds (dyds)"};

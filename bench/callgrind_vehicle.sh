@@ -4,7 +4,7 @@
 # Usage (from the source root, after ninja -C build): bench/callgrind_vehicle.sh [N [VEHICLES]]
 # (BENCH=path: another build of bench_vehicle, e.g. of an older commit)
 n=${1:-500}
-vehicles=${2:-"wagon2 wagon2c coach4-soft coach4-stiff"}
+vehicles=${2:-"wagon2 wagon2c coach4-soft-cone coach4-stiff-cone coach4-soft"}
 bin=${BENCH:-build/bench/bench_vehicle}
 count() {
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" count "$1" "$2" "$3" 2>&1 |

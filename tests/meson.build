@@ -58,6 +58,7 @@ ro_tests += [['sim', ['test_sim.c'], 'fast', 'public']]
 ro_tests += [['sim_generic', ['test_sim_generic.c'], 'fast', 'public']]
 ro_tests += [['simulate_cli', ['test_simulate_cli.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['vehicle_cli', ['test_vehicle_cli.c', 'pkit.c'], 'fast', 'public']]
+ro_tests += [['profile_cli', ['test_profile_cli.c', 'pkit.c'], 'fast', 'public']]
 
 
 # --- transcription and NLP (issue 4) ----------------------------------------
@@ -87,7 +88,9 @@ ro_tests += [['nomem', ['test_nomem.c', 'pkit.c'], 'fast', 'public']]
 #   shoot_slow   QF1 gradient, every column      <- shoot: the same check, 2 columns
 #   design_slow  design NLP derivatives, every   <- design: the same check on a sample
 #                column, every scheme               of 40 columns, every scheme
-ro_split = ['shoot', 'design']
+#   profile_cli_slow  compare with the profile   <- profile_cli: solve and shoot with it
+#                coach (40 s CPU)                   (and simulate_cli: simulate)
+ro_split = ['shoot', 'design', 'profile_cli']
 
 # Suite 'asan': the test programs tools/test runs again in the sanitizer build
 # (build-asan/, docs/testing.md section 2, with each one's measured time there); the

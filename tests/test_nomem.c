@@ -83,10 +83,14 @@ static void test_problem_vehicle_load(void)
   pk_rmtree(dir);
 }
 
+/* The coach on the cone (coach4-soft-cone.ini), not the default profile contact: a
+ * profile file builds its contact tables (0.16 s CPU, docs/contact.md 2.1) at each of the
+ * ~800 allocation points, 2 min more; the table build's own allocation failures are
+ * swept by test contact_smooth. */
 static ro_status load_coach(ro_error *err)
 {
   ro_model *m = NULL;
-  ro_status st = ro_vehicle_load(tk_path("problems/vehicles/coach4-soft.ini"), 30.0, &m, err);
+  ro_status st = ro_vehicle_load(tk_path("problems/vehicles/coach4-soft-cone.ini"), 30.0, &m, err);
   ro_model_free(m);
   return st;
 }

@@ -489,7 +489,7 @@ static void test_vehicle_route(void)
   const char *fmt = "[vehicle]\nfile = %s\nspeed = 30\n[route]\nradius = 600\ncant = 0.15\n%s";
   struct { const char *route, *what; } rows[] = {
       {"", NULL},
-      {"rail_spacing = 1.435\n", "coach4-soft.ini:13: [contact cone] b0: 0.75 m but "},
+      {"rail_spacing = 1.435\n", "coach4-soft.ini:15: [contact profile] b0: 0.75 m but "},
       {"straight = 10\n", "vr.ini:7: straight: 10 m is shorter than the vehicle's front offset "
                            "10.78 m"},
   };

@@ -108,14 +108,14 @@ static void test_profile_coach(void)
 {
   char *err = NULL, veh[700];
   int rc;
-  snprintf(veh, sizeof veh, "%s", tk_path("problems/vehicles/coach4-soft-profile.ini"));
+  snprintf(veh, sizeof veh, "%s", tk_path("problems/vehicles/coach4-soft.ini"));
   const char *args[] = {"simulate", case_file(), "--curve", "parabola", "--vehicle", veh,
                         "--json", "-o", dir, NULL};
   cJSON *j = run_json(args, &rc, &err);
   CU_ASSERT_EQUAL(rc, 0);
   TK_ASSERT_OR(j != NULL, done);
   double q = num(j, "qf1"), u = num(j, "max_abs_u");
-  printf("\n    coach4-soft-profile, parabola: QF1 %.8g m/s^2, max |u| %.3f mm", q, 1e3 * u);
+  printf("\n    coach4-soft (profile contact), parabola: QF1 %.8g m/s^2, max |u| %.3f mm", q, 1e3 * u);
   CU_ASSERT(isfinite(q) && q > 0);
   CU_ASSERT(u > 0 && u < 0.0065);
 done:

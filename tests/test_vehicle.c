@@ -24,9 +24,15 @@
 #include "railopt/vehicle.h"
 #include "railopt/wagon2.h"
 
+/* The coaches on the cone: this file's bit-for-bit checks (rest state exactly zero,
+ * mirror symmetry) hold for the cone's closed forms; on the profile contact (the coaches'
+ * default, coach4-soft.ini) the rest rates are 4.9e-16 and the rest accelerations
+ * 1.2e-14 m/s^2 (rounding of the smoothed tables, mirror to 1e-9 only: docs/contact.md 7)
+ * and the Hessian-difference check gives 3.7e-7 against its 1e-7.  The profile coach's
+ * derivatives: test_profile_derivatives. */
 static const char *const files[3] = {"problems/vehicles/wagon2c.ini",
-                                     "problems/vehicles/coach4-soft.ini",
-                                     "problems/vehicles/coach4-stiff.ini"};
+                                     "problems/vehicles/coach4-soft-cone.ini",
+                                     "problems/vehicles/coach4-stiff-cone.ini"};
 
 /* Scale of each geometry sample for the difference steps: typical magnitudes, but for
  * the heading and offset, whose changes move bodies sideways against bump stops and
@@ -212,17 +218,20 @@ static void rest_exact(ro_model *m, double Qstatic)
   CU_ASSERT_EQUAL(rc, 0);  /* not fatal: the caller owns the model */
   if (rc) return;
   int nz = 0;
-  for (int i = 0; i < m->nx; i++) nz += f[i] != 0.0;
+  double fmaxabs = 0, amaxabs = 0;
+  for (int i = 0; i < m->nx; i++) nz += f[i] != 0.0, fmaxabs = fmax(fmaxabs, fabs(f[i]));
   CU_ASSERT_EQUAL(nz, 0);
   /* every acceleration output (a_b, a_t, a_sf, a_z of bodies and points) is zero at rest:
    * the specific forces are measured from the static ones (docs/vehicle-model.md 6) */
   int na = 0;
   for (int k = 0; k < m->ny; k++)
-    if (strncmp(m->output_names[k], "a_", 2) == 0) na += y[k] != 0.0;
+    if (strncmp(m->output_names[k], "a_", 2) == 0)
+      na += y[k] != 0.0, amaxabs = fmax(amaxabs, fabs(y[k]));
   CU_ASSERT_EQUAL(na, 0);
   int q = ro_model_output_index(m, "Q_1p");
   if (q >= 0) CU_ASSERT_DOUBLE_EQUAL(y[q], Qstatic, 1e-8 * Qstatic);
-  printf("\n    %s: %d nonzero rates, %d nonzero accelerations at rest, Q_1p %.6f N", m->name, nz, na, q >= 0 ? y[q] : NAN);
+  printf("\n    %s: %d nonzero rates (largest %.1e), %d nonzero accelerations (%.1e) at "
+         "rest, Q_1p %.6f N", m->name, nz, fmaxabs, na, amaxabs, q >= 0 ? y[q] : NAN);
 }
 
 static void test_rest(void)
@@ -1040,7 +1049,7 @@ static void test_bad_files(void)
  * root, and its Hessian, against central differences, as the cone's. */
 static void test_profile_derivatives(void)
 {
-  ro_model *m = load("problems/vehicles/coach4-soft-profile.ini", 30.79);
+  ro_model *m = load("problems/vehicles/coach4-soft.ini", 30.79);
   CU_ASSERT_PTR_NOT_NULL_FATAL(m);
   jacobians_of(m, 3, 0.004);
   jacobians_of(m, 2, 0.0065);

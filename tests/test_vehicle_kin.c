@@ -37,6 +37,9 @@
 
 static const char *const wagon = "problems/vehicles/wagon2c.ini";
 static const char *const coach = "problems/vehicles/coach4-soft.ini";
+/* The same coach on the cone: test_frames' truth rolls the wheelsets by the cone's law
+ * (docs/vehicle-model.md 5.1), not by the profile's tabulated roll. */
+static const char *const coach_cone = "problems/vehicles/coach4-soft-cone.ini";
 
 /* ---- rotations (row-major 3 x 3) --------------------------------------------------- */
 
@@ -700,7 +703,7 @@ static track scaled(track T, double f)
  * rates of the axes by first-order ones, DPsi psi': half). */
 static void test_frames(void)
 {
-  const char *const veh[2] = {wagon, coach};
+  const char *const veh[2] = {wagon, coach_cone};
   for (int k = 0; k < 2; k++)
     for (int tr = 0; tr < 2; tr++) {
       perr E = {0}, Eh = {0};
