@@ -71,6 +71,7 @@ ro_tests += [['hessian', ['test_hessian.c'], 'fast', 'public']]
 ro_tests += [['solve_cli', ['test_solve_cli.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['validate_cli', ['test_validate_cli.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['ocp_terms', ['test_ocp_terms.c'], 'fast', 'public']]
+ro_tests += [['sensitivity', ['test_sensitivity.c'], 'fast', 'public']]
 
 
 # --- shooting, comparison, sweep (issue 5) ---------------------------------

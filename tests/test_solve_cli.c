@@ -178,6 +178,25 @@ static void test_folder_lock(void)
   free(so), free(se);
 }
 
+/* --sensitivity with an unknown name, or route.length under length = rule: exit 2
+ * before solving, the allowed names listed (docs/sensitivity.md). */
+static void test_sensitivity_names(void)
+{
+  const char *bad[] = {"vehicle.speed,route.bogus", "route.length"};
+  for (int k = 0; k < 2; k++) {
+    const char *args[] = {"solve", tk_path("problems/zboinski2021/case02.ini"), "--quiet",
+                          "--sensitivity", bad[k], NULL};
+    char *so = NULL, *se = NULL;
+    CU_ASSERT_EQUAL(pk_run(args, &so, &se), 2);
+    CU_ASSERT_PTR_NOT_NULL(se && strstr(se, k ? "route.length: unknown parameter"
+                                              : "route.bogus: unknown parameter"));
+    CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "(allowed: vehicle.speed, route.radius, route.cant, "
+                                            "route.f_adm, wagon2.m_b"));
+    CU_ASSERT_EQUAL(pk_lines(se), 1);
+    free(so), free(se);
+  }
+}
+
 static void test_bad_bound(void)
 {
   const char *f = variant("c2badbound", "[constraints]\nno_such = 0, 1\n");
@@ -706,6 +725,7 @@ int main(void)
                          {"mean_square of a_p converges", test_mean_square_converges},
                          {"iteration limit: exit 1, last iterate written", test_failed_keeps_iterate},
                          {"unknown bound quantity: exit 2, one line", test_bad_bound},
+                         {"--sensitivity: unknown name, exit 2", test_sensitivity_names},
                          {"one run per output folder: exit 3", test_folder_lock},
                          {"--check-derivatives", test_check_derivatives},
                          {"derivative check in groups of columns", test_check_groups},

@@ -19,6 +19,7 @@
 #include "railopt/ocp.h"
 #include "railopt/common.h"
 #include "railopt/problem.h"
+#include "railopt/sensitivity.h"
 #include "railopt/sim.h"
 #include "railopt/solver.h"
 #include "railopt/transcription.h"
@@ -178,6 +179,9 @@ typedef struct ro_design_result {
   double *final_nodes;         /**< [sizes.nnodes] final mesh nodes, owned */
   ro_warm_start *warm;         /**< the final solution for warm starts, owned (NULL if
                                     none) */
+  ro_sens_result sens;         /**< shadow prices of a converged solve, and the
+                                    parameter derivatives ro_design_options.sens_names
+                                    asks for (docs/sensitivity.md) */
 } ro_design_result;
 
 /** Options of a solve beyond the problem file. */
@@ -198,6 +202,9 @@ typedef struct ro_design_options {
                                     least the NLP's size: every column) */
   ro_deriv_progress_fn deriv_progress; /**< progress of the check (NULL: none) */
   void *deriv_progress_ctx;    /**< passed to deriv_progress */
+  ro_int nsens;                /**< parameters to differentiate the optimum in (0: none;
+                                    at most RO_SENS_MAX_PARAMS) */
+  const char *const *sens_names; /**< [nsens] their names (ro_problem_param_get) */
 } ro_design_options;
 
 /** Seed of the derivative check's sample of columns (ro_design_options.deriv_columns). */

@@ -71,6 +71,10 @@ typedef struct ro_problem {
   char vehicle_file[RO_PATH_LEN];/**< [vehicle] parameters: path resolved against the problem
                                       file's folder ("" : model defaults) */
   double v;                      /**< [vehicle] speed, m/s */
+  char veh_key[32];              /**< a wagon2 parameter set over the parameter file's
+                                      value ("" : none; ro_problem_param_set, for
+                                      sensitivities: docs/sensitivity.md) */
+  double veh_value;              /**< its value, in the parameter file's unit */
 
   ro_objective_spec objective;   /**< [objective] kind and output */
   int objective_line;            /**< line of [objective] output (0: default), for later checks */
@@ -133,6 +137,31 @@ ro_status ro_problem_check_objective(const ro_problem *p, const ro_model *m, ro_
 /** The problem's vehicle model at its speed: ro_model_create(p->model, p->vehicle_file,
  *  p->v) (no file: the model's defaults).  *out owned by the caller (ro_model_free). */
 ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err);
+
+/** Longest list of parameter names (ro_problem_param_names). */
+#define RO_PARAM_NAMES_LEN 1024
+
+/** Value of the problem parameter called name into *v (docs/sensitivity.md,
+ *  "Parameters"): "vehicle.speed", "route.radius", "route.cant", "route.length" (a
+ *  numeric length only), "route.f_adm" (with length = rule only), and for the wagon2
+ *  model "wagon2.KEY" with KEY a key of its parameter file (docs/model.md).  Any other
+ *  name is RO_ERR_INPUT `name: unknown parameter (allowed: ...)` listing the names this
+ *  problem allows. */
+ro_status ro_problem_param_get(const ro_problem *p, const char *name, double *v,
+                               ro_error *err);
+
+/** Set the parameter called name to v and what follows from it: with length = rule the
+ *  transition length follows the rule (speed, cant, f_adm); a radius change moves a
+ *  condition k(l0) = 1/R with it.  The value is not range-checked (small perturbations).
+ *  Errors as ro_problem_param_get. */
+ro_status ro_problem_param_set(ro_problem *p, const char *name, double v, ro_error *err);
+
+/** The parameter names p allows, comma-separated, into buf[len]. */
+void ro_problem_param_names(const ro_problem *p, char *buf, size_t len);
+
+/** The length rule's l0 = c H v / f_adm for the problem as it stands (0 where the rule
+ *  does not apply; docs/problem-file.md, "Length rule"). */
+double ro_problem_length_rule(const ro_problem *p);
 
 /** 1 if the seed's printed length and the rule length differ by more than
  *  RO_L0_FLAG_RTOL relative to the rule (0 when either is absent). */

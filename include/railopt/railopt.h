@@ -30,6 +30,7 @@
 #include "railopt/transcription.h"
 #include "railopt/nlp.h"
 #include "railopt/solver.h"
+#include "railopt/sensitivity.h"
 #include "railopt/sim.h"
 #include "railopt/sim_sens.h"
 #include "railopt/problem.h"

@@ -55,6 +55,18 @@ ro_wagon2_params ro_wagon2_params_default(void);
  *  errors name file, line, key and the allowed range. */
 ro_status ro_wagon2_params_load(const char *path, ro_wagon2_params *p, ro_error *err);
 
+/** INI key of parameter i (0, 1, ...; angles in degrees: "gamma_f_deg"), NULL past
+ *  the last one. */
+const char *ro_wagon2_param_key(int i);
+
+/** Value of the parameter with INI key key into *v, in the file's unit (degrees for
+ *  gamma_f_deg); 0 if there is no such key. */
+int ro_wagon2_param_get(const ro_wagon2_params *p, const char *key, double *v);
+
+/** Set the parameter with INI key key to v (the file's unit), unchecked; 0 if there is
+ *  no such key. */
+int ro_wagon2_param_set(ro_wagon2_params *p, const char *key, double v);
+
 /** Validate parameters (positive masses, ...), message naming the field. */
 ro_status ro_wagon2_params_check(const ro_wagon2_params *p, ro_error *err);
 

@@ -12,6 +12,7 @@
 #include "railopt/pipeline.h"
 #include "railopt/problem.h"
 #include "railopt/report.h"
+#include "railopt/sensitivity.h"
 #include "railopt/shoot.h"
 #include "railopt/solver.h"
 
@@ -19,7 +20,7 @@ static const char usage[] =
     "usage: railopt solve FILE [--vehicle FILE] [--json] [-o DIR]\n"
     "                     [--check-derivatives [--all | --columns N]]\n"
     "                     [--mesh-study] [--polish] [--warm-start DIR] [--quiet]\n"
-    "                     [--allow-ipopt-files]\n"
+    "                     [--allow-ipopt-files] [--sensitivity NAMES]\n"
     "\n"
     "Solves the problem by direct collocation and Ipopt, then verifies the optimum:\n"
     "residuals recomputed from the raw problem, boundary conditions, KKT residuals, and\n"
@@ -48,6 +49,11 @@ static const char usage[] =
     "  --quiet              no progress log\n"
     "  --allow-ipopt-files  let the problem file name Ipopt's files ([ipopt] output_file,\n"
     "                       option_file_name, [solver] option_file; refused otherwise)\n"
+    "  --sensitivity NAMES  derivatives of the optimal objective and coefficients with\n"
+    "                       respect to each comma-separated parameter (vehicle.speed,\n"
+    "                       route.radius, route.cant, route.length, route.f_adm,\n"
+    "                       wagon2.KEY) from the KKT system at the solution\n"
+    "                       (docs/sensitivity.md)\n"
     "--check-derivatives and --mesh-study write no files and take none of --json, -o,\n"
     "--polish, --warm-start (nor each other).  Ipopt's own output (print_level, messages\n"
     "on rejected options) goes to stderr: stdout holds the report or the JSON only.\n"
@@ -141,6 +147,32 @@ static void print_feasibility(const ro_feasibility *F)
   if (F->conflict) printf("            %s\n", F->message);
 }
 
+/* Shadow prices of the active bounds and, when asked for, the parameter derivatives
+ * (docs/sensitivity.md). */
+static void print_sensitivity(const ro_problem *p, const ro_design_result *r)
+{
+  const ro_sens_result *S = &r->sens;
+  for (ro_int k = 0; k < S->nshadow; k++) {
+    const ro_shadow_price *P = &S->shadow[k];
+    printf("%s %s:%d: %s %s bound %g: d objective / d bound = %+.6e (%d active points)\n",
+           k ? "           " : "shadow     ", p->path, P->line, P->name,
+           P->upper ? "upper" : "lower", P->bound, P->price, (int)P->nactive);
+  }
+  if (S->message[0]) printf("sensitivity %s\n", S->message);
+  if (!S->computed) return;
+  const ro_nlp_sens_info *I = &S->kkt;
+  printf("sensitivity KKT order %d (%d nonzeros), %d active inequality rows, %d weakly active, "
+         "rcond %.1e, residual %.1e; %.3f s (KLU %.3f s)\n", (int)I->dim, (int)I->nnz,
+         (int)I->n_rows_active, (int)I->n_weak, I->rcond, I->resid, S->wall_s, I->wall_s);
+  for (ro_int k = 0; k < S->np; k++) {
+    const ro_sens_param *q = &S->p[k];
+    printf("  d/d %s (= %g, step %.2e): objective %+.9e, dL/dp %+.9e (NLP objective %+.9e)\n",
+           q->name, q->value, q->h, q->qf1, q->dl, q->objective_nlp);
+    for (ro_int i = r->ncoef - 1; i >= 0; i--) printf("    dA%-2d %+.9e\n", (int)i + 3, q->coef[i]);
+    if (q->l0 != 0) printf("    dl0  %+.9e (length = rule)\n", q->l0);
+  }
+}
+
 static void print_report(const ro_problem *p, const ro_design_result *r)
 {
   printf("\n");
@@ -162,6 +194,7 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
            r->sim_init.ok ? r->sim_init.qf1 : NAN);
   print_mesh(p, r);
   print_coeffs("coefficients", r->A, r->ncoef);
+  print_sensitivity(p, r);
   printf("verification (recomputed from the raw problem)\n");
   printf("  max |defect| / state scale  %.2e\n", r->check.defect_max);
   printf("  path bound violation         %.2e\n", r->check.bound_viol);
@@ -323,13 +356,13 @@ static int run_polish(const ro_problem *p, const ro_design_result *r, const char
 /* --check-derivatives and --mesh-study print their own tables and write no files: the
  * options they would ignore are refused rather than dropped (docs/cli.md). */
 static int refuse_ignored(int check, int study, int json, const char *out, int polish,
-                          const char *warm)
+                          const char *warm, const char *sens)
 {
   if (!check && !study) return CLI_GO;
   const char *mode = check ? "--check-derivatives" : "--mesh-study";
   const struct { int given; const char *name; } other[] = {
       {check && study, "--mesh-study"}, {json, "--json"}, {out != NULL, "-o/--output"},
-      {polish, "--polish"}, {warm != NULL, "--warm-start"}};
+      {polish, "--polish"}, {warm != NULL, "--warm-start"}, {sens != NULL, "--sensitivity"}};
   for (size_t k = 0; k < sizeof other / sizeof other[0]; k++)
     if (other[k].given)
       return cli_usage_error("solve", "%s cannot be combined with %s (it would be ignored)",
@@ -337,9 +370,32 @@ static int refuse_ignored(int check, int study, int json, const char *out, int p
   return CLI_GO;
 }
 
+/* --sensitivity NAMES: split at commas into names[], each checked against the problem
+ * before solving (exit 2 naming the allowed ones). */
+static int sens_names(const ro_problem *p, const char *text, char *buf, size_t len,
+                      const char **names, ro_design_options *o)
+{
+  ro_error err;
+  double v;
+  if (strlen(text) >= len || !text[0])
+    return cli_usage_error("solve", "--sensitivity: give 1 to %d comma-separated names (at most %d "
+                           "characters)", RO_SENS_MAX_PARAMS, (int)len - 1);
+  snprintf(buf, len, "%s", text);
+  o->nsens = 0;
+  for (char *save = NULL, *t = strtok_r(buf, ",", &save); t; t = strtok_r(NULL, ",", &save)) {
+    if (o->nsens == RO_SENS_MAX_PARAMS)
+      return cli_usage_error("solve", "--sensitivity: more than %d names", RO_SENS_MAX_PARAMS);
+    if (ro_problem_param_get(p, t, &v, &err) != RO_OK) return cli_fail(&err);
+    names[o->nsens++] = t;
+  }
+  o->sens_names = names;
+  return CLI_GO;
+}
+
 int cli_cmd_solve(int argc, char **argv)
 {
   const char *pos[8], *out = NULL, *veh = NULL, *warm_dir = NULL, *cols_text = NULL;
+  const char *sens = NULL;
   int npos = 0, json = 0, check = 0, study = 0, quiet = 0, polish = 0, all = 0;
   const cli_opt opts[] = {{"json", 0, NULL, &json},
                           {"vehicle", 0, &veh, NULL},
@@ -350,8 +406,9 @@ int cli_cmd_solve(int argc, char **argv)
                           {"warm-start", 0, &warm_dir, NULL},
                           {"quiet", 0, NULL, &quiet},
                           {"all", 0, NULL, &all},
-                          {"columns", 0, &cols_text, NULL}};
-  const cli_spec spec = {"solve", usage, opts, 10, 1, 1};
+                          {"columns", 0, &cols_text, NULL},
+                          {"sensitivity", 0, &sens, NULL}};
+  const cli_spec spec = {"solve", usage, opts, 11, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   double ncols = RO_DERIV_SAMPLE;
@@ -362,20 +419,26 @@ int cli_cmd_solve(int argc, char **argv)
     return rc;
   if (ncols != floor(ncols))
     return cli_usage_error("solve", "--columns: %s is not an integer (allowed [1, 1e+07])", cols_text);
-  if ((rc = refuse_ignored(check, study, json, out, polish, warm_dir)) != CLI_GO) return rc;
+  if ((rc = refuse_ignored(check, study, json, out, polish, warm_dir, sens)) != CLI_GO) return rc;
   static ro_problem p;
   ro_error err;
   if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
   if (check) return run_check(&p, all, (ro_int)ncols, quiet);
   if (study) return run_mesh_study(&p);
   if (polish && ro_shoot_check(&p, &err) != RO_OK) return cli_fail(&err);  /* before solving */
+  static char names_buf[1024];
+  const char *names[RO_SENS_MAX_PARAMS];
+  ro_design_options sopt = {0};                   /* the names, checked before solving */
+  if (sens && (rc = sens_names(&p, sens, names_buf, sizeof names_buf, names, &sopt)) != CLI_GO)
+    return rc;
   const char *dir = out ? out : p.output_dir;
   int lock = -1;                                  /* held to the end of the process */
   if (ro_outdir_check(dir, &err) != RO_OK || ro_outdir_lock(dir, &lock, &err) != RO_OK)
     return cli_fail(&err);                                               /* before solving */
   ro_warm_start *warm = NULL;
   if (warm_dir && ro_warm_start_load(warm_dir, &warm, &err) != RO_OK) return cli_fail(&err);
-  ro_design_options dopt = {.warm = warm, .warm_mesh = 1};
+  ro_design_options dopt = {.warm = warm, .warm_mesh = 1, .nsens = sopt.nsens,
+                            .sens_names = sopt.sens_names};
   signal(SIGINT, on_sigint);
   ro_design_result r, pol;
   memset(&pol, 0, sizeof pol);

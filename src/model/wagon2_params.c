@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <string.h>
 
 ro_wagon2_params ro_wagon2_params_default(void)
 {
@@ -105,6 +106,32 @@ ro_status ro_wagon2_params_check(const ro_wagon2_params *p, ro_error *err)
     }
   }
   return check_relations(p, err);
+}
+
+const char *ro_wagon2_param_key(int i)
+{
+  return i >= 0 && i < NPARAM ? params[i].key : NULL;
+}
+
+static const param_desc *desc_of(const char *key)
+{
+  for (int i = 0; i < NPARAM; i++)
+    if (strcmp(params[i].key, key) == 0) return &params[i];
+  return NULL;
+}
+
+int ro_wagon2_param_get(const ro_wagon2_params *p, const char *key, double *v)
+{
+  const param_desc *d = desc_of(key);
+  if (d) *v = *field((ro_wagon2_params *)p, d) / d->file_scale;
+  return d != NULL;
+}
+
+int ro_wagon2_param_set(ro_wagon2_params *p, const char *key, double v)
+{
+  const param_desc *d = desc_of(key);
+  if (d) *field(p, d) = v * d->file_scale;
+  return d != NULL;
 }
 
 ro_status ro_wagon2_params_load(const char *path, ro_wagon2_params *p, ro_error *err)

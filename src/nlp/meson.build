@@ -5,5 +5,7 @@ ro_sources += files(
   'guard.c',
   'ipopt_solve.c',
   'kkt.c',
+  'sens_diff.c',
+  'sens_kkt.c',
   'settings.c',
 )

@@ -7,6 +7,8 @@ ro_sources += files(
   'solve_check.c',
   'solve_mesh.c',
   'solve_ocp.c',
+  'sensitivity.c',
+  'shadow.c',
   'warm.c',
   'shoot.c',
   'shoot_eval.c',

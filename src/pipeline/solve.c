@@ -282,6 +282,7 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
     ro_design_result_verdict(res);
   }
   res->t_verify = now() - t;
+  if (st == RO_OK) st = ro_solve_sensitivity(&c, opt, res, err);
   res->t_total = now() - t0;
   res->n_sim = (res->sim_init.steps > 0) + (res->sim_opt.steps > 0);
   res->t_sim = res->sim_init.wall_s + res->sim_opt.wall_s;

@@ -72,4 +72,13 @@ ro_status ro_solve_warm_setup(solve_ctx *c, const ro_warm_start *w, int warm_mes
 /* The final solution kept in res->warm (warm.c). */
 ro_status ro_solve_keep_warm(solve_ctx *c, ro_design_result *res, ro_error *err);
 
+/* Shadow prices of the active sides of the bounds of [constraints] into res->sens
+ * (shadow.c, docs/sensitivity.md 5). */
+void ro_solve_shadow_prices(const solve_ctx *c, ro_design_result *res);
+
+/* Shadow prices of a converged solve, and the derivatives of the optimum with respect
+ * to the parameters opt asks for (sensitivity.c, docs/sensitivity.md). */
+ro_status ro_solve_sensitivity(solve_ctx *c, const ro_design_options *opt,
+                               ro_design_result *res, ro_error *err);
+
 #endif

@@ -1,6 +1,7 @@
 # Sources of the problem stage: problem files (docs/problem-file.md).
 ro_sources += files(
   'case_list.c',
+  'param.c',
   'problem.c',
   'read_coefficients.c',
   'read_boundary.c',

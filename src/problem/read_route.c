@@ -14,8 +14,7 @@ static double rule_slope(const ro_curve *c)
   return peak > 0.0 ? peak : 0.0;
 }
 
-/* The rule l0 = c H v / f_adm (docs/problem-file.md, "Length rule"); 0 if none. */
-static double length_rule(const ro_problem *p)
+double ro_problem_length_rule(const ro_problem *p)
 {
   double c = rule_slope(&p->route.curve);
   return c > 0.0 ? c * p->route.H * p->v / p->f_adm : 0.0;
@@ -24,7 +23,7 @@ static double length_rule(const ro_problem *p)
 static ro_status read_length(ro_pb_reader *rd)
 {
   ro_problem *p = rd->p;
-  p->l0_rule = length_rule(p);
+  p->l0_rule = ro_problem_length_rule(p);
   const ro_ini_entry *e = ro_ini_find(rd->ini, "route", "length");
   p->length_from_rule = !e || strcmp(e->value, "rule") == 0;
   if (!p->length_from_rule) /* ro_route_check: l0 >= 1 mm */

@@ -186,8 +186,21 @@ ro_status ro_problem_set_vehicle(ro_problem *p, const char *path, ro_error *err)
   return RO_OK;
 }
 
+/* The wagon2 model with p's parameter override (veh_key). */
+static ro_status wagon2_override(const ro_problem *p, ro_model **out, ro_error *err)
+{
+  ro_wagon2_params w = ro_wagon2_params_default();
+  ro_status st = p->vehicle_file[0] ? ro_wagon2_params_load(p->vehicle_file, &w, err) : RO_OK;
+  if (st == RO_OK && !ro_wagon2_param_set(&w, p->veh_key, p->veh_value))
+    st = ro_error_set(err, RO_ERR_INPUT, "wagon2.%s: unknown parameter", p->veh_key);
+  if (st == RO_OK) st = ro_wagon2_params_check(&w, err);
+  return st == RO_OK ? ro_wagon2_create(&w, p->v, out, err) : st;
+}
+
 ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err)
 {
+  *out = NULL;
+  if (p->veh_key[0] && strcmp(p->model, "wagon2") == 0) return wagon2_override(p, out, err);
   return ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v, out, err);
 }
 

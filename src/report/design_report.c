@@ -177,6 +177,7 @@ static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
   json_nlp(root, p, r);
   json_verification(root, r);
   json_times(root, r);
+  ro_json_add_sensitivity_(root, p, r);
   return root;
 }
 

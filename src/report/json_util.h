@@ -6,6 +6,7 @@
 
 #include "railopt/common.h"
 #include "railopt/problem.h"
+#include "railopt/pipeline.h"
 
 /* o[key] = v, or null when v is not finite (JSON has no NaN). */
 void ro_json_add_num_(cJSON *o, const char *key, double v);
@@ -23,5 +24,10 @@ void ro_json_add_path_(cJSON *o, const char *key, const char *path);
  * which vehicle produced a result (the problem's, or `--vehicle FILE`'s). */
 
 void ro_json_add_vehicle_(cJSON *o, const ro_problem *p);
+
+/* root["shadow_prices"] of a converged solve, and root["sensitivity"] (with
+ * root["sensitivity_kkt"]) when derivatives were asked for (sens_json.c,
+ * docs/sensitivity.md). */
+void ro_json_add_sensitivity_(cJSON *root, const ro_problem *p, const ro_design_result *r);
 
 #endif

@@ -1,0 +1,178 @@
+/* Post-optimal sensitivity (docs/sensitivity.md): the derivatives of QF1 and of the
+ * coefficients from the KKT system against central differences of full re-solves, on a
+ * short, coarse case 2 (issue 12 point 5: <= 1e-4 relative); dL/dp against the NLP
+ * objective along the tangent; unknown parameter names.  Reference: the re-solves, each
+ * converged to tol 1e-9 on the same uniform mesh (mesh_tol 0). */
+#include "testkit.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "railopt/pipeline.h"
+#include "railopt/railopt.h"
+
+static ro_problem base;
+
+/* Case 2 on a short route (10 m straight, 30 m arc) and a 5 m uniform mesh. */
+static int load_small(void)
+{
+  ro_error err;
+  if (ro_problem_load(tk_path("problems/zboinski2021/case02.ini"), &base, &err) != RO_OK) {
+    printf("%s\n", err.msg);
+    return -1;
+  }
+  base.route.Ls = 10.0, base.route.La = 30.0;
+  base.mesh.h_max = base.mesh.h_min = 5.0;
+  base.mesh.tol = 0.0;
+  base.solver.progress = 0;
+  return 0;
+}
+
+/* Position s of the base route on q's: the transition's end and what follows move
+ * with l0, the transition's nodes stretch with it. */
+static double stretch(const ro_problem *q, double s)
+{
+  double a = base.route.Ls, b = a + base.route.l0, d = q->route.l0 - base.route.l0;
+  return s <= a ? s : s >= b ? s + d : a + (s - a) * q->route.l0 / base.route.l0;
+}
+
+/* The base solution w as a warm start for q: its breakpoints and mesh on q's route, so
+ * that the re-solve is the same NLP at the new parameter (the same mesh, mapped, and
+ * the same output scales; docs/sensitivity.md 6). */
+static ro_warm_start *on_route(const ro_problem *q, const ro_warm_start *w, ro_warm_start *c)
+{
+  *c = *w;
+  static double nodes[4096];
+  if (w->nnodes > 4096) return NULL;
+  for (ro_int k = 0; k < w->nbreak; k++) c->breaks[k] = stretch(q, w->breaks[k]);
+  for (ro_int k = 0; k < w->nnodes; k++) nodes[k] = stretch(q, w->nodes[k]);
+  c->nodes = nodes;
+  return c;
+}
+
+/* A re-solve of q warm-started from w: its QF1 and coefficients. */
+static int resolve(const ro_problem *q, const ro_warm_start *w0, double *qf1, double *A)
+{
+  ro_warm_start wc, *w = on_route(q, w0, &wc);
+  ro_design_options o = {.warm = w, .warm_mesh = 1};
+  ro_design_result r;
+  ro_error err;
+  ro_status st = ro_design_solve(q, &o, NULL, NULL, &r, &err);
+  int ok = st == RO_OK && r.info.status == RO_SOLVE_CONVERGED;
+  *qf1 = r.objective;
+  memcpy(A, r.A, sizeof r.A);
+  ro_design_result_clear(&r);
+  return ok;
+}
+
+/* b with the speed changed by d, the length following the rule if b's does; or the
+ * radius, with k(l0) = 1/R (set here directly, not through ro_problem_param_set). */
+static ro_problem moved(const ro_problem *b, int which, double d)
+{
+  ro_problem q = *b;
+  if (which == 0) {
+    q.v += d;
+    if (q.length_from_rule) q.route.l0 = ro_problem_length_rule(&q);
+  } else {
+    q.route.R += d;
+    q.bc[0].value = 1.0 / q.route.R;
+  }
+  return q;
+}
+
+/* |a - b| <= tol scale. */
+static int close_to(double a, double b, double scale, double tol)
+{
+  return fabs(a - b) <= tol * scale;
+}
+
+/* Parameter s against re-solves at p +- 1e-4 p (at 1e-3 p dQF1/dR has a truncation
+ * error of 2.4e-4; 1e-4 p is above the re-solves' noise): QF1 to 1e-4 relative, dL/dp
+ * to the NLP objective's derivative (1e-6), and, if coef, each dA_i to 1e-4 of the
+ * largest |dA_i|. */
+static void check_param(const ro_problem *b, const ro_sens_param *s, int which,
+                        const ro_warm_start *w, ro_int ncoef, int coef)
+{
+  double d = 1e-4 * s->value, qp, qm, Ap[RO_MAX_COEF], Am[RO_MAX_COEF], Amax = 0.0;
+  ro_problem qplus = moved(b, which, d), qminus = moved(b, which, -d);
+  CU_ASSERT_FATAL(resolve(&qplus, w, &qp, Ap) && resolve(&qminus, w, &qm, Am));
+  double fd = (qp - qm) / (2 * d);
+  printf("\n  %s: dQF1/dp %.9e, re-solves %.9e (rel %.1e); dL/dp %.9e, NLP objective %.9e\n",
+         s->name, s->qf1, fd, fabs(s->qf1 - fd) / fabs(fd), s->dl, s->objective_nlp);
+  CU_ASSERT_TRUE(close_to(s->qf1, fd, fabs(fd), 1e-4));
+  CU_ASSERT_TRUE(close_to(s->dl, s->objective_nlp, fabs(s->dl), 1e-6));
+  for (ro_int i = 0; i < ncoef; i++) Amax = fmax(Amax, fabs(Ap[i] - Am[i]) / (2 * d));
+  for (ro_int i = 0; i < ncoef; i++) {
+    double fa = (Ap[i] - Am[i]) / (2 * d);
+    printf("    dA%d %+.9e, re-solves %+.9e (%.1e of the largest)\n", (int)i + 3, s->coef[i], fa,
+           fabs(s->coef[i] - fa) / Amax);
+    if (coef) CU_ASSERT_TRUE(close_to(s->coef[i], fa, Amax, 1e-4));
+  }
+}
+
+/* Solve b with the sensitivities of names[n] into r. */
+static int solve_sens(const ro_problem *b, const char **names, int n, ro_design_result *r)
+{
+  ro_design_options o = {.nsens = n, .sens_names = names};
+  ro_error err;
+  if (ro_design_solve(b, &o, NULL, NULL, r, &err) != RO_OK) return printf("%s\n", err.msg), 0;
+  return r->converged && r->sens.computed && r->sens.np == n && r->sens.kkt.resid < 1e-8;
+}
+
+/* length = rule: route.radius in full; vehicle.speed's QF1 (its coefficients through
+ * the rule's l0 are a known limitation, docs/sensitivity.md 7: printed, not asserted). */
+static void test_rule(void)
+{
+  const char *names[] = {"vehicle.speed", "route.radius"};
+  ro_design_result r;
+  CU_ASSERT_FATAL(solve_sens(&base, names, 2, &r));
+  CU_ASSERT_TRUE(r.sens.p[0].l0 > 0 && r.sens.p[1].l0 == 0.0); /* the rule follows v only */
+  check_param(&base, &r.sens.p[0], 0, r.warm, r.ncoef, 0);
+  check_param(&base, &r.sens.p[1], 1, r.warm, r.ncoef, 1);
+  ro_design_result_clear(&r);
+}
+
+/* A numeric length: vehicle.speed in full, the length fixed. */
+static void test_numeric_length(void)
+{
+  ro_problem b = base;
+  b.length_from_rule = 0;
+  const char *names[] = {"vehicle.speed"};
+  ro_design_result r;
+  CU_ASSERT_FATAL(solve_sens(&b, names, 1, &r));
+  CU_ASSERT_EQUAL(r.sens.p[0].l0, 0.0);
+  check_param(&b, &r.sens.p[0], 0, r.warm, r.ncoef, 1);
+  ro_design_result_clear(&r);
+}
+
+/* Unknown names: RO_ERR_INPUT naming the allowed ones; route.length only with a
+ * numeric length (the rule here: route.f_adm instead). */
+static void test_names(void)
+{
+  ro_error err;
+  double v;
+  CU_ASSERT_EQUAL(ro_problem_param_get(&base, "route.bogus", &v, &err), RO_ERR_INPUT);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "route.bogus: unknown parameter"));
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "allowed: vehicle.speed, route.radius"));
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "wagon2.m_b"));
+  CU_ASSERT_EQUAL(ro_problem_param_get(&base, "route.length", &v, &err), RO_ERR_INPUT);
+  CU_ASSERT_EQUAL(ro_problem_param_get(&base, "route.f_adm", &v, &err), RO_OK);
+  CU_ASSERT_EQUAL(ro_problem_param_get(&base, "wagon2.m_b", &v, &err), RO_OK);
+  CU_ASSERT_DOUBLE_EQUAL(v, 16000.0, 1e-9); /* problems/vehicles/wagon2.ini */
+  ro_problem q = base;
+  CU_ASSERT_EQUAL(ro_problem_param_set(&q, "vehicle.speed", 30.0, &err), RO_OK);
+  CU_ASSERT_DOUBLE_EQUAL(q.route.l0, base.route.l0 * 30.0 / base.v, 1e-9);
+}
+
+int main(int argc, char **argv)
+{
+  (void)argc, (void)argv;
+  if (load_small() != 0) return 1;
+  CU_TestInfo tests[] = {{"unknown and conditional parameter names", test_names},
+                         {"length = rule: radius in full, speed's QF1, against re-solves", test_rule},
+                         {"numeric length: speed against re-solves", test_numeric_length},
+                         CU_TEST_INFO_NULL};
+  CU_SuiteInfo suites[] = {{"sensitivity", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
+  return tk_run(suites);
+}
