@@ -146,6 +146,49 @@ static void test_numeric_length(void)
   ro_design_result_clear(&r);
 }
 
+/* Largest value of output name along a collocation solution. */
+static double max_of(const ro_colloc_traj *t, const char *name)
+{
+  double m = -HUGE_VAL;
+  for (ro_int k = 0; k < t->ny; k++)
+    for (ro_int i = 0; strcmp(t->y_names[k], name) == 0 && i < t->n; i++) m = fmax(m, t->y[i * t->ny + k]);
+  return m;
+}
+
+/* A bound on the ramp dh/ds halfway between its mean H / l0 and the free optimum's
+ * peak, active: one shadow price, of its upper side, negative, equal to the central
+ * difference of re-solves at hi +- 1e-3 hi to 1e-3 (the price is the NLP objective's, with its Huber band; the re-solves
+ * report the exact |y|). */
+static void test_shadow_price(void)
+{
+  ro_problem b = base;
+  ro_design_result r;
+  ro_error err;
+  CU_ASSERT_FATAL(ro_design_solve(&b, NULL, NULL, NULL, &r, &err) == RO_OK && r.converged);
+  CU_ASSERT_EQUAL(r.sens.nshadow, 0); /* no bounds */
+  double peak = max_of(&r.traj, "dh");
+  ro_design_result_clear(&r);
+  b.nbounds = 1;
+  snprintf(b.bounds[0].name, sizeof b.bounds[0].name, "dh");
+  b.bounds[0].lo = -HUGE_VAL, b.bounds[0].hi = 0.5 * (b.route.H / b.route.l0 + peak);
+  b.bounds[0].line = 40;
+  CU_ASSERT_FATAL(ro_design_solve(&b, NULL, NULL, NULL, &r, &err) == RO_OK && r.converged);
+  CU_ASSERT_EQUAL_FATAL(r.sens.nshadow, 1);
+  const ro_shadow_price *P = &r.sens.shadow[0];
+  CU_ASSERT(P->upper && P->line == 40 && P->nactive > 0 && P->price < 0);
+  double d = 1e-3 * b.bounds[0].hi, qp, qm, A[RO_MAX_COEF];
+  ro_problem q = b;
+  q.bounds[0].hi = b.bounds[0].hi + d;
+  CU_ASSERT_FATAL(resolve(&q, r.warm, &qp, A));
+  q.bounds[0].hi = b.bounds[0].hi - d;
+  CU_ASSERT_FATAL(resolve(&q, r.warm, &qm, A));
+  double fd = (qp - qm) / (2 * d);
+  printf("\n  shadow price of dh <= %g: %.9e (%d points), re-solves %.9e (rel %.1e)\n",
+         P->bound, P->price, (int)P->nactive, fd, fabs(P->price - fd) / fabs(fd));
+  CU_ASSERT(close_to(P->price, fd, fabs(fd), 1e-3));
+  ro_design_result_clear(&r);
+}
+
 /* Unknown names: RO_ERR_INPUT naming the allowed ones; route.length only with a
  * numeric length (the rule here: route.f_adm instead). */
 static void test_names(void)
@@ -172,6 +215,7 @@ int main(int argc, char **argv)
   CU_TestInfo tests[] = {{"unknown and conditional parameter names", test_names},
                          {"length = rule: radius in full, speed's QF1, against re-solves", test_rule},
                          {"numeric length: speed against re-solves", test_numeric_length},
+                         {"shadow price of an active ramp bound against re-solves", test_shadow_price},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"sensitivity", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);
