@@ -220,45 +220,72 @@ done:
   ro_model_free(m);
 }
 
-/* Every seed case (PAPER.md Table 1), standard curve and parabola, at rtol 1e-6, 1e-8 and
- * 1e-10 completes in a bounded number of steps.  Regression: a root function of an
- * output extremum that was exactly zero at its root, replaced by DBL_MIN, made CVODES
- * return the same root forever (case 6, parabola). */
+/* Every seed case (PAPER.md Table 1), standard curve and parabola, completes in a bounded
+ * number of steps.  Regressions: a root function of an output extremum that was exactly
+ * zero at its root, replaced by DBL_MIN, made CVODES return the same root forever (case
+ * 6, parabola); passed as an exact 0.0 it stopped CVODES with "root found at and very near
+ * t" (case 4, standard curve, rtol 1e-6; docs/simulation.md section 3). */
+static const struct { int n; double R, H, v; } seed_cases[24] = {
+    {9, 600, .150, 20.20},  {9, 600, .150, 24.26},  {9, 600, .150, 27.71},
+    {9, 600, .150, 30.79},  {9, 1200, .150, 28.57}, {9, 1200, .075, 24.26},
+    {9, 1200, .070, 30.14}, {9, 1200, .075, 36.17}, {9, 2000, .115, 30.05},
+    {9, 2000, .045, 24.26}, {9, 2000, .050, 30.87}, {9, 2000, .045, 34.47},
+    {11, 600, .150, 20.20}, {11, 600, .150, 24.26}, {11, 600, .150, 27.71},
+    {11, 600, .150, 30.79}, {11, 1200, .150, 28.57}, {11, 1200, .075, 24.26},
+    {11, 1200, .070, 30.14}, {11, 1200, .075, 36.17}, {11, 2000, .115, 30.05},
+    {11, 2000, .045, 24.26}, {11, 2000, .050, 30.87}, {11, 2000, .045, 34.47}};
+
+/* Seed case k (0-based), standard curve or parabola, at rtol: completes.  Returns the
+ * steps taken. */
+static long seed_case_completes(int k, int par, double rtol)
+{
+  ro_model *m = wagon(seed_cases[k].v);
+  CU_ASSERT_PTR_NOT_NULL(m);  /* not fatal: the caller's loop owns nothing else */
+  if (!m) return 0;
+  ro_curve c;
+  ro_error err;
+  int n = seed_cases[k].n;
+  if (par) ro_curve_parabola(n, &c, &err);
+  else ro_curve_standard(n, &c, &err);
+  ro_route r = ro_route_make(seed_cases[k].R, seed_cases[k].H,
+                             ro_length_rule(n, seed_cases[k].H, seed_cases[k].v, 0.056), c);
+  ro_sim_settings s = ro_sim_settings_default();
+  ro_sim_result res;
+  s.rtol = rtol, s.ds_out = 0.0, s.max_steps = 200000;
+  CU_ASSERT_EQUAL(ro_sim_run(m, &r, &s, &res, &err), RO_OK);  /* res cleared if not */
+  if (!res.ok) printf("\n    case %d %s rtol %g: %s", k + 1, par ? "parabola" : "standard", rtol, res.message);
+  CU_ASSERT(res.ok);
+  long steps = res.steps;
+  ro_sim_result_clear(&res);
+  ro_model_free(m);
+  return steps;
+}
+
+static long lmax(long a, long b) { return a > b ? a : b; }
+
+/* Slow: every case and curve at rtol 1e-6, 1e-8 and 1e-10. */
 static void test_all_cases_complete(void)
 {
-  static const struct { int n; double R, H, v; } cs[24] = {
-      {9, 600, .150, 20.20},  {9, 600, .150, 24.26},  {9, 600, .150, 27.71},
-      {9, 600, .150, 30.79},  {9, 1200, .150, 28.57}, {9, 1200, .075, 24.26},
-      {9, 1200, .070, 30.14}, {9, 1200, .075, 36.17}, {9, 2000, .115, 30.05},
-      {9, 2000, .045, 24.26}, {9, 2000, .050, 30.87}, {9, 2000, .045, 34.47},
-      {11, 600, .150, 20.20}, {11, 600, .150, 24.26}, {11, 600, .150, 27.71},
-      {11, 600, .150, 30.79}, {11, 1200, .150, 28.57}, {11, 1200, .075, 24.26},
-      {11, 1200, .070, 30.14}, {11, 1200, .075, 36.17}, {11, 2000, .115, 30.05},
-      {11, 2000, .045, 24.26}, {11, 2000, .050, 30.87}, {11, 2000, .045, 34.47}};
   const double rt[3] = {1e-6, 1e-8, 1e-10};
   long worst = 0;
   for (int k = 0; k < 24; k++)
-    for (int par = 0; par < 2; par++) {
-      ro_model *m = wagon(cs[k].v);
-      CU_ASSERT_PTR_NOT_NULL(m);  /* not fatal: the loop owns nothing else */
-      if (!m) continue;
-      ro_curve c;
-      ro_error err;
-      if (par) ro_curve_parabola(cs[k].n, &c, &err);
-      else ro_curve_standard(cs[k].n, &c, &err);
-      ro_route r = ro_route_make(cs[k].R, cs[k].H, ro_length_rule(cs[k].n, cs[k].H, cs[k].v, 0.056), c);
-      for (int t = 0; t < 3; t++) {
-        ro_sim_settings s = ro_sim_settings_default();
-        ro_sim_result res;
-        s.rtol = rt[t], s.ds_out = 0.0, s.max_steps = 200000;
-        CU_ASSERT_EQUAL(ro_sim_run(m, &r, &s, &res, &err), RO_OK);  /* res cleared if not */
-        if (!res.ok) printf("\n    case %d %s rtol %g: %s", k + 1, par ? "parabola" : "standard", rt[t], res.message);
-        CU_ASSERT(res.ok);
-        if (res.steps > worst) worst = res.steps;
-        ro_sim_result_clear(&res);
-      }
-      ro_model_free(m);
-    }
+    for (int par = 0; par < 2; par++)
+      for (int t = 0; t < 3; t++) worst = lmax(worst, seed_case_completes(k, par, rt[t]));
+  printf("\n    most steps of one run: %ld ", worst);
+}
+
+/* Fast (the same runs, fewer of them): every case and curve at rtol 1e-6, and the two
+ * cases of the regressions (case 4 standard, case 6 parabola) at all three tolerances. */
+static void test_all_cases_coarse(void)
+{
+  const double rt[3] = {1e-6, 1e-8, 1e-10};
+  long worst = 0;
+  for (int k = 0; k < 24; k++)
+    for (int par = 0; par < 2; par++) worst = lmax(worst, seed_case_completes(k, par, rt[0]));
+  for (int t = 1; t < 3; t++) {
+    worst = lmax(worst, seed_case_completes(3, 0, rt[t]));
+    worst = lmax(worst, seed_case_completes(5, 1, rt[t]));
+  }
   printf("\n    most steps of one run: %ld ", worst);
 }
 
@@ -362,7 +389,7 @@ static void test_nomem(void)
   ro_model_free(m);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
   CU_TestInfo qf1[] = {{"case 2 length by the rule", test_length_rule},
                        {"QF1 stable under tolerance", test_qf1_tolerance},
@@ -375,11 +402,17 @@ int main(void)
                           {"wheel lift stops the run", test_lift},
                           {"non-finite values stop the run", test_nonfinite},
                           {"bad input", test_bad_input},
-                          {"all 24 seed cases complete", test_all_cases_complete},
+                          {"all 24 seed cases complete at rtol 1e-6; two at 1e-8, 1e-10",
+                           test_all_cases_coarse},
                           {"allocation failures", test_nomem},
                           CU_TEST_INFO_NULL};
+  CU_TestInfo slow[] = {{"all 24 seed cases complete at rtol 1e-6, 1e-8, 1e-10",
+                         test_all_cases_complete},
+                        CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"qf1", NULL, NULL, NULL, NULL, qf1},
                            {"robustness", NULL, NULL, NULL, NULL, robust},
                            CU_SUITE_INFO_NULL};
-  return tk_run(suites);
+  CU_SuiteInfo slow_suites[] = {{"robustness (slow)", NULL, NULL, NULL, NULL, slow},
+                                CU_SUITE_INFO_NULL};
+  return tk_main(argc, argv, suites, slow_suites);
 }
