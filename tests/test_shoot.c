@@ -230,11 +230,11 @@ done:
   ro_model_free(m);
 }
 
-/* Case 2 from its problem file, coarse collocation mesh (h = 1 m). */
-static int load_case2(ro_problem *p)
+/* A problem file of the source tree, coarse collocation mesh (h = 1 m). */
+static int load_mesh1(ro_problem *p, const char *rel)
 {
   ro_error err;
-  if (ro_problem_load(tk_path("problems/zboinski2021/case02.ini"), p, &err) != RO_OK) {
+  if (ro_problem_load(tk_path(rel), p, &err) != RO_OK) {
     printf("%s\n", err.msg);
     return 0;
   }
@@ -243,6 +243,13 @@ static int load_case2(ro_problem *p)
   p->solver.progress = 0;
   return 1;
 }
+
+/* Case 2 from its problem file, coarse collocation mesh (h = 1 m). */
+static int load_case2(ro_problem *p) { return load_mesh1(p, "problems/zboinski2021/case02.ini"); }
+
+/* The fast suite's cheaper variant of case 2 (degree 7, arc 30 m; tests/data/
+ * case02-short.ini): the same code paths at about a third of the simulation cost. */
+static int load_short(ro_problem *p) { return load_mesh1(p, "tests/data/case02-short.ini"); }
 
 /* Top-level and nested keys of two JSON objects are the same. */
 static int same_keys(const cJSON *a, const cJSON *b)
@@ -325,10 +332,10 @@ done:
  * rtol (docs/shooting.md section 5).  Checked independently: a new Nelder-Mead run from
  * the result, stopped after about one simplex run (80 simulations; without restarts the
  * first collapse at size 1e-2 is 18 % above the optimum and such a run gains 8 %). */
-static void test_nelder_mead_restart(void)
+static void nelder_mead_restart(int (*load)(ro_problem *))
 {
   static ro_problem p, q;
-  CU_ASSERT_FATAL(load_case2(&p));
+  CU_ASSERT_FATAL(load(&p));
   ro_shoot_options o = ro_shoot_options_default();
   o.method = RO_SHOOT_NELDER_MEAD, o.rtol = 1e-6, o.nm_size_tol = 1e-2, o.max_evals = 1000;
   ro_design_result r, t;
@@ -353,23 +360,31 @@ done:
   ro_design_result_clear(&r);
 }
 
-static ro_compare_result cmp;  /* shared by the comparison tests */
-static int cmp_ran;
+/* Fast: on the short variant of case 2; slow: on case 2 itself. */
+static void test_nelder_mead_restart(void) { nelder_mead_restart(load_short); }
+static void test_nelder_mead_restart_case2(void) { nelder_mead_restart(load_case2); }
 
-/* Both optima on case 2 with h = 1 m; shooting at rtol 1e-6 to keep the test short
- * (its stall test then stops at a relative decrease below 1e-5, well inside the
- * collocation's e_h ~ 1e-3 relative on this mesh). */
-static void test_compare_agree(void)
+static ro_compare_result cmp;  /* shared by the comparison tests */
+static int (*cmp_load)(ro_problem *);  /* the problem of cmp */
+
+/* Both optima with h = 1 m; shooting at rtol 1e-6 to keep the test short (its stall
+ * test then stops at a relative decrease below 1e-5, well inside the collocation's
+ * e_h ~ 1e-3 relative on this mesh).  The seed's ranking (optimum < parabola <
+ * standard) holds on both problems: on the short one QF1 ratios 0.73 and 0.68 (`railopt
+ * compare`, h = 1 m, 2026-12-17), on case 2 0.68 and 0.59. */
+static void compare_agree(int (*load)(ro_problem *))
 {
   static ro_problem p;
-  CU_ASSERT_FATAL(load_case2(&p));
+  cmp_load = NULL;
+  memset(&cmp, 0, sizeof cmp);
+  CU_ASSERT_FATAL(load(&p));
   ro_compare_options o = ro_compare_options_default();
   o.shoot.rtol = 1e-6;
   ro_error err;
   ro_status st = ro_compare_run(&p, &o, &cmp, &err);
   if (st != RO_OK) printf("\n    %s", err.msg);
   CU_ASSERT_FATAL(st == RO_OK);
-  cmp_ran = 1;
+  cmp_load = load;
   const ro_compare_curve *c = cmp.curve;
   for (int k = 0; k < RO_CMP_N; k++)
     printf("\n    %-12s QF1 %.10f  iterations %3d  simulations %4ld  %.2f s %s", c[k].name,
@@ -389,6 +404,10 @@ static void test_compare_agree(void)
                          c[RO_CMP_COLLOCATION].qf1 / c[RO_CMP_PARABOLA].qf1, 1e-12);
 }
 
+/* Fast: the short variant of case 2; slow: case 2 itself. */
+static void test_compare_agree(void) { compare_agree(load_short); }
+static void test_compare_agree_case2(void) { compare_agree(load_case2); }
+
 static const cJSON *item(const cJSON *o, const char *key)
 {
   const cJSON *x = cJSON_GetObjectItemCaseSensitive(o, key);
@@ -398,9 +417,9 @@ static const cJSON *item(const cJSON *o, const char *key)
 
 static void test_compare_json(void)
 {
-  CU_ASSERT_FATAL(cmp_ran);
+  CU_ASSERT_FATAL(cmp_load != NULL);
   static ro_problem p;
-  CU_ASSERT_FATAL(load_case2(&p));
+  CU_ASSERT_FATAL(cmp_load(&p));
   char *txt = ro_compare_json(&p, &cmp);
   cJSON *root = txt ? cJSON_Parse(txt) : NULL;
   TK_ASSERT_OR(root != NULL, done);
@@ -496,10 +515,14 @@ int main(int argc, char **argv)
                          {"unsupported problems", test_unsupported},
                          {"command line", test_cli},
                          CU_TEST_INFO_NULL};
-  CU_TestInfo compare[] = {{"case 2, h = 1 m: optima converge and agree", test_compare_agree},
+  CU_TestInfo compare[] = {{"short case 2, h = 1 m: optima converge and agree", test_compare_agree},
                            {"JSON keys", test_compare_json},
                            CU_TEST_INFO_NULL};
   CU_TestInfo slow[] = {{"QF1 gradient against central differences, every column", test_gradient_qf1},
+                        {"Nelder-Mead on case 2: converged only after a restart",
+                         test_nelder_mead_restart_case2},
+                        {"case 2, h = 1 m: optima converge and agree", test_compare_agree_case2},
+                        {"JSON keys", test_compare_json},
                         CU_TEST_INFO_NULL};
   CU_SuiteInfo fast_suites[] = {{"sensitivities", NULL, NULL, NULL, NULL, sens},
                                 {"shooting", NULL, NULL, NULL, NULL, shoot},
