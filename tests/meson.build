@@ -87,14 +87,18 @@ ro_tests += [['nomem', ['test_nomem.c', 'pkit.c'], 'fast', 'public']]
 #   shoot_slow   QF1 gradient, every column      <- shoot: the same check, 2 columns
 #   design_slow  design NLP derivatives, every   <- design: the same check on a sample
 #                column, every scheme               of 40 columns, every scheme
-ro_split = ['shoot', 'design']
+#   shoot_slow   Nelder-Mead restart, comparison <- shoot: the same tests on case 2's
+#                on case 2                          short variant (tests/data/)
+#   sim_slow     all 24 seed cases at three      <- sim: all 24 at rtol 1e-6, the two
+#                tolerances                         regression cases at all three
+ro_split = ['shoot', 'design', 'sim']
 
-# Suite 'asan': the test programs tools/test runs again in the sanitizer build
-# (build-asan/, docs/testing.md section 2, with each one's measured time there); the
-# others are not run under the sanitizers by CI.
-ro_asan = ['util', 'geometry', 'bc', 'problem', 'fileio', 'cli', 'wagon2', 'vehicle_kin',
-           'colloc', 'hessian', 'validate_cli', 'simulate_cli', 'sim_generic', 'vehicle',
-           'refine', 'design', 'ocp_terms', 'contact']
+# tools/test runs the whole suite 'fast' in the sanitizer build (build-asan/,
+# docs/testing.md section 2); in the plain build/ it runs only the suite 'plain': the
+# tests of what the sanitizer build compiles differently (ad.c's constant-stride and
+# AVX2 kernels of the vehicle models' tape: vehicle, vehicle_kin) and a solve of case 2
+# by the uninstrumented CLI (determinism).  A new test needs no entry here.
+ro_plain = ['vehicle', 'vehicle_kin']
 
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
@@ -103,7 +107,7 @@ test_deps = {
 foreach t : ro_tests
   exe = executable('test_' + t[0], t[1] + ['testkit.c'],
     dependencies: test_deps[t[3]])
-  test(t[0], exe, suite: ro_asan.contains(t[0]) ? [t[2], 'asan'] : t[2], env: test_env,
+  test(t[0], exe, suite: ro_plain.contains(t[0]) ? [t[2], 'plain'] : t[2], env: test_env,
     timeout: 600, workdir: meson.project_source_root())
   if ro_split.contains(t[0])
     test(t[0] + '_slow', exe, args: ['--slow'], suite: 'slow', env: test_env,
@@ -121,7 +125,8 @@ test('exports', find_program(meson.project_source_root() / 'tools' / 'check-expo
 # --- determinism: the same solve twice gives the same results (issue 11 point 23) ---
 test('determinism', find_program(meson.project_source_root() / 'tools' / 'check-determinism'),
   args: [railopt_exe, meson.project_source_root() / 'problems' / 'zboinski2021' / 'case02.ini'],
-  env: script_env, suite: 'fast', timeout: 300, workdir: meson.project_source_root())
+  env: script_env, suite: ['fast', 'plain'], timeout: 300,
+  workdir: meson.project_source_root())
 
 # --- doc-refs: every docs/<name>.md that a source comment cites exists ------------
 test('doc-refs', find_program(meson.project_source_root() / 'tools' / 'check-doc-refs'),
