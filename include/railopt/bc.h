@@ -14,6 +14,7 @@
 #define RAILOPT_BC_H
 
 #include "railopt/common.h"
+#include "railopt/geometry.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -35,7 +36,7 @@ typedef struct ro_bc {
   ro_int ncoef;   /**< number of coefficients p = n - 2 */
   ro_int ncond;   /**< number of conditions m */
   ro_int nfree;   /**< number of free parameters p - m */
-  int degree;     /**< polynomial degree n */
+  int degree;     /**< polynomial degree n (0 for a spline, ro_bc_setup_curve) */
   double R;       /**< arc radius used to scale the conditions, m */
   double l0;      /**< transition length, m */
   ro_bc_cond cond[RO_MAX_BC]; /**< the conditions, in the order given */
@@ -58,6 +59,12 @@ typedef struct ro_bc {
  *  (ro_bc_free); it is NULL after a failure. */
 ro_status ro_bc_setup(const ro_bc_cond *cond, ro_int ncond, int degree, double R,
                       double l0, ro_bc **out, ro_error *err);
+
+/** As ro_bc_setup for the coefficients of the curve c: POLY (its degree) or SPLINE
+ *  (rows from the B-splines at the ends; orders 0..3, at most ncoef conditions; degree
+ *  is 0 in the result).  Any other family is rejected. */
+ro_status ro_bc_setup_curve(const ro_bc_cond *cond, ro_int ncond, const ro_curve *c,
+                            double R, double l0, ro_bc **out, ro_error *err);
 
 /** The default set {k(l0) = 1/R}; returns the number of conditions written (1). */
 ro_int ro_bc_default(double R, ro_bc_cond *cond);

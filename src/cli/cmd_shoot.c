@@ -75,7 +75,10 @@ static void print_report(const ro_problem *p, const ro_design_result *r, double 
          p->verify_rtol, r->objective_rel_diff);
   printf("            starting curve: %.10g (CVODES)\n", r->objective_init_sim);
   printf("coefficients\n");
-  for (ro_int i = r->ncoef - 1; i >= 0; i--) printf("  A%-2d = %+.12f\n", (int)i + 3, r->A[i]);
+  for (ro_int i = r->ncoef - 1; i >= 0; i--) {
+    char name[16];
+    printf("  %-3s = %+.12f\n", ro_curve_coef_name(&p->route.curve, i, name, sizeof name), r->A[i]);
+  }
   for (ro_int k = 0; k < r->nbc; k++)
     printf("boundary condition %-9s %.2e\n", r->bc_name[k], r->bc_res[k]);
   if (isfinite(r->info.kkt_dual))

@@ -76,10 +76,13 @@ static void progress(void *ctx, const ro_iter *it)
   fflush(fp);
 }
 
-static void print_coeffs(const char *title, const double *A, ro_int n)
+static void print_coeffs(const ro_problem *p, const char *title, const double *A, ro_int n)
 {
   printf("%s\n", title);
-  for (ro_int i = n - 1; i >= 0; i--) printf("  A%-2d = %+.12f\n", (int)i + 3, A[i]);
+  for (ro_int i = n - 1; i >= 0; i--) {
+    char name[16];
+    printf("  %-3s = %+.12f\n", ro_curve_coef_name(&p->route.curve, i, name, sizeof name), A[i]);
+  }
 }
 
 static const char *const form_names[] = {"slacks", "band", "exact"}; /* ro_mesh_form */
@@ -114,6 +117,7 @@ static void print_problem(const ro_problem *p)
          p->name, rt->R, rt->H, p->v, rt->l0, ro_family_name(rt->curve.family));
   if (rt->curve.family == RO_FAM_POLY || rt->curve.family == RO_FAM_STANDARD)
     printf(" of degree %d", rt->curve.degree);
+  if (rt->curve.family == RO_FAM_SPLINE) printf(" on %d knots", (int)rt->curve.nknot);
   printf(", vehicle %s\n", p->model);
 }
 
@@ -161,7 +165,7 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
            r->sim_opt.ok ? r->sim_opt.qf1 : NAN, p->verify_rtol,
            r->sim_init.ok ? r->sim_init.qf1 : NAN);
   print_mesh(p, r);
-  print_coeffs("coefficients", r->A, r->ncoef);
+  print_coeffs(p, "coefficients", r->A, r->ncoef);
   printf("verification (recomputed from the raw problem)\n");
   printf("  max |defect| / state scale  %.2e\n", r->check.defect_max);
   printf("  path bound violation         %.2e\n", r->check.bound_viol);
@@ -277,7 +281,7 @@ static int run_mesh_study(const ro_problem *p)
   for (int k = 0; k < 3; k++) {
     char t[64];
     snprintf(t, sizeof t, "coefficients at h_max = %g", lev[k].h_max);
-    print_coeffs(t, lev[k].A, p->route.curve.ncoef);
+    print_coeffs(p, t, lev[k].A, p->route.curve.ncoef);
   }
   for (int k = 0; k < 3; k++)
     if (lev[k].status != RO_SOLVE_CONVERGED) return CLI_EXIT_FAILED;
@@ -285,7 +289,8 @@ static int run_mesh_study(const ro_problem *p)
 }
 
 /* The polish block of the text report: the shooting result against the collocation's. */
-static void print_polish(const ro_design_result *c, const ro_design_result *r, const char *dir)
+static void print_polish(const ro_problem *p, const ro_design_result *c,
+                         const ro_design_result *r, const char *dir)
 {
   double dA, rel;
   ro_shoot_polish_change(c, r, &dA, &rel);
@@ -296,7 +301,7 @@ static void print_polish(const ro_design_result *c, const ro_design_result *r, c
          r->info.ipopt_status_name, r->info.iterations, r->n_sim, r->t_total);
   printf("objective   %.12f (CVODES, verify_rtol), collocation optimum %.12f: relative "
          "change %+.2e\n", r->objective_sim, c->objective_sim, rel);
-  print_coeffs("coefficients (polished)", r->A, r->ncoef);
+  print_coeffs(p, "coefficients (polished)", r->A, r->ncoef);
   printf("            max |A_polished - A_collocation| = %.3e\n", dA);
   printf("outputs     %s/polish/{summary.json,simulation.csv,history.csv}\n", dir);
 }
@@ -404,7 +409,7 @@ int cli_cmd_solve(int argc, char **argv)
   } else {
     print_report(&p, &r);
     printf("outputs     %s/{summary.json,solution.csv,simulation.csv,history.csv}\n", dir);
-    if (polished) print_polish(&r, &pol, dir);
+    if (polished) print_polish(&p, &r, &pol, dir);
     if (polish && !conv) printf("polish      skipped: the collocation did not converge\n");
   }
   int ok = conv && (!polish || (polished && pol.converged && pol.sim_opt.ok));

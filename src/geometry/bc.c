@@ -188,13 +188,30 @@ static ro_status factor(ro_bc *bc, ro_error *err)
   return RO_OK;
 }
 
-ro_status ro_bc_setup(const ro_bc_cond *cond, ro_int ncond, int degree, double R,
-                      double l0, ro_bc **out, ro_error *err)
+/* Rows of a spline: the B-splines' derivative of order j at the end, f^(j) at x = 0
+ * from the right and x = 1 from the left (spline.c). */
+static void spline_rows(ro_bc *bc, const ro_curve *c)
 {
-  *out = NULL;
-  ro_status st = ro_bc_validate_(cond, ncond, degree, R, l0, err);
-  if (st != RO_OK) return st;
-  ro_int p = degree - 2;
+  ro_shape b0[RO_MAX_COEF], b1[RO_MAX_COEF];
+  ro_spline_basis_(c, 0.0, +1, b0);
+  ro_spline_basis_(c, 1.0, -1, b1);
+  for (ro_int r = 0; r < bc->ncond; r++) {
+    const ro_bc_cond *cd = &bc->cond[r];
+    const ro_shape *b = cd->at_end ? b1 : b0;
+    for (ro_int i = 0; i < bc->ncoef; i++) {
+      const double v[4] = {b[i].f, b[i].df, b[i].ddf, b[i].dddf};
+      bc->C[r * bc->ncoef + i] = v[cd->order];
+    }
+    double scale = bc->R;
+    for (int j = 0; j < cd->order; j++) scale *= bc->l0;
+    bc->d[r] = cd->value * scale;
+  }
+}
+
+/* Allocate, fill the rows (polynomial of the given degree, or the spline c), factor. */
+static ro_status setup(const ro_bc_cond *cond, ro_int ncond, ro_int p, int degree,
+                       const ro_curve *c, double R, double l0, ro_bc **out, ro_error *err)
+{
   ro_bc *bc = bc_alloc(p, ncond);
   if (!bc) return ro_error_set(err, RO_ERR_NOMEM, "boundary conditions: out of memory");
   bc->ncoef = p;
@@ -204,14 +221,38 @@ ro_status ro_bc_setup(const ro_bc_cond *cond, ro_int ncond, int degree, double R
   bc->R = R;
   bc->l0 = l0;
   memcpy(bc->cond, cond, sizeof(ro_bc_cond) * (size_t)ncond);
-  build_rows(bc);
-  st = factor(bc, err);
+  if (c) spline_rows(bc, c);
+  else build_rows(bc);
+  ro_status st = factor(bc, err);
   if (st != RO_OK) {
     ro_bc_free(bc);
     return st;
   }
   *out = bc;
   return RO_OK;
+}
+
+ro_status ro_bc_setup(const ro_bc_cond *cond, ro_int ncond, int degree, double R,
+                      double l0, ro_bc **out, ro_error *err)
+{
+  *out = NULL;
+  ro_status st = ro_bc_validate_(cond, ncond, degree, R, l0, err);
+  if (st != RO_OK) return st;
+  return setup(cond, ncond, degree - 2, degree, NULL, R, l0, out, err);
+}
+
+ro_status ro_bc_setup_curve(const ro_bc_cond *cond, ro_int ncond, const ro_curve *c,
+                            double R, double l0, ro_bc **out, ro_error *err)
+{
+  *out = NULL;
+  if (c->family == RO_FAM_POLY) return ro_bc_setup(cond, ncond, c->degree, R, l0, out, err);
+  if (c->family != RO_FAM_SPLINE)
+    return ro_error_set(err, RO_ERR_INPUT, "boundary conditions: family %s has no free "
+                        "coefficients (allowed polynomial, spline)", ro_family_name(c->family));
+  ro_status st = ro_curve_check_(c, err);
+  if (st == RO_OK) st = ro_bc_validate_spline_(cond, ncond, c->nknot, R, l0, err);
+  if (st != RO_OK) return st;
+  return setup(cond, ncond, c->ncoef, 0, c, R, l0, out, err);
 }
 
 void ro_bc_coeffs(const ro_bc *bc, const double *z, double *A)

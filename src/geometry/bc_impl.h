@@ -9,4 +9,9 @@
 ro_status ro_bc_validate_(const ro_bc_cond *cond, ro_int ncond, int degree, double R,
                           double l0, ro_error *err);
 
+/** The same for the spline family on nknot knots: orders 0..3, at most nknot + 1
+ *  conditions. */
+ro_status ro_bc_validate_spline_(const ro_bc_cond *cond, ro_int ncond, ro_int nknot,
+                                 double R, double l0, ro_error *err);
+
 #endif

@@ -2,11 +2,12 @@
 #include "geometry/geometry_impl.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 static const char *const family_names[RO_FAM_COUNT] = {
     "polynomial", "parabola", "standard", "bloss",
-    "cosine",     "sine",     "helmert",  "viennese",
+    "cosine",     "sine",     "helmert",  "viennese", "spline",
 };
 
 const char *ro_family_name(ro_family f)
@@ -50,6 +51,9 @@ ro_status ro_curve_init(ro_curve *c, ro_family family, int degree, double h_cg,
     return ro_error_set(err, RO_ERR_INPUT, "curve.family: %d is not a family (allowed 0..%d)",
                         (int)family, RO_FAM_COUNT - 1);
   if (family == RO_FAM_POLY) return ro_curve_parabola(degree, c, err);
+  if (family == RO_FAM_SPLINE)
+    return ro_error_set(err, RO_ERR_INPUT, "curve.family: spline: build it with "
+                        "ro_curve_spline (knots)");
   if (family == RO_FAM_STANDARD) {
     ro_status st = check_degree(family, degree, err);
     if (st != RO_OK) return st;
@@ -90,6 +94,33 @@ static ro_status check_poly(const ro_curve *c, ro_error *err)
   return RO_OK;
 }
 
+static ro_status check_spline(const ro_curve *c, ro_error *err)
+{
+  ro_status st = ro_spline_check_knots_(c->nknot, c->knot, err);
+  if (st != RO_OK) return st;
+  if (c->ncoef != c->nknot + 1)
+    return ro_error_set(err, RO_ERR_INPUT, "curve.ncoef: %d does not match %d knots "
+                        "(allowed knots + 1 = %d)", (int)c->ncoef, (int)c->nknot,
+                        (int)c->nknot + 1);
+  for (ro_int i = 0; i < c->ncoef; i++)
+    if (!isfinite(c->A[i]))
+      return ro_error_set(err, RO_ERR_INPUT, "curve.c%d: %g is not finite", (int)i + 1,
+                          c->A[i]);
+  return RO_OK;
+}
+
+const char *ro_curve_coef_name(const ro_curve *c, ro_int i, char *buf, size_t len)
+{
+  int spline = c && c->family == RO_FAM_SPLINE;
+  snprintf(buf, len, spline ? "c%d" : "A%d", (int)i + (spline ? 1 : 3));
+  return buf;
+}
+
+int ro_curve_has_coeffs(const ro_curve *c)
+{
+  return (c->family == RO_FAM_POLY || c->family == RO_FAM_SPLINE) && c->ncoef > 0;
+}
+
 ro_status ro_curve_check_(const ro_curve *c, ro_error *err)
 {
   if (c->family < 0 || c->family >= RO_FAM_COUNT)
@@ -99,6 +130,7 @@ ro_status ro_curve_check_(const ro_curve *c, ro_error *err)
     ro_status st = check_degree(c->family, c->degree, err);
     if (st != RO_OK) return st;
   }
+  if (c->family == RO_FAM_SPLINE) return check_spline(c, err);
   if (c->family != RO_FAM_POLY && c->ncoef != 0)
     return ro_error_set(err, RO_ERR_INPUT, "curve.ncoef: %d for the %s family (allowed 0: "
                         "only the polynomial family has free coefficients)", (int)c->ncoef,

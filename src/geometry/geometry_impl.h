@@ -47,6 +47,17 @@ void ro_powers_(double x, int emax, double *xp);
  *  (IFC 4.3): d[0..6] = P, P', ..., P^(6); I[0] = int_0^x P, I[1] = int_0^x int P. */
 void ro_viennese_base_(double x, double *d, double *I);
 
+/* ---- spline shapes (spline.c; docs/geometry.md "Spline family") ---- */
+
+/** Shapes of the ncoef basis functions of a SPLINE curve at x: sh[i] is B_{i+1} with its
+ *  derivatives in x and its integrals F1, F2 (side as ro_curve_shape). */
+void ro_spline_basis_(const ro_curve *c, double x, int side, ro_shape *sh);
+/** Shape of a SPLINE curve at x: sum_i A_i sh_i of ro_spline_basis_. */
+void ro_spline_shape_(const ro_curve *c, double x, int side, ro_shape *sh);
+/** Validate n knots: 2..RO_MAX_KNOTS, from exactly 0 to exactly 1, increasing by at
+ *  least 1e-6; message "curve.knots: ...". */
+ro_status ro_spline_check_knots_(ro_int n, const double *knots, ro_error *err);
+
 /* ---- route pieces (route.c) ---- */
 
 /** Piece of the route at *s for the given side (0 straight, 1 transition, 2 arc),

@@ -10,5 +10,6 @@ ro_sources += files(
   'route.c',
   'route_da.c',
   'shape.c',
+  'spline.c',
   'standard.c',
 )

@@ -1,5 +1,5 @@
-/* Exact derivatives of the geometry with respect to the coefficients A_3..A_n of the
- * polynomial family (docs/geometry.md, "Derivatives with respect to A").  k, k', k'',
+/* Exact derivatives of the geometry with respect to the coefficients of the
+ * polynomial family (A_3..A_n) and of the spline family (A_1..A_{N+1}, spline.c) (docs/geometry.md, "Derivatives with respect to A").  k, k', k'',
  * Psi, Y, h and h' are linear in A; phi_t and its derivatives follow by the chain
  * rule; their second derivatives in A (ro_route_cant_d2A) follow from those of phi_t,
  * phi_t', phi_t'' in (u, u', u''), u = h/(2 b0) being linear in A. */
@@ -42,46 +42,68 @@ static void cant_u(const ro_route *r, const ro_shape *sh, double *u, double *hb)
   u[0] = *hb * sh->f, u[1] = *hb * sh->df * il, u[2] = *hb * sh->ddf * il * il;
 }
 
+/* Basis of the curve's coefficients at x: fA[i][0..2] = d(f, f', f'')/dA_i, f' per
+ * metre (il = 1/l0), F[i][0..1] = d(F1, F2)/dA_i.  Polynomial: the powers of eq. 4;
+ * spline: the B-splines (spline.c). */
+static void basis_dA(const ro_route *r, double x, int side, double (*fA)[3], double (*F)[2])
+{
+  double il = 1.0 / r->l0;
+  if (r->curve.family == RO_FAM_SPLINE) {
+    ro_shape b[RO_MAX_COEF];
+    ro_spline_basis_(&r->curve, x, side, b);
+    for (ro_int i = 0; i < r->curve.ncoef; i++) {
+      fA[i][0] = b[i].f, fA[i][1] = b[i].df * il, fA[i][2] = b[i].ddf * il * il;
+      F[i][0] = b[i].F1, F[i][1] = b[i].F2;
+    }
+    return;
+  }
+  double xp[RO_MAX_DEGREE + 1];
+  ro_powers_(x, r->curve.degree, xp);
+  for (ro_int i = 0; i < r->curve.ncoef; i++) {
+    int q = (int)i + 3;
+    shape_dA(xp, q, il, fA[i]);
+    F[i][0] = (double)q * pw(xp, q - 1), F[i][1] = pw(xp, q);
+  }
+}
+
 static void transition_dA(const ro_route *r, double x, int side, ro_geom *dg)
 {
-  double iR = 1.0 / r->R, il = 1.0 / r->l0, l0 = r->l0, H = r->H, hb, u[3];
-  double xp[RO_MAX_DEGREE + 1];
+  double iR = 1.0 / r->R, l0 = r->l0, H = r->H, hb, u[3];
+  double fA[RO_MAX_COEF][3], F[RO_MAX_COEF][2];
   ro_shape sh;
   ro_curve_shape(&r->curve, x, side, &sh);
   cant_u(r, &sh, u, &hb);
   double c = sqrt(1.0 - u[0] * u[0]);
   double ic[3] = {1.0 / c, 1.0 / (c * c * c), 1.0 / (c * c * c * c * c)};
-  ro_powers_(x, r->curve.degree, xp);
+  basis_dA(r, x, side, fA, F);
   for (ro_int i = 0; i < r->curve.ncoef; i++) {
-    int q = (int)i + 3;
-    double fA[3];
-    shape_dA(xp, q, il, fA);
     ro_geom *d = dg + i;
-    d->k = fA[0] * iR; /* k = f/R, k' = f'/(R l0), k'' = f''/(R l0^2) */
-    d->dk = fA[1] * iR;
-    d->ddk = fA[2] * iR;
-    d->psi = l0 * iR * (double)q * pw(xp, q - 1); /* Psi = (l0/R) F1, Y = (l0^2/R) F2 */
-    d->y = l0 * l0 * iR * pw(xp, q);
-    d->h = H * fA[0];
-    d->dh = H * fA[1];
-    phi_dA(u, ic, hb * fA[0], hb * fA[1], hb * fA[2], d);
+    d->k = fA[i][0] * iR; /* k = f/R, k' = f'/(R l0), k'' = f''/(R l0^2) */
+    d->dk = fA[i][1] * iR;
+    d->ddk = fA[i][2] * iR;
+    d->psi = l0 * iR * F[i][0]; /* Psi = (l0/R) F1, Y = (l0^2/R) F2 */
+    d->y = l0 * l0 * iR * F[i][1];
+    d->h = H * fA[i][0];
+    d->dh = H * fA[i][1];
+    phi_dA(u, ic, hb * fA[i][0], hb * fA[i][1], hb * fA[i][2], d);
   }
 }
 
-/* On the arc only Psi and Y depend on A, through F1(1) = sum q A_q, F2(1) = sum A_q. */
+/* On the arc only Psi and Y depend on A, through F1(1) and F2(1) (polynomial:
+ * q and 1 for A_q). */
 static void arc_dA(const ro_route *r, double s, ro_geom *dg)
 {
-  double d = s - (r->Ls + r->l0);
+  double d = s - (r->Ls + r->l0), fA[RO_MAX_COEF][3], F[RO_MAX_COEF][2];
+  basis_dA(r, 1.0, -1, fA, F);
   for (ro_int i = 0; i < r->curve.ncoef; i++) {
-    double q = (double)i + 3.0;
-    dg[i].psi = r->l0 / r->R * q;
-    dg[i].y = r->l0 * r->l0 / r->R + r->l0 / r->R * q * d;
+    dg[i].psi = r->l0 / r->R * F[i][0];
+    dg[i].y = r->l0 * r->l0 / r->R * F[i][1] + r->l0 / r->R * F[i][0] * d;
   }
 }
 
 void ro_route_eval_dA(const ro_route *r, double s, int side, ro_geom *dg)
 {
-  if (r->curve.family != RO_FAM_POLY) return;
+  if (!ro_curve_has_coeffs(&r->curve)) return;
   double x = 0.0;
   int piece = ro_route_locate_(r, &s, side, &x);
   for (ro_int i = 0; i < r->curve.ncoef; i++) {
@@ -114,21 +136,18 @@ static void cant_hess(const double *u, const double *w, double W[3][3])
 
 int ro_route_cant_d2A(const ro_route *r, double s, int side, const double *w, double *H)
 {
-  if (r->curve.family != RO_FAM_POLY) return 0;
+  if (!ro_curve_has_coeffs(&r->curve)) return 0;
   double x = 0.0, u[3], hb, W[3][3], U[3][RO_MAX_COEF], WU[3][RO_MAX_COEF];
-  double xp[RO_MAX_DEGREE + 1];
+  double fA[RO_MAX_COEF][3], F[RO_MAX_COEF][2];
   if (ro_route_locate_(r, &s, side, &x) != 1) return 0;
   ro_shape sh;
   ro_curve_shape(&r->curve, x, side, &sh);
   cant_u(r, &sh, u, &hb);
   cant_hess(u, w, W);
-  ro_powers_(x, r->curve.degree, xp);
+  basis_dA(r, x, side, fA, F);
   const ro_int n = r->curve.ncoef;
-  for (ro_int i = 0; i < n; i++) { /* U[a][i] = d u^(a) / dA_i, linear in A */
-    double fA[3];
-    shape_dA(xp, (int)i + 3, 1.0 / r->l0, fA);
-    for (int a = 0; a < 3; a++) U[a][i] = hb * fA[a];
-  }
+  for (ro_int i = 0; i < n; i++) /* U[a][i] = d u^(a) / dA_i, linear in A */
+    for (int a = 0; a < 3; a++) U[a][i] = hb * fA[i][a];
   for (int a = 0; a < 3; a++)
     for (ro_int j = 0; j < n; j++)
       WU[a][j] = W[a][0] * U[0][j] + W[a][1] * U[1][j] + W[a][2] * U[2][j];

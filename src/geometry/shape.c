@@ -152,6 +152,7 @@ void ro_curve_shape(const ro_curve *c, double x, int side, ro_shape *sh)
   case RO_FAM_SINE: shape_sine(x, sh); return;
   case RO_FAM_HELMERT: shape_helmert(x, side, sh); return;
   case RO_FAM_VIENNESE: shape_viennese(x, sh); return;
+  case RO_FAM_SPLINE: ro_spline_shape_(c, x, side, sh); return;
   case RO_FAM_COUNT: break;
   }
   sh->f = sh->df = sh->ddf = sh->dddf = sh->F1 = sh->F2 = NAN;

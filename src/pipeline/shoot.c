@@ -40,9 +40,10 @@ int ro_shoot_method_from_name(const char *name)
 
 ro_status ro_shoot_check(const ro_problem *p, ro_error *err)
 {
-  if (p->route.curve.family != RO_FAM_POLY)
+  if (!ro_curve_has_coeffs(&p->route.curve))
     return ro_error_set(err, RO_ERR_INPUT, "%s: [curve] family = %s: shooting optimises the "
-                        "coefficients of the polynomial family (allowed: polynomial)", p->path,
+                        "coefficients of the polynomial or spline family (allowed: polynomial, "
+                        "spline)", p->path,
                         ro_family_name(p->route.curve.family));
   if (p->nbounds > 0)
     return ro_error_set(err, RO_ERR_UNSUPPORTED, "%s:%d: [constraints] %s: path bounds are not "
@@ -60,12 +61,13 @@ ro_status ro_shoot_check(const ro_problem *p, ro_error *err)
 static ro_status start_curve(shoot_ctx *c, ro_design_result *res, ro_error *err)
 {
   const ro_problem *p = c->p;
-  int n = p->route.curve.degree;
+  int n = p->route.curve.degree, poly = p->route.curve.family == RO_FAM_POLY;
   ro_status st = RO_OK;
-  c->route = p->route;
-  if (p->initial == RO_INIT_STANDARD) st = ro_curve_standard(n, &c->route.curve, err);
-  if (p->initial == RO_INIT_PARABOLA) st = ro_curve_parabola(n, &c->route.curve, err);
-  if (st == RO_OK) st = ro_bc_setup(p->bc, p->nbc, n, p->route.R, p->route.l0, &c->bc, err);
+  c->route = p->route; /* a spline starts from the reader's curve (its ramp f = x) */
+  if (poly && p->initial == RO_INIT_STANDARD) st = ro_curve_standard(n, &c->route.curve, err);
+  if (poly && p->initial == RO_INIT_PARABOLA) st = ro_curve_parabola(n, &c->route.curve, err);
+  if (st == RO_OK)
+    st = ro_bc_setup_curve(p->bc, p->nbc, &c->route.curve, p->route.R, p->route.l0, &c->bc, err);
   if (st != RO_OK) return st;
   c->nA = res->ncoef = c->route.curve.ncoef;
   c->nz = res->nz = c->bc->nfree;

@@ -27,17 +27,17 @@ static ro_status start_curve(solve_ctx *c, ro_design_result *res, ro_error *err)
 {
   const ro_problem *p = c->p;
   c->route = p->route;
-  if (p->route.curve.family != RO_FAM_POLY) return RO_OK;
-  int n = p->route.curve.degree;
-  ro_status st = RO_OK;
-  if (p->initial == RO_INIT_STANDARD) st = ro_curve_standard(n, &c->route.curve, err);
-  if (p->initial == RO_INIT_PARABOLA) st = ro_curve_parabola(n, &c->route.curve, err);
+  if (!ro_curve_has_coeffs(&p->route.curve)) return RO_OK;
+  int n = p->route.curve.degree, poly = p->route.curve.family == RO_FAM_POLY;
+  ro_status st = RO_OK; /* a spline starts from the reader's curve (its ramp f = x) */
+  if (poly && p->initial == RO_INIT_STANDARD) st = ro_curve_standard(n, &c->route.curve, err);
+  if (poly && p->initial == RO_INIT_PARABOLA) st = ro_curve_parabola(n, &c->route.curve, err);
   if (st != RO_OK) return st;
   if (c->warm && c->warm->ncoef != c->route.curve.ncoef)
     return ro_error_set(err, RO_ERR_INPUT, "%s: the warm start's curve has %d coefficients, this "
                         "problem's %d", p->path, c->warm->ncoef, c->route.curve.ncoef);
   if (c->warm) memcpy(c->route.curve.A, c->warm->A, sizeof(double) * (size_t)c->warm->ncoef);
-  st = ro_bc_setup(p->bc, p->nbc, n, p->route.R, p->route.l0, &c->bc, err);
+  st = ro_bc_setup_curve(p->bc, p->nbc, &c->route.curve, p->route.R, p->route.l0, &c->bc, err);
   if (st != RO_OK) return st;
   res->ncoef = c->route.curve.ncoef;
   res->nz = c->bc->nfree;

@@ -14,6 +14,7 @@ static const ro_ini_key schema[] = {
     {"route", "radius"}, {"route", "cant"}, {"route", "length"}, {"route", "f_adm"},
     {"route", "straight"}, {"route", "arc"}, {"route", "rail_spacing"},
     {"curve", "family"}, {"curve", "degree"}, {"curve", "initial"}, {"curve", "h_cg"},
+    {"curve", "knots"},
     {"curve", "A3"}, {"curve", "A4"}, {"curve", "A5"}, {"curve", "A6"}, {"curve", "A7"},
     {"curve", "A8"}, {"curve", "A9"}, {"curve", "A10"}, {"curve", "A11"}, {"curve", "A12"},
     {"curve", "A13"}, {"curve", "A14"}, {"curve", "A15"},

@@ -45,13 +45,26 @@ static ro_status cond_value(ro_pb_reader *rd, const ro_ini_entry *e, int order, 
                       "1/m^%d, free%s)", e->value, order + 1, order == 0 ? ", 1/R" : "");
 }
 
+/* Highest derivative order and number of conditions the curve allows: the polynomial's
+ * n - 2 and n - 2, the spline's 3 and N + 1. */
+static int max_order(const ro_curve *c) { return c->family == RO_FAM_SPLINE ? 3 : c->degree - 2; }
+static int max_conds(const ro_curve *c)
+{
+  return c->family == RO_FAM_SPLINE ? (int)c->ncoef : c->degree - 2;
+}
+
 static ro_status add_cond(ro_pb_reader *rd, const ro_ini_entry *e, int order, int at_end,
                           double val)
 {
   ro_problem *p = rd->p;
-  if (p->nbc >= RO_MAX_BC || p->nbc >= p->route.curve.degree - 2)
+  const ro_curve *c = &p->route.curve;
+  if (p->nbc >= RO_MAX_BC || p->nbc >= max_conds(c)) {
+    if (c->family == RO_FAM_SPLINE)
+      return ro_ini_error(rd->ini, e, rd->err, "too many conditions (allowed at most knots + 1 "
+                          "= %d for %d knots)", max_conds(c), (int)c->nknot);
     return ro_ini_error(rd->ini, e, rd->err, "too many conditions (allowed at most n - 2 = %d "
-                        "for degree %d)", p->route.curve.degree - 2, p->route.curve.degree);
+                        "for degree %d)", c->degree - 2, c->degree);
+  }
   p->bc[p->nbc] = (ro_bc_cond){order, at_end, val};
   p->bc_line[p->nbc++] = e ? e->line : 0;
   return RO_OK;
@@ -60,7 +73,8 @@ static ro_status add_cond(ro_pb_reader *rd, const ro_ini_entry *e, int order, in
 /* One key of [boundary]. */
 static ro_status read_entry(ro_pb_reader *rd, const ro_ini_entry *e)
 {
-  int at_end = 0, n = rd->p->route.curve.degree;
+  const ro_curve *c = &rd->p->route.curve;
+  int at_end = 0, n = c->degree, top = max_order(c);
   int order = parse_key(e->key, &at_end);
   if (order < 0)
     return ro_ini_error(rd->ini, e, rd->err, "unknown key in [boundary] (allowed: " FORMS ")");
@@ -70,7 +84,10 @@ static ro_status read_entry(ro_pb_reader *rd, const ro_ini_entry *e)
     return ro_ini_error(rd->ini, e, rd->err, "k(0) = 0 holds by construction of the "
                         "polynomial family (its curvature has no constant term; allowed: 0)");
   }
-  if (order > n - 2)
+  if (order > top && c->family == RO_FAM_SPLINE)
+    return ro_ini_error(rd->ini, e, rd->err, "derivative order %d exceeds 3 for the spline "
+                        "(its curvature is cubic between knots; allowed orders 0 .. 3)", order);
+  if (order > top)
     return ro_ini_error(rd->ini, e, rd->err, "derivative order %d exceeds n - 2 = %d for "
                         "degree %d (allowed orders 0 .. %d)", order, n - 2, n, n - 2);
   double val = 0.0;
@@ -84,10 +101,10 @@ ro_status ro_pb_read_boundary(ro_pb_reader *rd)
 {
   ro_problem *p = rd->p;
   p->nbc = 0;
-  if (p->route.curve.family != RO_FAM_POLY) {
+  if (!ro_curve_has_coeffs(&p->route.curve)) {
     if (!ro_ini_has_section(rd->ini, "boundary")) return RO_OK;
     return ro_error_set(rd->err, RO_ERR_INPUT, "%s:%d: [boundary]: not used by family = %s "
-                        "(allowed only with family = polynomial; the other families meet "
+                        "(allowed only with family = polynomial or spline; the other families meet "
                         "their end conditions by construction)", rd->ini->path,
                         ro_ini_section_line(rd->ini, "boundary"),
                         ro_family_name(p->route.curve.family));

@@ -1,4 +1,4 @@
-/* [curve] of a problem file: family, degree, starting curve (docs/problem-file.md). */
+/* [curve] of a problem file: family, degree, knots, starting curve (docs/problem-file.md). */
 #include "problem_impl.h"
 
 #include <math.h>
@@ -94,6 +94,73 @@ static ro_status read_initial(ro_pb_reader *rd)
   return st;
 }
 
+/* Default number of uniform knots of the spline family. */
+#define KNOTS_DEFAULT 8
+
+/* One comma-separated field of a knot list into *v; 0 on success. */
+static int parse_field(const char *a, const char *b, double *v)
+{
+  char buf[64];
+  while (a < b && (*a == ' ' || *a == '\t')) a++;
+  while (b > a && (b[-1] == ' ' || b[-1] == '\t')) b--;
+  if (b - a <= 0 || b - a >= (long)sizeof buf) return -1;
+  memcpy(buf, a, (size_t)(b - a));
+  buf[b - a] = '\0';
+  return ro_parse_double(buf, v);
+}
+
+/* knots = N (uniform) or a list of knots as fractions of l0 (docs/problem-file.md). */
+static ro_status read_knots(ro_pb_reader *rd, ro_int *n, double *x, int *given)
+{
+  const ro_ini_entry *e = ro_ini_find(rd->ini, "curve", "knots");
+  *n = KNOTS_DEFAULT, *given = 0;
+  if (!e) return RO_OK;
+  if (!strchr(e->value, ',')) {
+    int count = KNOTS_DEFAULT;
+    ro_status st = ro_ini_get_int(rd->ini, "curve", "knots", 0, KNOTS_DEFAULT, 2,
+                                  RO_MAX_KNOTS, &count, rd->err);
+    *n = count;
+    return st;
+  }
+  const char *a = e->value;
+  for (*n = 0;; a++) {
+    const char *b = strchr(a, ',');
+    if (!b) b = a + strlen(a);
+    if (*n == RO_MAX_KNOTS)
+      return ro_ini_error(rd->ini, e, rd->err, "more than %d knots (allowed 2..%d)",
+                          RO_MAX_KNOTS, RO_MAX_KNOTS);
+    if (parse_field(a, b, &x[*n]) != 0)
+      return ro_ini_error(rd->ini, e, rd->err, "knot %d is not a number (allowed: a count "
+                          "2..%d, or fractions of l0 0, ..., 1 separated by commas)",
+                          (int)*n + 1, RO_MAX_KNOTS);
+    (*n)++;
+    if (!*b) break;
+    a = b;
+  }
+  *given = 1;
+  return RO_OK;
+}
+
+/* The spline family: knots, the starting ramp f = x (initial = parabola only). */
+static ro_status read_spline(ro_pb_reader *rd)
+{
+  static const char *const spline_initial[] = {"parabola", NULL};
+  ro_int n = 0;
+  int given = 0, init = 0;
+  double x[RO_MAX_KNOTS];
+  ro_status st = reject_key(rd, "h_cg", "viennese");
+  if (st == RO_OK)
+    st = ro_ini_get_choice(rd->ini, "curve", "initial", 0, 0, spline_initial, &init, rd->err);
+  if (st == RO_OK) st = read_knots(rd, &n, x, &given);
+  if (st != RO_OK) return st;
+  rd->p->initial = RO_INIT_PARABOLA;
+  ro_error sub;
+  if (ro_curve_spline(n, given ? x : NULL, &rd->p->route.curve, &sub) != RO_OK)
+    return ro_ini_error(rd->ini, ro_ini_find(rd->ini, "curve", "knots"), rd->err, "%s",
+                        sub.msg + strlen("curve.knots: "));
+  return RO_OK;
+}
+
 /* A family without free coefficients, built by the geometry (ro_curve_init). */
 static ro_status init_fixed(ro_pb_reader *rd)
 {
@@ -118,7 +185,10 @@ ro_status ro_pb_read_curve(ro_pb_reader *rd)
   memset(c, 0, sizeof *c);
   ro_status st = read_family(rd);
   if (st == RO_OK) st = read_degree(rd);
-  if (st == RO_OK && c->family == RO_FAM_POLY) {
+  if (st == RO_OK && c->family != RO_FAM_SPLINE) st = reject_key(rd, "knots", "spline");
+  if (st == RO_OK && c->family == RO_FAM_SPLINE) {
+    st = read_spline(rd);
+  } else if (st == RO_OK && c->family == RO_FAM_POLY) {
     st = read_initial(rd);
     if (st == RO_OK) st = reject_key(rd, "h_cg", "viennese");
   } else if (st == RO_OK) {

@@ -27,6 +27,13 @@ static ro_status read_length(ro_pb_reader *rd)
   p->l0_rule = length_rule(p);
   const ro_ini_entry *e = ro_ini_find(rd->ini, "route", "length");
   p->length_from_rule = !e || strcmp(e->value, "rule") == 0;
+  if (p->length_from_rule && p->route.curve.family == RO_FAM_SPLINE) {
+    const char *why = "the spline has no fixed shape for the length rule (allowed: a "
+                      "number in m, e.g. the polynomial case's rule length)";
+    if (e) return ro_ini_error(rd->ini, e, rd->err, "rule: %s", why);
+    return ro_error_set(rd->err, RO_ERR_INPUT, "%s:%d: [route] length: missing: %s",
+                        rd->ini->path, ro_ini_section_line(rd->ini, "route"), why);
+  }
   if (!p->length_from_rule) /* ro_route_check: l0 >= 1 mm */
     return ro_ini_get_double(rd->ini, "route", "length", 1, 0.0,
                              ro_range_closed(1e-3, RO_ROUTE_MAX_PIECE), &p->route.l0, rd->err);

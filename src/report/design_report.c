@@ -157,8 +157,10 @@ static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
   ro_json_add_num_(root, "qf1", is_qf1(p) ? r->objective : NAN); /* QF1 only if it is the objective */
   ro_json_add_num_(root, "qf1_simulated", r->sim_opt.ok ? r->sim_opt.qf1 : NAN);
   ro_json_add_num_(root, "qf1_initial_simulated", r->sim_init.qf1);
-  ro_json_add_coeffs_(root, "coefficients", r->A, r->ncoef);
-  ro_json_add_coeffs_(root, "initial_coefficients", r->A0, r->ncoef);
+  cJSON_AddStringToObject(root, "curve_family", ro_family_name(p->route.curve.family));
+  ro_json_add_knots_(root, &p->route.curve);
+  ro_json_add_curve_coeffs_(root, "coefficients", &p->route.curve, r->A, r->ncoef);
+  ro_json_add_curve_coeffs_(root, "initial_coefficients", &p->route.curve, r->A0, r->ncoef);
   cJSON *bc = cJSON_AddObjectToObject(root, "bc_residuals");
   for (ro_int k = 0; bc && k < r->nbc; k++) ro_json_add_num_(bc, r->bc_name[k], r->bc_res[k]);
   ro_json_add_num_(root, "kkt_error", r->info.kkt_error);

@@ -12,14 +12,26 @@ void ro_json_add_num_(cJSON *o, const char *key, double v)
   else cJSON_AddNullToObject(o, key);
 }
 
-void ro_json_add_coeffs_(cJSON *o, const char *key, const double *A, ro_int n)
+void ro_json_add_curve_coeffs_(cJSON *o, const char *key, const ro_curve *cv,
+                               const double *A, ro_int n)
 {
   cJSON *c = cJSON_AddObjectToObject(o, key);
   for (ro_int i = 0; c && i < n; i++) {
     char name[16];
-    snprintf(name, sizeof name, "A%d", (int)i + 3);
-    ro_json_add_num_(c, name, A[i]);
+    ro_json_add_num_(c, ro_curve_coef_name(cv, i, name, sizeof name), A[i]);
   }
+}
+
+void ro_json_add_coeffs_(cJSON *o, const char *key, const double *A, ro_int n)
+{
+  ro_json_add_curve_coeffs_(o, key, NULL, A, n);
+}
+
+void ro_json_add_knots_(cJSON *o, const ro_curve *cv)
+{
+  if (cv->family != RO_FAM_SPLINE) return;
+  cJSON *k = cJSON_AddArrayToObject(o, "knots");
+  for (ro_int j = 0; k && j < cv->nknot; j++) cJSON_AddItemToArray(k, cJSON_CreateNumber(cv->knot[j]));
 }
 
 void ro_json_add_vehicle_(cJSON *o, const ro_problem *p)

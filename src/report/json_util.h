@@ -13,6 +13,11 @@ void ro_json_add_num_(cJSON *o, const char *key, double v);
 /* o[key] = {"A3": A[0], ..., "A<n+2>": A[n-1]} (the seed's eq. 4 coefficients), each by
  * ro_json_add_num_. */
 void ro_json_add_coeffs_(cJSON *o, const char *key, const double *A, ro_int n);
+/** The same with the curve's coefficient names (ro_curve_coef_name; NULL: A3, A4, ...). */
+void ro_json_add_curve_coeffs_(cJSON *o, const char *key, const ro_curve *cv,
+                               const double *A, ro_int n);
+/** "knots": the spline's knots as fractions of l0 (nothing for other families). */
+void ro_json_add_knots_(cJSON *o, const ro_curve *cv);
 
 /** Add path as an absolute path (a relative one prefixed with the working directory),
  *  so that the file is found from any folder (`railopt plot DIR`); as given if the

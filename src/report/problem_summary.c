@@ -15,9 +15,18 @@ static void summary_curve(FILE *fp, const ro_problem *p)
   if (c->family == RO_FAM_POLY) fprintf(fp, " of degree %d, initial = %s", c->degree,
                                         init[p->initial]);
   else if (c->family == RO_FAM_STANDARD) fprintf(fp, " of degree %d", c->degree);
+  else if (c->family == RO_FAM_SPLINE) fprintf(fp, " on %d knots, initial = parabola",
+                                               (int)c->nknot);
   fprintf(fp, "\n");
-  for (ro_int i = c->ncoef - 1; i >= 0; i--)
-    fprintf(fp, "            A%-2d = %.10g\n", (int)i + 3, c->A[i]);
+  if (c->family == RO_FAM_SPLINE) {
+    fprintf(fp, "            knots (fractions of l0)");
+    for (ro_int j = 0; j < c->nknot; j++) fprintf(fp, " %.10g", c->knot[j]);
+    fprintf(fp, "\n");
+  }
+  for (ro_int i = c->ncoef - 1; i >= 0; i--) {
+    char name[16];
+    fprintf(fp, "            %-3s = %.10g\n", ro_curve_coef_name(c, i, name, sizeof name), c->A[i]);
+  }
   for (ro_int i = 0; i < p->nbc; i++) {
     char name[32];
     fprintf(fp, "boundary    %s = %.10g\n", ro_bc_cond_name(&p->bc[i], name, sizeof name),

@@ -24,9 +24,9 @@ ro_sim_sens_spec ro_sim_sens_spec_default(const ro_model *m)
 static ro_status check_spec(const ro_model *m, const ro_route *r, const ro_sim_sens_spec *sp,
                             ro_error *err)
 {
-  if (r->curve.family != RO_FAM_POLY || r->curve.ncoef < 1)
+  if (!ro_curve_has_coeffs(&r->curve))
     return ro_error_set(err, RO_ERR_INPUT, "sensitivities: the route's curve must be a "
-                        "polynomial with free coefficients (family %s)",
+                        "polynomial or spline with free coefficients (family %s)",
                         ro_family_name(r->curve.family));
   if (sp->np < 1 || sp->np > RO_MAX_COEF || !sp->T)
     return ro_error_set(err, RO_ERR_INPUT, "sensitivities: %d parameters (allowed 1..%d, "
