@@ -64,6 +64,7 @@ ro_tests += [['vehicle_cli', ['test_vehicle_cli.c', 'pkit.c'], 'fast', 'public']
 # --- transcription and NLP (issue 4) ----------------------------------------
 ro_tests += [['colloc', ['test_colloc.c'], 'fast', 'internal']]
 ro_tests += [['design', ['test_design.c'], 'fast', 'public']]
+ro_tests += [['spline_solve', ['test_spline_solve.c'], 'fast', 'public']]
 ro_tests += [['refine', ['test_refine.c'], 'fast', 'internal']]
 # refine_case2 (slow): case 2 refined to mesh_tol; covered by refine (the refinement
 # loop to mesh_tol on abs-sine, every scheme; warm starts on case 2).
