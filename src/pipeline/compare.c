@@ -168,6 +168,10 @@ ro_status ro_compare_run(const ro_problem *p, const ro_compare_options *opt,
   ro_compare_options dflt = ro_compare_options_default();
   if (!opt) opt = &dflt;
   memset(res, 0, sizeof *res);
+  if (p->route.curve.family != RO_FAM_POLY) /* the standard curve of the degree */
+    return ro_error_set(err, RO_ERR_INPUT, "%s: [curve] family = %s: compare needs the "
+                        "polynomial family (allowed: polynomial)", p->path,
+                        ro_family_name(p->route.curve.family));
   ro_model *m = NULL;
   ro_status st = ro_problem_model(p, &m, err);
   if (st == RO_OK) st = fixed_curve(p, m, 0, &res->curve[RO_CMP_PARABOLA], err);

@@ -14,7 +14,7 @@ ro_status ro_curve_by_name(const char *name, int n, ro_curve *c, ro_error *err)
   if (strcmp(name, "parabola") == 0 || strcmp(name, "clothoid") == 0)
     return ro_curve_parabola(n, c, err);
   int f = ro_family_from_name(name);
-  if (f < 0 || f == RO_FAM_POLY || f == RO_FAM_STANDARD)
+  if (f < 0 || f == RO_FAM_POLY || f == RO_FAM_STANDARD || f == RO_FAM_SPLINE)
     return ro_error_set(err, RO_ERR_INPUT, "%s: unknown curve (allowed standard, "
                         "parabola or clothoid, bloss, cosine, sine, helmert, viennese)", name);
   memset(c, 0, sizeof *c);
