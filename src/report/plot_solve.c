@@ -27,14 +27,17 @@ typedef struct plot_ctx {
   char history[600];   /* history.csv, relative to the figure folder ("" if none) */
 } plot_ctx;
 
-/* Coefficients object {"A3": ...} into a POLY curve of degree n. */
-static ro_status json_curve(const cJSON *o, const char *key, int n, ro_curve *c, ro_error *err)
+/* Coefficients object {"A3": ...} or {"c1": ...} into a copy of the problem's curve pc
+ * (polynomial or spline, ro_curve_coef_name). */
+static ro_status json_curve(const cJSON *o, const char *key, const ro_curve *pc, ro_curve *c,
+                            ro_error *err)
 {
-  ro_status st = ro_curve_init(c, RO_FAM_POLY, n, 0.0, err);
+  ro_status st = RO_OK;
+  *c = *pc;
   const cJSON *a = cJSON_GetObjectItemCaseSensitive(o, key);
   for (ro_int i = 0; st == RO_OK && i < c->ncoef; i++) {
     char name[16];
-    snprintf(name, sizeof name, "A%d", (int)i + 3);
+    ro_curve_coef_name(pc, i, name, sizeof name);
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(a, name);
     if (!cJSON_IsNumber(v)) return ro_error_set(err, RO_ERR_INPUT, "summary.json: %s.%s: missing", key, name);
     c->A[i] = v->valuedouble;
@@ -64,11 +67,13 @@ static ro_status read_solve(const char *dir, const ro_plot_options *opt, plot_ct
     st = ro_error_set(err, err->status, "%s (the problem file named by \"file\" in %s; give "
                       "it with --problem FILE)", msg, path);
   }
-  if (st == RO_OK && c->p.route.curve.family != RO_FAM_POLY)
-    st = ro_error_set(err, RO_ERR_UNSUPPORTED, "%s: plot: only the polynomial family has an optimum to plot", pf);
-  int n = c->p.route.curve.degree;
-  if (st == RO_OK) st = json_curve(o, "initial_coefficients", n, &c->curve[CV_INITIAL], err);
-  if (st == RO_OK) st = json_curve(o, "coefficients", n, &c->curve[CV_OPTIMUM], err);
+  if (st == RO_OK && !ro_curve_has_coeffs(&c->p.route.curve))
+    st = ro_error_set(err, RO_ERR_UNSUPPORTED, "%s: plot: only the polynomial and spline "
+                      "families have an optimum to plot", pf);
+  const ro_curve *pc = &c->p.route.curve;
+  int n = pc->family == RO_FAM_POLY ? pc->degree : 3;
+  if (st == RO_OK) st = json_curve(o, "initial_coefficients", pc, &c->curve[CV_INITIAL], err);
+  if (st == RO_OK) st = json_curve(o, "coefficients", pc, &c->curve[CV_OPTIMUM], err);
   if (st == RO_OK) st = ro_curve_parabola(n, &c->curve[CV_PARABOLA], err);
   const cJSON *status = cJSON_GetObjectItemCaseSensitive(o, "status");
   snprintf(c->title, sizeof c->title, "%s (%s)", c->p.name,
