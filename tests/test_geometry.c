@@ -441,6 +441,27 @@ static void test_dA(void)
     }
   }
   printf("\n  worst relative difference of d geom/dA %.2e\n", worst_all);
+  /* the spline family (docs/geometry.md, "Spline"): 4, 8, 12 uniform and 7 non-uniform
+   * knots, random points and every knot from both sides */
+  static const double kn[] = {0.0, 0.07, 0.2, 0.45, 0.5, 0.81, 1.0};
+  worst_all = 0.0;
+  for (int t = 0; t < 4; t++) {
+    dctx c;
+    ro_curve cv;
+    CU_ASSERT_EQUAL_FATAL(ro_curve_spline(t < 3 ? 4 * (t + 1) : 7, t < 3 ? NULL : kn, &cv, NULL), RO_OK);
+    for (ro_int i = 0; i < cv.ncoef; i++) cv.A[i] += tk_rand(-0.1, 0.1);
+    c.r = ro_route_make(600.0, 0.15, 142.15, cv);
+    for (int k = 0; k < 30 + 2 * (int)cv.nknot; k++) {
+      if (k < 30)
+        c.s = tk_rand(-10.0, ro_route_length(&c.r) + 20.0), c.side = 1;
+      else
+        c.s = c.r.Ls + c.r.l0 * cv.knot[(k - 30) / 2], c.side = k % 2 ? 1 : -1;
+      double worst;
+      CU_ASSERT_EQUAL(check_dA_at(&c, &worst), 0);
+      worst_all = fmax(worst_all, worst);
+    }
+  }
+  printf("  spline: worst relative difference of d geom/dA %.2e\n", worst_all);
   /* families without coefficients: nothing is written */
   ro_route r = route_of(1);
   ro_geom dg[1];

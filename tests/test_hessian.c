@@ -187,7 +187,8 @@ done:
 /* --------------------------------------------------------------- cant curvature */
 
 /* ro_route_cant_d2A against Richardson-extrapolated central differences in A of
- * ro_route_eval_dA's w . d(phi, dphi, ddphi)/dA_i, for degrees 5..11 at random points of
+ * ro_route_eval_dA's w . d(phi, dphi, ddphi)/dA_i, for degrees 5..11 and a spline on 7
+ * non-uniform knots (docs/geometry.md, "Spline") at random points of
  * the transition and at both its ends, relative to the largest entry: step 1e-4 (plain
  * central differences measured 7.9e-6 at h = 1e-4, h^2 truncation, and 1.1e-6 at 1e-7,
  * rounding; extrapolated they reach ~1e-9), so 1e-7 is allowed.  Elsewhere and for
@@ -195,10 +196,15 @@ done:
 static void test_cant_d2A(void)
 {
   double worst = 0.0;
-  for (int n = 5; n <= 11; n += 2) {
+  static const double kn[] = {0.0, 0.07, 0.2, 0.45, 0.5, 0.81, 1.0};
+  for (int n = 5; n <= 13; n += 2) { /* n = 13: the spline on the 7 knots kn */
     ro_curve c;
     ro_error err;
-    CU_ASSERT_EQUAL_FATAL(ro_curve_standard(n, &c, &err), RO_OK);
+    if (n < 13) CU_ASSERT_EQUAL_FATAL(ro_curve_standard(n, &c, &err), RO_OK);
+    if (n == 13) {
+      CU_ASSERT_EQUAL_FATAL(ro_curve_spline(7, kn, &c, &err), RO_OK);
+      for (ro_int i = 0; i < c.ncoef; i++) c.A[i] += tk_rand(-0.1, 0.1);
+    }
     ro_route r = ro_route_make(600.0, 0.15, 140.0, c);
     ro_int na = c.ncoef;
     for (int t = 0; t < 6; t++) {

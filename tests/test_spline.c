@@ -1,9 +1,8 @@
 /* Tests of the spline family (docs/geometry.md, "Spline family"): the B-spline shapes
  * reproduce the curves they contain (the parabola's ramp, the Bloss cubic through the
- * exact boundary conditions) to rounding, the derivatives of every geometry field in the
- * coefficients match central differences (also at the knots), the cant Hessian matches
- * differences of those derivatives, invalid conditions and problem-file keys are
- * rejected with file:line: key: messages (exit status 2).  References: the closed forms
+ * exact boundary conditions) to rounding; invalid conditions and problem-file keys are
+ * rejected with file:line: key: messages (exit status 2).  The derivatives in the
+ * coefficients are checked by test_geometry (test_dA) and test_hessian (test_cant_d2A).  References: the closed forms
  * f = x and f = 3x^2 - 2x^3 with their derivatives and integrals. */
 #include "testkit.h"
 #include "pkit.h"
@@ -113,109 +112,6 @@ static void test_bloss_through_bc(void)
   CU_ASSERT(worst <= 1e-14);
 }
 
-/* ---- derivatives in the coefficients ---- */
-
-enum { NOUT = 10 };
-
-typedef struct dctx {
-  ro_route r;
-  double s;
-  int side;
-} dctx;
-
-static void scaled(const ro_route *r, const ro_geom *g, double *out)
-{
-  double R = r->R, l0 = r->l0, ph = r->H / (2 * r->b0);
-  out[0] = g->k * R, out[1] = g->dk * R * l0, out[2] = g->ddk * R * l0 * l0;
-  out[3] = g->psi * R / l0, out[4] = g->y * R / (l0 * l0);
-  out[5] = g->h / r->H, out[6] = g->dh * l0 / r->H;
-  out[7] = g->phi / ph, out[8] = g->dphi * l0 / ph, out[9] = g->ddphi * l0 * l0 / ph;
-}
-
-static int geom_of_A(void *p, const double *A, double *out)
-{
-  dctx *c = p;
-  memcpy(c->r.curve.A, A, sizeof(double) * (size_t)c->r.curve.ncoef);
-  ro_geom g;
-  ro_route_eval(&c->r, c->s, c->side, &g);
-  scaled(&c->r, &g, out);
-  return 0;
-}
-
-/* A spline route on the knots KN (or n uniform ones) with perturbed coefficients. */
-static ro_route spline_route(ro_int n, const double *knots)
-{
-  ro_curve c;
-  ro_curve_spline(n, knots, &c, NULL);
-  for (ro_int i = 0; i < c.ncoef; i++) c.A[i] += tk_rand(-0.1, 0.1);
-  return ro_route_make(600.0, 0.15, 142.15, c);
-}
-
-/* ro_route_eval_dA against central differences: every field, random points of the
- * route and every knot from both sides, uniform (4, 8, 12 knots) and non-uniform. */
-static void test_dA(void)
-{
-  tk_seed(23);
-  double worst_all = 0.0;
-  for (int t = 0; t < 4; t++) {
-    dctx c;
-    c.r = t < 3 ? spline_route(4 * (t + 1), NULL) : spline_route(7, KN);
-    ro_int p = c.r.curve.ncoef;
-    for (int k = 0; k < 30 + 2 * (int)c.r.curve.nknot; k++) {
-      if (k < 30)
-        c.s = tk_rand(-10.0, ro_route_length(&c.r) + 20.0), c.side = 1;
-      else
-        c.s = c.r.Ls + c.r.l0 * c.r.curve.knot[(k - 30) / 2], c.side = k % 2 ? 1 : -1;
-      ro_geom dg[RO_MAX_COEF];
-      double J[NOUT * RO_MAX_COEF], A[RO_MAX_COEF], worst;
-      ro_route_eval_dA(&c.r, c.s, c.side, dg);
-      for (ro_int i = 0; i < p; i++) scaled(&c.r, &dg[i], J + NOUT * i);
-      memcpy(A, c.r.curve.A, sizeof(double) * (size_t)p);
-      CU_ASSERT_EQUAL(tk_check_jacobian(geom_of_A, &c, NOUT, p, A, J, NULL, 1e-6, 1e-6, 1e-8,
-                                        &worst, "spline d geom / dA"), 0);
-      memcpy(c.r.curve.A, A, sizeof(double) * (size_t)p);
-      worst_all = fmax(worst_all, worst);
-    }
-  }
-  printf("\n    worst relative difference of d geom/dA %.2e ", worst_all);
-}
-
-/* ro_route_cant_d2A against central differences of w . d(phi, dphi, ddphi)/dA
- * (Richardson-extrapolated, as test_hessian's polynomial check), relative to the
- * largest entry. */
-static void test_cant_d2A(void)
-{
-  tk_seed(24);
-  ro_route r = spline_route(7, KN);
-  ro_int na = r.curve.ncoef;
-  double worst = 0.0;
-  for (int t = 0; t < 8; t++) {
-    double s = r.Ls + (t == 7 ? r.l0 : tk_rand(0, 1) * r.l0), hs = 1e-4;
-    int side = t == 7 ? -1 : 1;
-    double w[3] = {tk_rand(-1, 1), tk_rand(-1, 1) * 100, tk_rand(-1, 1) * 1e4};
-    double H[RO_MAX_COEF * RO_MAX_COEF] = {0}, Hmax = 0.0, g[4][RO_MAX_COEF];
-    CU_ASSERT_EQUAL(ro_route_cant_d2A(&r, s, side, w, H), 1);
-    for (ro_int k = 0; k < na * na; k++) Hmax = fmax(Hmax, fabs(H[k]));
-    for (ro_int j = 0; j < na; j++) {
-      double a0 = r.curve.A[j];
-      for (int sg = 0; sg < 4; sg++) {
-        ro_geom dg[RO_MAX_COEF];
-        r.curve.A[j] = a0 + ((sg & 1) ? -1 : 1) * (sg < 2 ? hs : 0.5 * hs);
-        ro_route_eval_dA(&r, s, side, dg);
-        for (ro_int i = 0; i < na; i++)
-          g[sg][i] = w[0] * dg[i].phi + w[1] * dg[i].dphi + w[2] * dg[i].ddphi;
-      }
-      r.curve.A[j] = a0;
-      for (ro_int i = 0; i < na; i++) {
-        double d1 = (g[0][i] - g[1][i]) / (2 * hs), d2 = (g[2][i] - g[3][i]) / hs;
-        worst = fmax(worst, fabs(H[i + na * j] - (4.0 * d2 - d1) / 3.0) / Hmax);
-      }
-    }
-  }
-  printf("\n    worst relative error %.2e ", worst);
-  CU_ASSERT(worst <= 1e-7);
-}
-
 /* ---- rejections ---- */
 
 static int rejects(const ro_bc_cond *cond, ro_int n, const ro_curve *c, const char *part)
@@ -317,8 +213,6 @@ int main(void)
   CU_TestInfo tests[] = {
       {"ramp f = x reproduced", test_ramp},
       {"Bloss through the boundary conditions", test_bloss_through_bc},
-      {"derivatives in A against central differences", test_dA},
-      {"cant Hessian in A", test_cant_d2A},
       {"rejected conditions and knots", test_rejections},
       {"problem-file keys", test_problem_keys},
       CU_TEST_INFO_NULL};
