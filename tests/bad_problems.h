@@ -72,7 +72,7 @@ static const bad_problem bad_problems[] = {
     {OK "[curve]\ndegree = 9.5\n", "degree", "degree", "is not an integer"},
     {OK "[curve]\ndegree = 10\n", "degree", "degree", "has no standard curve"},
     {OK "[curve]\nfamily = standard\ndegree = 8\n", "degree", "degree", "needs an odd degree"},
-    {OK "[curve]\nfamily = spline\n", "family", "family", "is not allowed (allowed: polynomial"},
+    {OK "[curve]\nfamily = spiral\n", "family", "family", "is not allowed (allowed: polynomial"},
     {OK "[curve]\nfamily = bloss\ndegree = 9\n", "degree", "degree", "not used by family = bloss"},
     {OK "[curve]\ninitial = best\n", "initial", "initial", "is not allowed (allowed: standard, parabola, coefficients)"},
     {OK "[curve]\ninitial = coefficients\nA11 = 0.5\n", "A11", "A11", "above the degree n = 9 (allowed A3 .. A9)"},
