@@ -36,6 +36,7 @@ ro_tests += [['util', ['test_util.c'], 'fast', 'public']]
 ro_tests += [['geometry', ['test_geometry.c'], 'fast', 'public']]
 ro_tests += [['bc', ['test_bc.c'], 'fast', 'public']]
 ro_tests += [['setout', ['test_setout.c', 'pkit.c'], 'fast', 'public']]
+ro_tests += [['spline', ['test_spline.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['contact', ['test_contact.c'], 'fast', 'public']]
 ro_tests += [['contact_smooth', ['test_contact_smooth.c'], 'fast', 'public']]
 
@@ -65,6 +66,7 @@ ro_tests += [['profile_cli', ['test_profile_cli.c', 'pkit.c'], 'fast', 'public']
 # --- transcription and NLP (issue 4) ----------------------------------------
 ro_tests += [['colloc', ['test_colloc.c'], 'fast', 'internal']]
 ro_tests += [['design', ['test_design.c'], 'fast', 'public']]
+ro_tests += [['spline_solve', ['test_spline_solve.c'], 'fast', 'public']]
 ro_tests += [['refine', ['test_refine.c'], 'fast', 'internal']]
 # refine_case2 (slow): case 2 refined to mesh_tol; covered by refine (the refinement
 # loop to mesh_tol on abs-sine, every scheme; warm starts on case 2).

@@ -12,5 +12,6 @@ ro_sources += files(
   'route_da.c',
   'setout.c',
   'shape.c',
+  'spline.c',
   'standard.c',
 )

@@ -33,7 +33,9 @@ static ro_status read_solve(const char *dir, const ro_plot_options *opt, plot_ct
   char status[64];
   ro_status st = ro_solve_dir_load(dir, opt->problem, &c->p, &c->curve[CV_INITIAL],
                                    &c->curve[CV_OPTIMUM], status, sizeof status, err);
-  if (st == RO_OK) st = ro_curve_parabola(c->p.route.curve.degree, &c->curve[CV_PARABOLA], err);
+  const ro_curve *pc = &c->p.route.curve;
+  int n = pc->family == RO_FAM_POLY ? pc->degree : 3;  /* the spline: the 3rd-degree parabola */
+  if (st == RO_OK) st = ro_curve_parabola(n, &c->curve[CV_PARABOLA], err);
   snprintf(c->title, sizeof c->title, "%.80s (%.40s)", c->p.name, status);
   return st;
 }

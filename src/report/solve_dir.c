@@ -7,14 +7,17 @@
 #include <stdio.h>
 #include <string.h>
 
-/* Coefficients object {"A3": ...} into a POLY curve of degree n. */
-static ro_status json_curve(const cJSON *o, const char *key, int n, ro_curve *c, ro_error *err)
+/* Coefficients object {"A3": ...} or {"c1": ...} into a copy of the problem's curve pc
+ * (polynomial or spline: the names of ro_curve_coef_name). */
+static ro_status json_curve(const cJSON *o, const char *key, const ro_curve *pc, ro_curve *c,
+                            ro_error *err)
 {
-  ro_status st = ro_curve_init(c, RO_FAM_POLY, n, 0.0, err);
+  ro_status st = RO_OK;
+  *c = *pc;
   const cJSON *a = cJSON_GetObjectItemCaseSensitive(o, key);
   for (ro_int i = 0; st == RO_OK && i < c->ncoef; i++) {
     char name[16];
-    snprintf(name, sizeof name, "A%d", (int)i + 3);
+    ro_curve_coef_name(pc, i, name, sizeof name);
     const cJSON *v = cJSON_GetObjectItemCaseSensitive(a, name);
     if (!cJSON_IsNumber(v)) return ro_error_set(err, RO_ERR_INPUT, "summary.json: %s.%s: missing", key, name);
     c->A[i] = v->valuedouble;
@@ -38,9 +41,9 @@ static ro_status load_problem(const cJSON *o, const char *path, const char *prob
     return ro_error_set(err, err->status, "%s (the problem file named by \"file\" in %s; give "
                         "it with --problem FILE)", msg, path);
   }
-  if (st == RO_OK && p->route.curve.family != RO_FAM_POLY)
-    st = ro_error_set(err, RO_ERR_UNSUPPORTED, "%s: only the polynomial family has an optimum "
-                      "(family %s)", pf, ro_family_name(p->route.curve.family));
+  if (st == RO_OK && !ro_curve_has_coeffs(&p->route.curve))
+    st = ro_error_set(err, RO_ERR_UNSUPPORTED, "%s: only the polynomial and spline families "
+                      "have an optimum (family %s)", pf, ro_family_name(p->route.curve.family));
   return st;
 }
 
@@ -53,9 +56,9 @@ ro_status ro_solve_dir_load(const char *dir, const char *problem, ro_problem *p,
   cJSON *o = NULL;
   ro_status st = ro_json_read_(path, &o, err);
   if (st == RO_OK) st = load_problem(o, path, problem, p, err);
-  int n = st == RO_OK ? p->route.curve.degree : 0;
-  if (st == RO_OK && initial) st = json_curve(o, "initial_coefficients", n, initial, err);
-  if (st == RO_OK && optimum) st = json_curve(o, "coefficients", n, optimum, err);
+  if (st == RO_OK && initial)
+    st = json_curve(o, "initial_coefficients", &p->route.curve, initial, err);
+  if (st == RO_OK && optimum) st = json_curve(o, "coefficients", &p->route.curve, optimum, err);
   const cJSON *s = cJSON_GetObjectItemCaseSensitive(o, "status");
   if (status && nstatus) snprintf(status, nstatus, "%s", cJSON_IsString(s) ? s->valuestring : "?");
   cJSON_Delete(o);
