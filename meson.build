@@ -52,7 +52,8 @@ sundials_dep = declare_dependency(dependencies: [
 
 gsl_dep = dependency('gsl')
 
-ro_deps = [m_dep, ipopt_dep, inih_dep, cjson_dep, klu_dep, cxsparse_dep,
+thread_dep = dependency('threads')
+ro_deps = [m_dep, thread_dep, ipopt_dep, inih_dep, cjson_dep, klu_dep, cxsparse_dep,
            sundials_dep, gsl_dep]
 
 # include/ (the public headers, and the generated railopt/version.h in the build tree)

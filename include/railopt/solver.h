@@ -160,9 +160,35 @@ ro_status ro_solver_solve(const ro_nlp *nlp, const ro_solver_settings *set, doub
                           ro_progress_fn progress, void *progress_ctx, ro_solve_info *info,
                           ro_error *err);
 
-/** Ask a running solve to stop at its next iteration (async-signal-safe: for SIGINT
- *  handlers).  The solve then ends with RO_SOLVE_INTERRUPTED. */
+/** Ask a running solve to stop (async-signal-safe: for SIGINT handlers).  The flag, and
+ *  the time limit, are checked in the intermediate callback (after each iteration) and at
+ *  the start of every evaluation callback (f, g, their derivatives, the Hessian), which
+ *  then fail so that Ipopt returns at once; the solve ends with RO_SOLVE_INTERRUPTED
+ *  (RO_SOLVE_TIME_LIMIT), never an evaluation error (docs/collocation.md section 9.2).
+ *  Time spent inside the linear solver (MUMPS), where no callback runs, still delays the
+ *  stop: ro_solver_snapshot_get lets another thread act without waiting for it. */
 void ro_solver_request_stop(void);
+
+/** The latest iterate of the running (or last) solve of the process: what
+ *  ro_solver_snapshot_get copies out (docs/collocation.md section 9.2). */
+typedef struct ro_solver_snapshot {
+  long solves;       /**< ro_solver_solve calls started so far (0: no iterate yet) */
+  int running;       /**< 1 between the start of a solve and its return */
+  ro_int n;          /**< variables of the NLP the iterate belongs to */
+  int iter;          /**< the iterate follows this iteration of its solve (0: its
+                          starting point) */
+  int iterations;    /**< Ipopt iterations done by all solves of the process so far */
+  double elapsed;    /**< wall time since the start of the running (or last) solve, s */
+  double time_limit; /**< that solve's time limit, s (0: none) */
+} ro_solver_snapshot;
+
+/** Copy the snapshot into *s and the first min(nx, s->n) variables of its iterate into x
+ *  (may be NULL), under a mutex: safe from any thread while another solves.  The iterate
+ *  is the starting point, then the x of the last gradient evaluation, which Ipopt makes
+ *  at each point it accepts (so in the restoration phase it stays at the point before
+ *  it).  One snapshot per process: with solves running in several threads at once it is
+ *  that of whichever recorded last. */
+void ro_solver_snapshot_get(ro_solver_snapshot *s, double *x, ro_int nx);
 
 /** Recompute the KKT residuals of a point (unscaled): primal = max violation of
  *  constraints and bounds, dual = max |grad f + J^T mult_g - mult_xl + mult_xu|,

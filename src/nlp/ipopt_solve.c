@@ -2,10 +2,13 @@
  * docs/collocation.md section 9).  Ipopt's enums stay in this file. */
 #include "railopt/solver.h"
 #include "railopt/alloc.h"
+#include "nlp/snapshot_impl.h"
 
 #include <IpStdCInterface.h>
+#include <errno.h>
 #include <math.h>
 #include <signal.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,7 +16,9 @@
 
 #define IPOPT_INF 1e20 /* Ipopt's "no bound" is any |bound| >= 1e19 */
 
-static volatile sig_atomic_t stop_requested = 0;
+/* Atomic (lock-free, so async-signal-safe): set from a SIGINT handler of another thread
+ * while the solve runs in a worker (docs/collocation.md 9.2). */
+static atomic_int stop_requested = 0;
 
 void ro_solver_request_stop(void) { stop_requested = 1; }
 
@@ -26,6 +31,8 @@ typedef struct ctx {
   void *progress_ctx;
   double t0;         /* start of the solve */
   int stop_reason;   /* 0 none, 1 interrupted, 2 time limit, 3 divergence guard */
+  int in_callback;   /* 1: the stop was found in an evaluation callback */
+  int next_iter;     /* the iteration an accepted point follows (the snapshot's iter) */
   char why[96];      /* what stopped it (the guard's rule) */
 } ctx;
 
@@ -36,11 +43,44 @@ static double now(void)
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The test hook RAILOPT_TEST_STALL=SECONDS (docs/testing.md): the gradient callback
+ * after iteration RO_STALL_ITER of the process's first solve that gets there sleeps that
+ * long, ignoring the stop flag and signals, as a long MUMPS factorisation does. */
+#define RO_STALL_ITER 1
+static double stall_s = -1.0; /* -1: not read yet; 0: no stall (or done) */
+
+static void stall_read(void)
+{
+  if (stall_s >= 0) return;
+  const char *e = getenv("RAILOPT_TEST_STALL");
+  stall_s = e ? fmax(0.0, atof(e)) : 0.0;
+}
+
+static void stall(const ctx *c)
+{
+  if (!(stall_s > 0) || c->next_iter < RO_STALL_ITER) return;
+  struct timespec t = {(time_t)stall_s, (long)(1e9 * (stall_s - floor(stall_s)))}, left;
+  stall_s = 0.0;
+  while (nanosleep(&t, &left) != 0 && errno == EINTR) t = left;
+}
+
+/* 1 if the solve must stop now (a Ctrl-C or the time limit), found in a callback: the
+ * callback then fails, so that Ipopt returns (docs/collocation.md 9.2). */
+static int stop_now(ctx *c)
+{
+  if (c->stop_reason == 1 || c->stop_reason == 2) return 1;
+  if (stop_requested) c->stop_reason = 1;
+  else if (c->set->time_limit > 0 && now() - c->t0 > c->set->time_limit) c->stop_reason = 2;
+  c->in_callback = c->stop_reason != 0;
+  return c->in_callback;
+}
+
 static Bool cb_f(Index n, Number *x, Bool new_x, Number *f, UserDataPtr u)
 {
   ctx *c = u;
   double t = now();
   (void)n;
+  if (stop_now(c)) return FALSE;
   int r = c->nlp->eval_f(c->nlp->data, x, new_x, f);
   c->info->n_f++;
   c->info->t_callbacks += now() - t;
@@ -51,7 +91,9 @@ static Bool cb_grad(Index n, Number *x, Bool new_x, Number *g, UserDataPtr u)
 {
   ctx *c = u;
   double t = now();
-  (void)n;
+  ro_snapshot_point_(x, n, c->next_iter); /* Ipopt asks for gradients at accepted points */
+  stall(c);
+  if (stop_now(c)) return FALSE;
   int r = c->nlp->eval_grad_f(c->nlp->data, x, new_x, g);
   c->info->n_grad++;
   c->info->t_callbacks += now() - t;
@@ -63,6 +105,7 @@ static Bool cb_g(Index n, Number *x, Bool new_x, Index m, Number *g, UserDataPtr
   ctx *c = u;
   double t = now();
   (void)n, (void)m;
+  if (stop_now(c)) return FALSE;
   int r = c->nlp->eval_g(c->nlp->data, x, new_x, g);
   c->info->n_g++;
   c->info->t_callbacks += now() - t;
@@ -75,6 +118,7 @@ static Bool cb_jac(Index n, Number *x, Bool new_x, Index m, Index nele, Index *i
   ctx *c = u;
   double t = now();
   (void)n, (void)m, (void)nele;
+  if (val && stop_now(c)) return FALSE;
   int r = val ? c->nlp->eval_jac(c->nlp->data, x, new_x, val)
               : c->nlp->jac_structure(c->nlp->data, irow, jcol);
   if (val) c->info->n_jac++;
@@ -89,7 +133,7 @@ static Bool cb_hess(Index n, Number *x, Bool new_x, Number obj_factor, Index m, 
   ctx *c = u;
   double t = now();
   (void)n, (void)m, (void)nele;
-  if (!c->nlp->eval_hess) return FALSE;
+  if (!c->nlp->eval_hess || (val && stop_now(c))) return FALSE;
   int r = val ? c->nlp->eval_hess(c->nlp->data, x, new_x, obj_factor, lam, new_lam, val)
               : c->nlp->hess_structure(c->nlp->data, irow, jcol);
   double dt = now() - t;
@@ -110,6 +154,8 @@ static Bool cb_iter(Index alg_mod, Index iter, Number obj, Number inf_pr, Number
   int kept = info->hist && info->nhist < RO_SOLVER_HISTORY; /* the guard reads the history */
   if (kept) info->hist[info->nhist++] = it;
   info->iterations = iter;
+  c->next_iter = iter + 1;
+  ro_snapshot_iter_(iter);
   info->inf_pr = inf_pr;
   info->inf_du = inf_du;
   if (c->progress) c->progress(c->progress_ctx, &it);
@@ -186,6 +232,8 @@ static ro_status set_options(IpoptProblem p, const ro_nlp *nlp, const ro_solver_
 
 static ro_solve_status map_status(int st, int stop_reason)
 {
+  if ((stop_reason == 1 || stop_reason == 2) && st != 0 && st != 1) /* not converged */
+    return stop_reason == 2 ? RO_SOLVE_TIME_LIMIT : RO_SOLVE_INTERRUPTED;
   switch (st) {
   case 0: return RO_SOLVE_CONVERGED;
   case 1: return RO_SOLVE_ACCEPTABLE;
@@ -201,6 +249,12 @@ static ro_solve_status map_status(int st, int stop_reason)
   case -13: return RO_SOLVE_EVAL_ERROR;
   default: return RO_SOLVE_ERROR;
   }
+}
+
+/* What a callback found (ctx.stop_reason 1 or 2), for the status name. */
+static const char *stop_words(int reason)
+{
+  return reason == 2 ? "time limit, found in a callback" : "interrupted, found in a callback";
 }
 
 static const char *ipopt_status_name(int st)
@@ -316,9 +370,11 @@ ro_status ro_solver_solve(const ro_nlp *nlp, const ro_solver_settings *set, doub
   ro_status st = create_problem(nlp, w, &p, err);
   if (st == RO_OK) st = set_options(p, nlp, set, err);
   if (st == RO_OK) st = set_scaling(p, nlp, x, w, info, err);
+  ctx c = {nlp, set, info, progress, progress_ctx, now(), 0, 0, 0, ""};
+  if (st == RO_OK) st = ro_snapshot_begin_(x, n, c.t0, set->time_limit, err);
   if (st == RO_OK) {
-    ctx c = {nlp, set, info, progress, progress_ctx, now(), 0, ""};
     stop_requested = 0;
+    stall_read();
     SetIntermediateCallback(p, cb_iter);
     double obj = NAN;
     int ist = IpoptSolve(p, x, g, &obj, mg, ml, mu, &c);
@@ -326,9 +382,11 @@ ro_status ro_solver_solve(const ro_nlp *nlp, const ro_solver_settings *set, doub
     info->t_solver = info->t_total - info->t_callbacks;
     info->ipopt_status = ist;
     snprintf(info->ipopt_status_name, sizeof info->ipopt_status_name, "%s%s%s%s",
-             ipopt_status_name(ist), c.stop_reason == 3 ? " (" : "",
-             c.stop_reason == 3 ? c.why : "", c.stop_reason == 3 ? ")" : "");
+             ipopt_status_name(ist), c.stop_reason == 3 || c.in_callback ? " (" : "",
+             c.stop_reason == 3 ? c.why : c.in_callback ? stop_words(c.stop_reason) : "",
+             c.stop_reason == 3 || c.in_callback ? ")" : "");
     info->status = map_status(ist, c.stop_reason);
+    ro_snapshot_end_(info->iterations);
     info->obj = obj;
     finish_info(nlp, x, mg, ml, mu, info);
   }

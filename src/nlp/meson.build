@@ -6,4 +6,5 @@ ro_sources += files(
   'ipopt_solve.c',
   'kkt.c',
   'settings.c',
+  'snapshot.c',
 )

@@ -1,17 +1,20 @@
 /* The one allocator (alloc.h), with a failure-injection counter for tests. */
 #include "railopt/alloc.h"
 
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
-static long fail_at = -1;  /* allocation index that starts failing, -1 = never */
-static long n_alloc = 0;   /* allocations since the last ro_alloc_fail_after() */
+/* Atomic: the CLI's watchdog allocates beside a running solve (docs/collocation.md 9.2). */
+static atomic_long fail_at = -1;  /* allocation index that starts failing, -1 = never */
+static atomic_long n_alloc = 0;   /* allocations since the last ro_alloc_fail_after() */
 
 static int injected_failure(void)
 {
-  long k = n_alloc++;
-  return fail_at >= 0 && k >= fail_at;
+  long k = atomic_fetch_add(&n_alloc, 1);
+  long f = atomic_load(&fail_at);
+  return f >= 0 && k >= f;
 }
 
 void *ro_malloc(size_t n)
