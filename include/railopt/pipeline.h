@@ -245,6 +245,19 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
                           ro_progress_fn progress, void *progress_ctx, ro_design_result *res,
                           ro_error *err);
 
+/** The result of a design solve of p (with options opt) that another thread is still
+ *  running and that will not be waited for (the CLI's watchdog, docs/cli.md "Ctrl-C and
+ *  time_limit"): the curve of the solver's latest iterate (ro_solver_snapshot_get; the
+ *  starting curve if it has none), its boundary-condition residuals and its CVODES
+ *  re-simulation (sim_opt, objective_sim), status `status` (not converged), the
+ *  iterations done so far, and why[] in info.ipopt_status_name.  What needs the running
+ *  solve's transcription is NaN, not computed: the collocation objective and checks, the
+ *  KKT figures, the estimates, the starting curve's simulation.  Reads only p and opt, so
+ *  it is safe beside the running solve; returns as ro_design_solve. */
+ro_status ro_design_result_snapshot(const ro_problem *p, const ro_design_options *opt,
+                                    ro_solve_status status, const char *why,
+                                    ro_design_result *res, ro_error *err);
+
 /** The initial point v of the first transcription c of ro_ocp_solve. */
 typedef ro_status (*ro_ocp_init_fn)(void *ctx, ro_colloc *c, double *v, ro_error *err);
 

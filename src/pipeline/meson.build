@@ -7,6 +7,7 @@ ro_sources += files(
   'solve_check.c',
   'solve_mesh.c',
   'solve_ocp.c',
+  'solve_snapshot.c',
   'warm.c',
   'shoot.c',
   'shoot_eval.c',

@@ -47,7 +47,7 @@ static ro_status start_curve(solve_ctx *c, ro_design_result *res, ro_error *err)
   return RO_OK;
 }
 
-static ro_status setup(solve_ctx *c, ro_design_result *res, ro_error *err)
+ro_status ro_solve_setup(solve_ctx *c, ro_design_result *res, ro_error *err)
 {
   const ro_problem *p = c->p;
   ro_status st = ro_problem_model(p, &c->model, err);
@@ -259,7 +259,7 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
   c.mesh = &p->mesh, c.solver = &p->solver, c.kind = p->objective.kind;
   c.warm = opt ? opt->warm : NULL, c.warm_mesh = opt ? opt->warm_mesh : 0;
   double t0 = now(), t = t0;
-  ro_status st = setup(&c, res, err);
+  ro_status st = ro_solve_setup(&c, res, err);
   res->t_setup = now() - t, t = now();
   if (st == RO_OK) st = guess_sim(&c, res, err);
   res->t_guess = now() - t, t = now();

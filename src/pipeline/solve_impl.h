@@ -38,6 +38,10 @@ typedef struct solve_ctx {
 /* The last NLP's band for the settings of c (solve_mesh.c). */
 double ro_solve_band_final(const solve_ctx *c);
 
+/* The model, the starting curve and its boundary conditions of c->p (and c->warm) into
+ * c, the starting coefficients into res (solve.c). */
+ro_status ro_solve_setup(solve_ctx *c, ro_design_result *res, ro_error *err);
+
 /* The Hessian of the current transcription as the solver settings ask (solve_mesh.c). */
 ro_status ro_solve_set_hessian(solve_ctx *c, ro_error *err);
 

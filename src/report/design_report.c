@@ -156,7 +156,7 @@ static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
   ro_json_add_num_(root, "objective_initial_simulated", r->objective_init_sim);
   ro_json_add_num_(root, "qf1", is_qf1(p) ? r->objective : NAN); /* QF1 only if it is the objective */
   ro_json_add_num_(root, "qf1_simulated", r->sim_opt.ok ? r->sim_opt.qf1 : NAN);
-  ro_json_add_num_(root, "qf1_initial_simulated", r->sim_init.qf1);
+  ro_json_add_num_(root, "qf1_initial_simulated", r->sim_init.ok ? r->sim_init.qf1 : NAN);
   ro_json_add_coeffs_(root, "coefficients", r->A, r->ncoef);
   ro_json_add_coeffs_(root, "initial_coefficients", r->A0, r->ncoef);
   cJSON *bc = cJSON_AddObjectToObject(root, "bc_residuals");
