@@ -107,4 +107,24 @@ void cli_stdout_restore(int saved);
 /** Finish the output of cli_output_open(): commit the file (or flush stdout). */
 ro_status cli_output_close(FILE *fp, ro_afile *af, ro_error *err);
 
+/** Seconds the watchdog waits for a solve that was interrupted, or that passed its
+ *  time limit, to return by itself (docs/cli.md, "Ctrl-C and time_limit"). */
+#define CLI_WATCH_GRACE 2.0
+
+/** Run fn(arg) in a worker thread; the main thread waits, with Ctrl-C asking the solve to
+ *  stop (ro_solver_request_stop) and a second Ctrl-C ending the process.  Returns 0 once
+ *  fn has returned, or RO_SOLVE_INTERRUPTED (RO_SOLVE_TIME_LIMIT) when, CLI_WATCH_GRACE
+ *  seconds after a Ctrl-C (past the running Ipopt solve's time limit), it still has not:
+ *  then why[len] says so, fn is still running, and the caller reports from the solver's
+ *  snapshot (ro_design_result_snapshot), touching nothing fn writes, and ends with
+ *  cli_watch_exit. */
+int cli_watch(void (*fn)(void *), void *arg, char *why, size_t len);
+
+/** Wall-clock time, s (CLOCK_MONOTONIC). */
+double cli_now(void);
+
+/** End the process with exit code rc (3 if standard output could not be written) without
+ *  running exit handlers, which would tear down what the abandoned solve still uses. */
+_Noreturn void cli_watch_exit(int rc);
+
 #endif

@@ -54,8 +54,10 @@ static const char usage[] =
     "Exit status: 0 converged (and polished), 1 not converged or verification failed,\n"
     "2 bad input (also a problem --polish cannot shoot: path bounds, other objectives),\n"
     "3 input/output or internal error (also an output folder that cannot be written,\n"
-    "found before solving, and a failed write to standard output).  Ctrl-C stops Ipopt\n"
-    "cleanly at its next iteration; the last iterate is written, marked not converged.\n";
+    "found before solving, and a failed write to standard output).  Ctrl-C, and\n"
+    "[solver] time_limit, stop Ipopt; if it is still busy 2 s later (inside one long\n"
+    "iteration) the last iterate is written without waiting: marked not converged,\n"
+    "exit 1.  A second Ctrl-C ends at once.\n";
 
 static void on_sigint(int sig)
 {
@@ -175,10 +177,13 @@ static void print_report(const ro_problem *p, const ro_design_result *r)
   printf("  CVODES re-simulation: %s; max|a_b| %.4g m/s^2, max|u| %.4g m, min N %.4g N, max Y/Q %.3g\n",
          r->sim_opt.ok ? "completed" : r->sim_opt.message, r->sim_opt.max_abs_ab,
          r->sim_opt.max_abs_u, r->sim_opt.min_wheel_load, r->sim_opt.max_yq);
-  printf("NLP         %d variables, %d constraints, %d Jacobian and %d Hessian nonzeros\n",
-         r->sizes.nvar, r->sizes.ncon, r->sizes.nnz_jac, r->sizes.nnz_hess);
+  if (r->sizes.ncon > 0)
+    printf("NLP         %d variables, %d constraints, %d Jacobian and %d Hessian nonzeros\n",
+           r->sizes.nvar, r->sizes.ncon, r->sizes.nnz_jac, r->sizes.nnz_hess);
+  else printf("NLP         %d variables (the solve did not return: no more known)\n", r->sizes.nvar);
+  int fallback = strcmp(r->hessian_used, "exact") != 0 && strcmp(r->hessian_used, "not known") != 0;
   printf("Hessian     %s%s\n", r->hessian_used, p->solver.hessian == RO_HESSIAN_EXACT &&
-         strcmp(r->hessian_used, "exact") != 0 ? " (no analytic second derivatives of the "
+         fallback ? " (no analytic second derivatives of the "
          "model: hessian = exact falls back to central differences of the Jacobian)" : "");
   printf("timings/s   setup %.3f, initial simulation %.3f, transcription %.3f, Ipopt %.3f\n"
          "            (callbacks %.3f of which Hessian %.3f; Ipopt and linear solver %.3f),\n"
@@ -337,6 +342,73 @@ static int refuse_ignored(int check, int study, int json, const char *out, int p
   return CLI_GO;
 }
 
+/* The solve of `railopt solve`, run by the worker thread (cli_watch); static, since a
+ * worker the watchdog gave up on still writes into it. */
+static struct {
+  const ro_problem *p;
+  ro_design_options opt;
+  ro_progress_fn progress;
+  void *progress_ctx;
+  ro_design_result r;
+  ro_error err;
+  ro_status st;
+} run;
+
+static void run_solve(void *unused)
+{
+  (void)unused;
+  run.st = ro_design_solve(run.p, &run.opt, run.progress, run.progress_ctx, &run.r, &run.err);
+}
+
+/* The outputs of a solve r: files (summary.json last), the polish, the report; r cleared. */
+static int finish(const ro_problem *p, ro_design_result *r, const char *dir, int json,
+                  int polish, int quiet)
+{
+  ro_error err;
+  ro_design_result pol;
+  memset(&pol, 0, sizeof pol);
+  ro_status wst = ro_design_write_files(dir, r, &err);  /* summary.json last */
+  if (wst == RO_OK && r->warm) wst = ro_warm_start_write(dir, r->warm, &err);
+  if (wst == RO_OK) wst = ro_design_write_summary(dir, p, r, &err);
+  int conv = r->converged && r->sim_opt.ok, prc = CLI_EXIT_OK, polished = 0;
+  if (wst == RO_OK && polish && conv) {
+    prc = run_polish(p, r, dir, quiet, &pol);
+    polished = prc == CLI_EXIT_OK;
+  }
+  if (json) {
+    char *txt = ro_design_json(p, r, polished ? &pol : NULL);
+    if (txt) printf("%s\n", txt);
+    ro_free(txt);
+  } else {
+    print_report(p, r);
+    printf("outputs     %s/{summary.json,solution.csv,simulation.csv,history.csv}\n", dir);
+    if (polished) print_polish(r, &pol, dir);
+    if (polish && !conv) printf("polish      skipped: the collocation did not converge\n");
+  }
+  int ok = conv && (!polish || (polished && pol.converged && pol.sim_opt.ok));
+  ro_design_result_clear(r);
+  ro_design_result_clear(&pol);
+  if (wst != RO_OK) return cli_fail(&err);
+  if (prc != CLI_EXIT_OK) return prc;
+  return ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
+}
+
+/* The watchdog gave up on the worker (status st, why): the outputs from the solver's
+ * snapshot of the last iterate, built from the read-only problem only. */
+static int report_abandoned(const ro_problem *p, const ro_design_options *opt, int st,
+                            const char *why, double t0, const char *dir, int json, int polish)
+{
+  ro_design_result r;
+  ro_error err;
+  fprintf(stderr, "railopt solve: %s: writing the last iterate\n", why);
+  if (ro_design_result_snapshot(p, opt, (ro_solve_status)st, why, &r, &err) != RO_OK) {
+    ro_design_result_clear(&r);
+    return cli_fail(&err);
+  }
+  r.t_total = cli_now() - t0;
+  return finish(p, &r, dir, json, polish, 1);
+}
+
 int cli_cmd_solve(int argc, char **argv)
 {
   const char *pos[8], *out = NULL, *veh = NULL, *warm_dir = NULL, *cols_text = NULL;
@@ -375,42 +447,18 @@ int cli_cmd_solve(int argc, char **argv)
     return cli_fail(&err);                                               /* before solving */
   ro_warm_start *warm = NULL;
   if (warm_dir && ro_warm_start_load(warm_dir, &warm, &err) != RO_OK) return cli_fail(&err);
-  ro_design_options dopt = {.warm = warm, .warm_mesh = 1};
-  signal(SIGINT, on_sigint);
-  ro_design_result r, pol;
-  memset(&pol, 0, sizeof pol);
+  run.p = &p, run.opt = (ro_design_options){.warm = warm, .warm_mesh = 1};
+  run.progress = quiet || !p.solver.progress ? NULL : progress, run.progress_ctx = stderr;
+  char why[96];
+  double t0 = cli_now();
   int saved = cli_stdout_divert();
-  ro_status st = ro_design_solve(&p, &dopt, quiet || !p.solver.progress ? NULL : progress,
-                                 stderr, &r, &err);
+  int gave_up = cli_watch(run_solve, NULL, why, sizeof why);
   cli_stdout_restore(saved);
-  signal(SIGINT, SIG_DFL);
+  if (gave_up) cli_watch_exit(report_abandoned(&p, &run.opt, gave_up, why, t0, dir, json, polish));
   ro_warm_start_free(warm);
-  if (st != RO_OK) {
-    ro_design_result_clear(&r);
-    return cli_fail(&err);
+  if (run.st != RO_OK) {
+    ro_design_result_clear(&run.r);
+    return cli_fail(&run.err);
   }
-  ro_status wst = ro_design_write_files(dir, &r, &err);  /* summary.json last */
-  if (wst == RO_OK && r.warm) wst = ro_warm_start_write(dir, r.warm, &err);
-  if (wst == RO_OK) wst = ro_design_write_summary(dir, &p, &r, &err);
-  int conv = r.converged && r.sim_opt.ok, prc = CLI_EXIT_OK, polished = 0;
-  if (wst == RO_OK && polish && conv) {
-    prc = run_polish(&p, &r, dir, quiet, &pol);
-    polished = prc == CLI_EXIT_OK;
-  }
-  if (json) {
-    char *txt = ro_design_json(&p, &r, polished ? &pol : NULL);
-    if (txt) printf("%s\n", txt);
-    ro_free(txt);
-  } else {
-    print_report(&p, &r);
-    printf("outputs     %s/{summary.json,solution.csv,simulation.csv,history.csv}\n", dir);
-    if (polished) print_polish(&r, &pol, dir);
-    if (polish && !conv) printf("polish      skipped: the collocation did not converge\n");
-  }
-  int ok = conv && (!polish || (polished && pol.converged && pol.sim_opt.ok));
-  ro_design_result_clear(&r);
-  ro_design_result_clear(&pol);
-  if (wst != RO_OK) return cli_fail(&err);
-  if (prc != CLI_EXIT_OK) return prc;
-  return ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
+  return finish(&p, &run.r, dir, json, polish, quiet);
 }
