@@ -4,11 +4,14 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 const char *pk_tmpdir(const char *tag)
@@ -93,18 +96,17 @@ int pk_case_tree(const char *dir)
   return pk_write(sub, "wagon2.ini", "; stand-in written by the tests\n") ? 0 : -1;
 }
 
-int pk_run(const char *const *args, char **out, char **err)
+/* Start the railopt binary with args, its standard output and error into the files
+ * fo, fe (mkstemp templates, filled in); the child's pid, or -1. */
+static pid_t spawn(const char *const *args, char *fo, char *fe)
 {
   const char *exe = getenv("RAILOPT_CLI");
   char *argv[64];
   int n = 0;
-  if (out) *out = NULL;
-  if (err) *err = NULL;
   if (!exe) return -1;
   argv[n++] = (char *)exe;
   for (int i = 0; args[i] && n < 63; i++) argv[n++] = (char *)args[i];
   argv[n] = NULL;
-  char fo[] = "/tmp/railopt_out_XXXXXX", fe[] = "/tmp/railopt_err_XXXXXX";
   int fdo = mkstemp(fo), fde = mkstemp(fe);
   if (fdo < 0 || fde < 0) return -1;
   fflush(NULL);
@@ -115,15 +117,71 @@ int pk_run(const char *const *args, char **out, char **err)
     execv(exe, argv);
     _exit(127);
   }
-  int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) < 0) status = -1;
   close(fdo);
   close(fde);
+  return pid;
+}
+
+/* Wait for the child pid of spawn and read its outputs; its exit status (-1: killed). */
+static int collect(pid_t pid, char *fo, char *fe, char **out, char **err)
+{
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) < 0) status = -1;
   if (out) *out = pk_read(fo);
   if (err) *err = pk_read(fe);
   unlink(fo);
   unlink(fe);
   return (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+}
+
+int pk_run(const char *const *args, char **out, char **err)
+{
+  char fo[] = "/tmp/railopt_out_XXXXXX", fe[] = "/tmp/railopt_err_XXXXXX";
+  if (out) *out = NULL;
+  if (err) *err = NULL;
+  return collect(spawn(args, fo, fe), fo, fe, out, err);
+}
+
+static double wall(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* 1 once the file holds marker; 0 after timeout seconds. */
+static int wait_for(const char *path, const char *marker, double timeout)
+{
+  struct timespec tick = {0, 50000000};
+  for (double t0 = wall(); wall() - t0 < timeout; nanosleep(&tick, NULL)) {
+    char *t = pk_read(path);
+    int found = t && strstr(t, marker);
+    free(t);
+    if (found) return 1;
+  }
+  return 0;
+}
+
+int pk_run_interrupt(const char *const *args, const char *marker, double delay, char **out,
+                     char **err, double *dt)
+{
+  char fo[] = "/tmp/railopt_out_XXXXXX", fe[] = "/tmp/railopt_err_XXXXXX";
+  if (out) *out = NULL;
+  if (err) *err = NULL;
+  *dt = NAN;
+  pid_t pid = spawn(args, fo, fe);
+  if (pid > 0 && wait_for(fe, marker, 60.0)) {
+    struct timespec d = {(time_t)delay, (long)(1e9 * (delay - (double)(time_t)delay))};
+    nanosleep(&d, NULL);
+    double t0 = wall();
+    kill(pid, SIGINT);
+    int rc = collect(pid, fo, fe, out, err);
+    *dt = wall() - t0;
+    return rc;
+  }
+  if (pid > 0) kill(pid, SIGKILL);
+  collect(pid, fo, fe, out, err);
+  return -1;
 }
 
 int pk_lines(const char *text)

@@ -28,6 +28,11 @@ int pk_case_tree(const char *dir);
  *  or -1 if it could not be run or was killed. */
 int pk_run(const char *const *args, char **out, char **err);
 
+/** As pk_run, but send SIGINT `delay` seconds after marker appears on the program's
+ *  standard error (given up after 60 s: -1); *dt: seconds from the signal to its exit. */
+int pk_run_interrupt(const char *const *args, const char *marker, double delay, char **out,
+                     char **err, double *dt);
+
 /** Number of lines of a text (a last line without '\n' counts). */
 int pk_lines(const char *text);
 

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 static const char *dir;
@@ -700,6 +701,90 @@ static void test_ipopt_files(void)
   free(so), free(se);
 }
 
+/* Ctrl-C and time_limit inside one long iteration (issue 11 point 1c): RAILOPT_TEST_STALL
+ * makes the gradient callback after iteration 0 sleep 60 s, ignoring the stop flag, as a
+ * long MUMPS factorisation does (docs/testing.md).  The watchdog gives up waiting 2 s
+ * (CLI_WATCH_GRACE) after the limit or the Ctrl-C and writes the last iterate: a
+ * complete summary.json, not converged, with the iterate's curve re-simulated. */
+#define STALL_PROBLEM "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\nh_max = 2\n"
+
+static double wall_now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double num(const cJSON *o, const char *key)
+{
+  const cJSON *v = cJSON_GetObjectItem(o, key);
+  return cJSON_IsNumber(v) ? v->valuedouble : NAN;
+}
+
+/* The summary of a solve the watchdog gave up on: status, the last iterate's curve (moved
+ * from the start, boundary condition held), its CVODES objective, and the files. */
+static void check_abandoned(const char *out, const char *status)
+{
+  cJSON *j = summary(out);
+  TK_ASSERT_OR(j != NULL, done);
+  CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(j, "status")->valuestring, status);
+  CU_ASSERT(cJSON_IsFalse(cJSON_GetObjectItem(j, "converged")));
+  const char *ist = cJSON_GetObjectItem(j, "ipopt_status")->valuestring;
+  CU_ASSERT_PTR_NOT_NULL(ist && strstr(ist, "did not return") && strstr(ist, "iterate 1") ? ist : NULL);
+  const cJSON *A = cJSON_GetObjectItem(j, "coefficients"), *A0 = cJSON_GetObjectItem(j, "initial_coefficients");
+  double moved = 0.0;
+  for (int k = 3; k <= 9; k++) {
+    char key[8];
+    snprintf(key, sizeof key, "A%d", k);
+    CU_ASSERT(isfinite(num(A, key)));
+    moved = fmax(moved, fabs(num(A, key) - num(A0, key)));
+  }
+  CU_ASSERT(moved > 1e-3); /* iterate 1, not the starting curve */
+  CU_ASSERT(fabs(num(cJSON_GetObjectItem(j, "bc_residuals"), "k(l0)")) <= 1e-14);
+  CU_ASSERT(num(j, "objective_simulated") > 0);
+  CU_ASSERT(exists(out, "simulation.csv") && exists(out, "history.csv"));
+done:
+  cJSON_Delete(j);
+}
+
+static void test_stall_time_limit(void)
+{
+  const char *f = variant("c2stall", STALL_PROBLEM "[solver]\ntime_limit = 2\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  char out[700], *so = NULL, *se = NULL;
+  snprintf(out, sizeof out, "%s/out_stall", dir);
+  const char *args[] = {"solve", f, "--quiet", "-o", out, NULL};
+  setenv("RAILOPT_TEST_STALL", "60", 1);
+  double t0 = wall_now();
+  int rc = pk_run(args, &so, &se);
+  double dt = wall_now() - t0;
+  unsetenv("RAILOPT_TEST_STALL");
+  printf("\n  time_limit 2 s with a 60 s stall: exit after %.2f s\n", dt);
+  CU_ASSERT_EQUAL(rc, 1);
+  CU_ASSERT(dt < 15.0); /* limit 2 s + grace 2 s + start and re-simulation (~2 s) */
+  check_abandoned(out, "time_limit");
+  free(so), free(se);
+}
+
+static void test_stall_sigint(void)
+{
+  const char *f = variant("c2stalli", STALL_PROBLEM);
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  char out[700], *so = NULL, *se = NULL;
+  snprintf(out, sizeof out, "%s/out_stalli", dir);
+  const char *args[] = {"solve", f, "-o", out, NULL};
+  double dt;
+  setenv("RAILOPT_TEST_STALL", "60", 1);
+  int rc = pk_run_interrupt(args, "\n   0 ", 1.0, &so, &se, &dt); /* in the stall */
+  unsetenv("RAILOPT_TEST_STALL");
+  printf("\n  Ctrl-C during a 60 s stall: exit after %.2f s\n", dt);
+  CU_ASSERT_EQUAL(rc, 1);
+  CU_ASSERT(dt < 10.0); /* grace 2 s + re-simulation (~1 s) */
+  CU_ASSERT_PTR_NOT_NULL(so && strstr(so, "status      interrupted") ? so : NULL);
+  check_abandoned(out, "interrupted");
+  free(so), free(se);
+}
+
 int main(void)
 {
   CU_TestInfo tests[] = {{"converged: JSON and files", test_converged},
@@ -719,6 +804,8 @@ int main(void)
                          {"plot DIR from another folder", test_plot_elsewhere},
                          {"--json: stdout is JSON only; ignored combinations refused", test_json_only},
                          {"Ipopt's file options need --allow-ipopt-files", test_ipopt_files},
+                         {"time_limit inside a long iteration: last iterate in seconds", test_stall_time_limit},
+                         {"Ctrl-C inside a long iteration: last iterate in seconds", test_stall_sigint},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"solve cli", setup, cleanup, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);
