@@ -785,6 +785,32 @@ static void test_stall_sigint(void)
   free(so), free(se);
 }
 
+/* A stall to 3.5 s after the start against time_limit = 3: the gradient callback after it
+ * finds the limit passed and fails, before the watchdog's 2 s of grace run out; the solve
+ * returns by itself with status time_limit (not Ipopt's evaluation error), full result. */
+static void test_stall_callback(void)
+{
+  const char *f = variant("c2stallc", STALL_PROBLEM "[solver]\ntime_limit = 3\n");
+  CU_ASSERT_PTR_NOT_NULL_FATAL(f);
+  char out[700], *so = NULL, *se = NULL;
+  snprintf(out, sizeof out, "%s/out_stallc", dir);
+  const char *args[] = {"solve", f, "--quiet", "--json", "-o", out, NULL};
+  setenv("RAILOPT_TEST_STALL", "3.5", 1);
+  int rc = pk_run(args, &so, &se);
+  unsetenv("RAILOPT_TEST_STALL");
+  CU_ASSERT_EQUAL(rc, 1);
+  cJSON *j = so ? cJSON_Parse(so) : NULL;
+  TK_ASSERT_OR(j != NULL, done);
+  CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(j, "status")->valuestring, "time_limit");
+  const char *ist = cJSON_GetObjectItem(j, "ipopt_status")->valuestring;
+  CU_ASSERT_PTR_NOT_NULL(ist && strstr(ist, "time limit, found in a callback") ? ist : NULL);
+  CU_ASSERT(isfinite(num(j, "kkt_error")));  /* the returned solve's own checks */
+  CU_ASSERT(exists(out, "solution.csv"));
+done:
+  cJSON_Delete(j);
+  free(so), free(se);
+}
+
 int main(void)
 {
   CU_TestInfo tests[] = {{"converged: JSON and files", test_converged},
@@ -806,6 +832,7 @@ int main(void)
                          {"Ipopt's file options need --allow-ipopt-files", test_ipopt_files},
                          {"time_limit inside a long iteration: last iterate in seconds", test_stall_time_limit},
                          {"Ctrl-C inside a long iteration: last iterate in seconds", test_stall_sigint},
+                         {"time_limit found in a callback: status time_limit", test_stall_callback},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"solve cli", setup, cleanup, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

@@ -57,7 +57,8 @@ typedef struct ro_ipopt_option {
 typedef struct ro_solver_settings {
   double tol;                 /**< problem tolerance (default 1e-9) */
   int max_iter;               /**< iteration limit */
-  double time_limit;          /**< wall-clock limit, s (0: none) */
+  double time_limit;          /**< wall-clock limit of one Ipopt solve, s (0: none),
+                                   checked as the stop flag is (ro_solver_request_stop) */
   ro_hessian hessian;         /**< Hessian choice (default exact) */
   int print_level;            /**< Ipopt print level (default 0: railopt prints its own log) */
   int progress;               /**< 1: one line per iteration on stderr */
@@ -177,7 +178,9 @@ typedef struct ro_solver_snapshot {
   ro_int n;          /**< variables of the NLP the iterate belongs to */
   int iter;          /**< the iterate follows this iteration of its solve (0: its
                           starting point) */
-  int iterations;    /**< Ipopt iterations done by all solves of the process so far */
+  int iterations;    /**< Ipopt iterations done by all solves of the process so far (the
+                          running one's: the last reported or the last iterate's number,
+                          whichever is larger) */
   double elapsed;    /**< wall time since the start of the running (or last) solve, s */
   double time_limit; /**< that solve's time limit, s (0: none) */
 } ro_solver_snapshot;

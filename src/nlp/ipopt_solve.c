@@ -44,8 +44,9 @@ static double now(void)
 }
 
 /* The test hook RAILOPT_TEST_STALL=SECONDS (docs/testing.md): the gradient callback
- * after iteration RO_STALL_ITER of the process's first solve that gets there sleeps that
- * long, ignoring the stop flag and signals, as a long MUMPS factorisation does. */
+ * after iteration RO_STALL_ITER of the process's first solve that gets there sleeps until
+ * SECONDS after that solve's start, ignoring the stop flag and signals, as a long MUMPS
+ * factorisation does. */
 #define RO_STALL_ITER 1
 static double stall_s = -1.0; /* -1: not read yet; 0: no stall (or done) */
 
@@ -59,7 +60,8 @@ static void stall_read(void)
 static void stall(const ctx *c)
 {
   if (!(stall_s > 0) || c->next_iter < RO_STALL_ITER) return;
-  struct timespec t = {(time_t)stall_s, (long)(1e9 * (stall_s - floor(stall_s)))}, left;
+  double d = fmax(0.0, stall_s - (now() - c->t0));
+  struct timespec t = {(time_t)d, (long)(1e9 * (d - floor(d)))}, left;
   stall_s = 0.0;
   while (nanosleep(&t, &left) != 0 && errno == EINTR) t = left;
 }

@@ -11,7 +11,7 @@
 
 static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 static double *snap_x;      /* [cap] the iterate; written under lock */
-static ro_int snap_cap;     /* written by the solving thread only, under lock */
+static ro_int snap_cap;     /* its size; written under lock */
 static ro_solver_snapshot snap;
 static double snap_t0;      /* start of the running (or last) solve */
 static int done_iter;       /* iterations of the solves that returned */
@@ -25,11 +25,12 @@ static double now(void)
 
 ro_status ro_snapshot_begin_(const double *x0, ro_int n, double t0, double tl, ro_error *err)
 {
-  double *grown = NULL, *old = NULL;
-  if (n > snap_cap && !(grown = ro_malloc(sizeof(double) * (size_t)n)))
-    return ro_error_set(err, RO_ERR_NOMEM, "ipopt: out of memory (%d variables)", n);
+  /* a new copy for every solve (the old one freed): the same allocations each time, as
+   * the allocation-failure sweep (tests/test_nomem.c) needs */
+  double *fresh = ro_malloc(sizeof(double) * (size_t)(n + 1)), *old;
+  if (!fresh) return ro_error_set(err, RO_ERR_NOMEM, "ipopt: out of memory (%d variables)", n);
   pthread_mutex_lock(&lock);
-  if (grown) old = snap_x, snap_x = grown, snap_cap = n;
+  old = snap_x, snap_x = fresh, snap_cap = n;
   memcpy(snap_x, x0, sizeof(double) * (size_t)n);
   snap.solves++, snap.running = 1, snap.n = n, snap.iter = 0;
   snap.iterations = done_iter, snap.time_limit = tl;
@@ -45,6 +46,7 @@ void ro_snapshot_point_(const double *x, ro_int n, int iter)
   if (n <= snap_cap) {
     memcpy(snap_x, x, sizeof(double) * (size_t)n);
     snap.n = n, snap.iter = iter;
+    if (done_iter + iter > snap.iterations) snap.iterations = done_iter + iter;
   }
   pthread_mutex_unlock(&lock);
 }
@@ -52,7 +54,7 @@ void ro_snapshot_point_(const double *x, ro_int n, int iter)
 void ro_snapshot_iter_(int iter)
 {
   pthread_mutex_lock(&lock);
-  snap.iterations = done_iter + iter;
+  if (done_iter + iter > snap.iterations) snap.iterations = done_iter + iter;
   pthread_mutex_unlock(&lock);
 }
 
