@@ -8,4 +8,5 @@ ro_sources += files(
   'sens_diff.c',
   'sens_kkt.c',
   'settings.c',
+  'snapshot.c',
 )

@@ -9,6 +9,7 @@ ro_sources += files(
   'solve_ocp.c',
   'sensitivity.c',
   'shadow.c',
+  'solve_snapshot.c',
   'warm.c',
   'shoot.c',
   'shoot_eval.c',
