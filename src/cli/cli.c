@@ -1,7 +1,10 @@
 /* Helpers shared by the subcommands (cli.h). */
 #include "cli.h"
 
+#include "railopt/report.h"
+
 #include <stdarg.h>
+#include <sys/stat.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -182,4 +185,28 @@ void cli_stdout_restore(int saved)
   if (saved < 0) return;
   dup2(saved, STDOUT_FILENO);
   close(saved);
+}
+
+static int is_dir(const char *path)
+{
+  struct stat st;
+  return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+int cli_load_route(const char *cmd, const char *arg, const char *problem, ro_problem *p,
+                   char *label, size_t nlabel)
+{
+  ro_error err;
+  if (!is_dir(arg)) {
+    if (problem) return cli_usage_error(cmd, "--problem: only with a solve folder DIR");
+    snprintf(label, nlabel, "%s", arg);
+    return cli_load_problem(arg, NULL, p);
+  }
+  ro_curve opt;
+  char status[64];
+  if (ro_solve_dir_load(arg, problem, p, NULL, &opt, status, sizeof status, &err) != RO_OK)
+    return cli_fail(&err);
+  p->route.curve = opt;
+  snprintf(label, nlabel, "the optimum of %s (%s)", arg, status);
+  return CLI_GO;
 }

@@ -90,6 +90,14 @@ extern int cli_allow_ipopt_files;
  *  Returns CLI_GO, or the exit code after printing the error. */
 int cli_load_problem(const char *path, const char *vehicle, ro_problem *p);
 
+/** The route of FILE|DIR (`railopt setout`, `railopt export`): a problem file's route
+ *  with its curve as given, or a solve folder's problem with the optimum's coefficients
+ *  (ro_solve_dir_load; problem: its --problem FILE or NULL, allowed with a folder only).
+ *  label receives what was loaded, for the output.  Returns CLI_GO or the exit code
+ *  after printing the error. */
+int cli_load_route(const char *cmd, const char *arg, const char *problem, ro_problem *p,
+                   char *label, size_t nlabel);
+
 /** The help line of `--vehicle FILE`, shared by the commands that take it. */
 #define CLI_VEHICLE_HELP                                                                  \
   "  --vehicle FILE       replace the problem's vehicle by FILE (a vehicle file or a\n"    \

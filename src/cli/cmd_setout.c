@@ -3,7 +3,6 @@
 #include "cli.h"
 
 #include <stdio.h>
-#include <sys/stat.h>
 
 #include "railopt/report.h"
 #include "railopt/setout.h"
@@ -26,31 +25,6 @@ static const char usage[] =
     "  -o, --output OUT    write OUT atomically, creating its folder (default: standard output)\n"
     "Exit status: 0 ok, 2 bad input or usage, 3 input/output error.\n";
 
-static int is_dir(const char *path)
-{
-  struct stat st;
-  return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
-}
-
-/* The route to set out: the problem's, or a solve folder's optimum. */
-static int load_route(const char *arg, const char *problem, ro_problem *p, char *label,
-                      size_t nlabel)
-{
-  ro_error err;
-  if (!is_dir(arg)) {
-    if (problem) return cli_usage_error("setout", "--problem: only with a solve folder DIR");
-    snprintf(label, nlabel, "%s", arg);
-    return cli_load_problem(arg, NULL, p);
-  }
-  ro_curve opt;
-  char status[64];
-  if (ro_solve_dir_load(arg, problem, p, NULL, &opt, status, sizeof status, &err) != RO_OK)
-    return cli_fail(&err);
-  p->route.curve = opt;
-  snprintf(label, nlabel, "the optimum of %s (%s)", arg, status);
-  return CLI_GO;
-}
-
 int cli_cmd_setout(int argc, char **argv)
 {
   const char *step_text = NULL, *problem = NULL, *out = NULL, *pos[1];
@@ -67,7 +41,8 @@ int cli_cmd_setout(int argc, char **argv)
   if (step_text && (rc = cli_number("setout", "step", step_text, r, &step)) != CLI_GO) return rc;
   ro_problem p;
   char label[700];
-  if ((rc = load_route(pos[0], problem, &p, label, sizeof label)) != CLI_GO) return rc;
+  if ((rc = cli_load_route("setout", pos[0], problem, &p, label, sizeof label)) != CLI_GO)
+    return rc;
   ro_error err;
   FILE *fp;
   ro_afile *af;
