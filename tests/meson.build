@@ -36,6 +36,7 @@ ro_tests += [['util', ['test_util.c'], 'fast', 'public']]
 ro_tests += [['geometry', ['test_geometry.c'], 'fast', 'public']]
 ro_tests += [['bc', ['test_bc.c'], 'fast', 'public']]
 ro_tests += [['setout', ['test_setout.c', 'pkit.c'], 'fast', 'public']]
+ro_tests += [['ifc', ['test_ifc.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['contact', ['test_contact.c'], 'fast', 'public']]
 ro_tests += [['contact_smooth', ['test_contact_smooth.c'], 'fast', 'public']]
 

@@ -21,6 +21,7 @@
 #include "railopt/fileio.h"
 #include "railopt/geometry.h"
 #include "railopt/setout.h"
+#include "railopt/ifc.h"
 #include "railopt/contact.h"
 #include "railopt/bc.h"
 #include "railopt/model.h"

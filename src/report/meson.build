@@ -1,6 +1,8 @@
 # Report: JSON and CSV outputs, written atomically; sweep reports.
 ro_sources += files(
   'design_report.c',
+  'ifc_spiral.c',
+  'ifc_write.c',
   'classify.c',
   'compare_report.c',
   'sim_csv.c',
