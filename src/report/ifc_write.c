@@ -18,6 +18,7 @@ typedef struct ifcw {
   int ring_at;
   char ring[24][40];
   char guid[23];
+  char descr[240];  /* the transition segments' Description */
 } ifcw;
 
 /* One segment of the three layouts (docs/ifc.md section 1). */
@@ -146,8 +147,8 @@ static void segments(ifcw *w, const ro_route *r, const ro_ifc_spiral *sp, seg *s
   int down = ent(w, "IFCDIRECTION((0.,-1.))");
   int centre = ent(w, "IFCAXIS2PLACEMENT2D(#%d,#%d)", cp, down);
   int circle = ent(w, "IFCCIRCLE(#%d,%s)", centre, R(w, r->R));
-  static char descr[200];
-  snprintf(descr, sizeof descr, "'railopt %s transition: curvature a polynomial of degree %d "
+  char *descr = w->descr;
+  snprintf(descr, sizeof w->descr, "'railopt %s transition: curvature a polynomial of degree %d "
            "in arc length, exactly the %s of the IfcCurveSegment (docs/ifc.md)'",
            ro_family_name(r->curve.family), sp->degree, sp->entity);
   seg s[4] = {{"straight", 0, r->Ls, 0, 0, 0, 0, "LINE", "CONSTANTCANT", line, "$"},
