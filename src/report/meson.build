@@ -2,6 +2,8 @@
 ro_sources += files(
   'design_report.c',
   'sens_json.c',
+  'ifc_spiral.c',
+  'ifc_write.c',
   'classify.c',
   'compare_report.c',
   'sim_csv.c',
