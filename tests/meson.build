@@ -71,6 +71,7 @@ ro_tests += [['refine', ['test_refine.c'], 'fast', 'internal']]
 ro_tests += [['refine_case2', ['test_refine_case2.c'], 'slow', 'public']]
 ro_tests += [['hessian', ['test_hessian.c'], 'fast', 'public']]
 ro_tests += [['solve_cli', ['test_solve_cli.c', 'pkit.c'], 'fast', 'public']]
+ro_tests += [['multistart', ['test_multistart.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['validate_cli', ['test_validate_cli.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['ocp_terms', ['test_ocp_terms.c'], 'fast', 'public']]
 

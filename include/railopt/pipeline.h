@@ -278,6 +278,97 @@ ro_status ro_design_mesh_study(const ro_problem *p, int nlev, ro_mesh_level *lev
 ro_sim_settings ro_design_sim_settings(const ro_problem *p, const ro_model *m, double rtol);
 
 
+/** Most starts of a multi-start (ro_design_multistart). */
+#define RO_MULTISTART_MAX 64
+/** Seed of the random starts when none is given (`railopt solve --multistart N`). */
+#define RO_MULTISTART_SEED 1ull
+/** Random starts (docs/collocation.md section 16): the starting curvature f = R k must
+ *  lie in [0, RO_MULTISTART_F_MAX] at x = j / RO_MULTISTART_GRID, j = 0..GRID, of the
+ *  transition; a draw outside is rejected and drawn again, at most RO_MULTISTART_DRAWS
+ *  times. */
+#define RO_MULTISTART_F_MAX 1.5
+/** Points of the curvature check of a random start, minus one. */
+#define RO_MULTISTART_GRID 200
+/** Draws of one random start before it is given up (reported as failed). */
+#define RO_MULTISTART_DRAWS 1000
+/** Clustering: two converged optima are one local optimum when their objectives agree
+ *  within this relative difference ... */
+#define RO_MULTISTART_OBJ_RTOL 1e-6
+/** ... and their coefficients within max_i |A_i - B_i| <= this * max(1, max_i |B_i|). */
+#define RO_MULTISTART_COEF_RTOL 1e-3
+
+/** How a start of a multi-start began. */
+typedef enum ro_start_kind {
+  RO_START_STANDARD = 0, /**< the standard curve of the degree */
+  RO_START_PARABOLA,     /**< the parabola A_3 = 1/6 */
+  RO_START_RANDOM        /**< a random draw around the standard curve */
+} ro_start_kind;
+
+/** Name of a start kind: "standard", "parabola", "random". */
+const char *ro_start_kind_name(ro_start_kind k);
+
+/** One start of a multi-start and what its solve gave. */
+typedef struct ro_multistart_start {
+  ro_start_kind kind;          /**< how it began */
+  int draws;                   /**< random start: draws until one was accepted (0 else) */
+  double rho;                  /**< random start: max |f - f_standard| of the draw (0 else) */
+  ro_status error;             /**< RO_OK, or why the start could not be solved (message) */
+  char message[RO_ERROR_LEN];  /**< "" or the error of the start */
+  ro_solve_status status;      /**< the solve's verdict (RO_SOLVE_NOT_RUN after an error) */
+  int converged;               /**< 1: converged and verified (ro_design_result_verdict) */
+  int iterations;              /**< Ipopt iterations, all meshes */
+  double objective;            /**< collocation objective at the final point */
+  double objective_sim;        /**< the same by CVODES (verify_rtol) */
+  double qf1_sim;              /**< QF1 = mean |a_b| of the final curve by CVODES */
+  double A0[RO_MAX_COEF];      /**< starting coefficients (projected onto the conditions) */
+  double A[RO_MAX_COEF];       /**< final coefficients */
+  double wall_s;               /**< wall time of the start, s */
+  int cluster;                 /**< local optimum it belongs to, 1 = the lowest objective;
+                                    0: not converged */
+} ro_multistart_start;
+
+/** A multi-start and its result. */
+typedef struct ro_multistart {
+  int nstarts;                 /**< starts run (1..RO_MULTISTART_MAX) */
+  unsigned long long seed;     /**< seed of the random starts */
+  ro_int ncoef;                /**< coefficients A_3..A_n */
+  ro_multistart_start start[RO_MULTISTART_MAX]; /**< each start, in order */
+  int nclusters;               /**< distinct local optima among the converged starts */
+  int best;                    /**< start of the lowest converged objective (-1: none) */
+  ro_design_result result;     /**< the full result of start best (of start 0 when none
+                                    converged), owned: ro_multistart_clear */
+  double t_total;              /**< wall time of all starts, s */
+} ro_multistart;
+
+/** Progress of a multi-start: called after start k (0-based) of ms. */
+typedef void (*ro_multistart_fn)(void *ctx, const ro_multistart *ms, int k);
+
+/** Multi-start (docs/collocation.md section 16): solve p from nstarts starting curves,
+ *  one after the other: the standard curve, the parabola, then nstarts - 2 random
+ *  curves A = A_p + N (z_std + delta) drawn with splitmix64 from seed, delta uniform in
+ *  a box, scaled so that max_x |f - f_std| = rho, rho uniform in [0.05, 0.5], and
+ *  accepted only if 0 <= f <= RO_MULTISTART_F_MAX on the grid.  The file's [curve]
+ *  initial is not used.  A start that fails (no accepted draw, a solver error) is
+ *  recorded and the others go on.  The converged optima are clustered
+ *  (RO_MULTISTART_OBJ_RTOL and RO_MULTISTART_COEF_RTOL, each start compared with the
+ *  first member of each cluster).  Returns RO_OK when a start produced a result
+ *  (whatever its outcome), the first start's error when none did, RO_ERR_INPUT for a problem that is not of the polynomial family or nstarts
+ *  outside 1..RO_MULTISTART_MAX.  progress: per-iteration callback of each solve;
+ *  on_start after each start (both NULL: none). */
+ro_status ro_design_multistart(const ro_problem *p, int nstarts, unsigned long long seed,
+                               ro_progress_fn progress, void *progress_ctx,
+                               ro_multistart_fn on_start, void *start_ctx,
+                               ro_multistart *ms, ro_error *err);
+
+/** 1 if two converged optima are the same local optimum by the rule of
+ *  ro_design_multistart: |Ja - Jb| <= RO_MULTISTART_OBJ_RTOL max(|Ja|, |Jb|) and
+ *  max_i |A_i - B_i| <= RO_MULTISTART_COEF_RTOL max(1, max_i |B_i|) over n coefficients. */
+int ro_multistart_same(double Ja, const double *A, double Jb, const double *B, ro_int n);
+
+/** Free what ms owns (its result). */
+void ro_multistart_clear(ro_multistart *ms);
+
+
 #ifdef __cplusplus
 }
 #endif

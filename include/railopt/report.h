@@ -119,6 +119,19 @@ ro_status ro_design_write_summary(const char *dir, const ro_problem *p,
 char *ro_design_json(const ro_problem *p, const ro_design_result *r,
                      const ro_design_result *polish);
 
+/** The JSON summary of a multi-start (owned by the caller, ro_free; NULL on failure):
+ *  ro_design_json of ms->result (the best converged start), with "multistart", one
+ *  object per start (start, kind, draws, rho, converged, status, error, iterations,
+ *  objective, objective_simulated, qf1, qf1_simulated, cluster, best, wall_s,
+ *  initial_coefficients, coefficients), and "multistart_info" (starts, seed, clusters,
+ *  best_start, objective_rtol, coefficient_rtol, wall_s); docs/cli.md. */
+char *ro_multistart_json(const ro_problem *p, const ro_multistart *ms);
+
+/** The last step of writing a multi-start's folder: dir/summary.json
+ *  (ro_multistart_json), atomically, after ro_design_write_files of ms->result. */
+ro_status ro_multistart_write_summary(const char *dir, const ro_problem *p,
+                                      const ro_multistart *ms, ro_error *err);
+
 /** The comparison as one JSON object (owned by the caller, ro_free); NULL on failure.
  *  Keys: "curves" (name, qf1, max_abs_ab, max_abs_jerk, max_abs_u, min_wheel_load,
  *  wall_s, iterations, simulations, converged, coefficients, ...),

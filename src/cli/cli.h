@@ -8,6 +8,7 @@
 
 #include "railopt/fileio.h"
 #include "railopt/ini.h"
+#include "railopt/pipeline.h"
 #include "railopt/problem.h"
 
 /** Exit codes of every subcommand (docs/cli.md). */
@@ -106,5 +107,15 @@ void cli_stdout_restore(int saved);
 
 /** Finish the output of cli_output_open(): commit the file (or flush stdout). */
 ro_status cli_output_close(FILE *fp, ro_afile *af, ro_error *err);
+
+/** The text report of a collocation solve r of p (`railopt solve`, cmd_solve.c). */
+void cli_solve_print_report(const ro_problem *p, const ro_design_result *r);
+
+/** `railopt solve FILE --multistart N [--seed S]` once the problem is loaded and the
+ *  output folder dir locked (solve_multistart.c; docs/cli.md): runs the starts, writes
+ *  the best optimum's files to dir, prints the report and the table of starts (or the
+ *  JSON); returns the exit status. */
+int cli_solve_multistart(const ro_problem *p, const char *dir, int nstarts,
+                         unsigned long long seed, int json, int quiet);
 
 #endif

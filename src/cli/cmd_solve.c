@@ -19,7 +19,7 @@ static const char usage[] =
     "usage: railopt solve FILE [--vehicle FILE] [--json] [-o DIR]\n"
     "                     [--check-derivatives [--all | --columns N]]\n"
     "                     [--mesh-study] [--polish] [--warm-start DIR] [--quiet]\n"
-    "                     [--allow-ipopt-files]\n"
+    "                     [--multistart N [--seed S]] [--allow-ipopt-files]\n"
     "\n"
     "Solves the problem by direct collocation and Ipopt, then verifies the optimum:\n"
     "residuals recomputed from the raw problem, boundary conditions, KKT residuals, and\n"
@@ -45,6 +45,12 @@ static const char usage[] =
     "  --warm-start DIR     start from the solution in DIR (an earlier solve's output\n"
     "                       folder: its curve, mesh and multipliers; a neighbouring case on\n"
     "                       the same route topology will do; docs/collocation.md 14)\n"
+    "  --multistart N       solve from N starting curves (1..64): the standard curve, the\n"
+    "                       parabola, then N-2 random curves around the standard one\n"
+    "                       (0 <= R k <= 1.5 on the transition); prints each start and\n"
+    "                       the distinct local optima; writes the best converged optimum\n"
+    "                       (docs/collocation.md 16); a line per start on stderr\n"
+    "  --seed S             seed of the random starts (integer, default 1)\n"
     "  --quiet              no progress log\n"
     "  --allow-ipopt-files  let the problem file name Ipopt's files ([ipopt] output_file,\n"
     "                       option_file_name, [solver] option_file; refused otherwise)\n"
@@ -141,7 +147,7 @@ static void print_feasibility(const ro_feasibility *F)
   if (F->conflict) printf("            %s\n", F->message);
 }
 
-static void print_report(const ro_problem *p, const ro_design_result *r)
+void cli_solve_print_report(const ro_problem *p, const ro_design_result *r)
 {
   printf("\n");
   print_problem(p);
@@ -337,9 +343,36 @@ static int refuse_ignored(int check, int study, int json, const char *out, int p
   return CLI_GO;
 }
 
+/* --multistart N (an integer in [1, RO_MULTISTART_MAX]) and --seed S (an integer in
+ * [0, 2^53]); neither with the options that run another mode or start (other). */
+static int multistart_args(const char *ms_text, const char *seed_text, int other,
+                           double *nstarts, unsigned long long *seed)
+{
+  if (!ms_text && seed_text) return cli_usage_error("solve", "--seed belongs to --multistart");
+  if (!ms_text) return CLI_GO;
+  if (other)
+    return cli_usage_error("solve", "--multistart cannot be combined with --check-derivatives, "
+                           "--mesh-study, --polish or --warm-start");
+  int rc = cli_number("solve", "multistart", ms_text, (ro_range){1, RO_MULTISTART_MAX, 0, 0},
+                      nstarts);
+  if (rc != CLI_GO) return rc;
+  if (*nstarts != floor(*nstarts))
+    return cli_usage_error("solve", "--multistart: %s is not an integer (allowed [1, %d])",
+                           ms_text, RO_MULTISTART_MAX);
+  double s = (double)*seed;
+  if (seed_text && (rc = cli_number("solve", "seed", seed_text, (ro_range){0, 0x1p53, 0, 0},
+                                    &s)) != CLI_GO)
+    return rc;
+  if (s != floor(s))
+    return cli_usage_error("solve", "--seed: %s is not an integer (allowed [0, 2^53])", seed_text);
+  *seed = (unsigned long long)s;
+  return CLI_GO;
+}
+
 int cli_cmd_solve(int argc, char **argv)
 {
   const char *pos[8], *out = NULL, *veh = NULL, *warm_dir = NULL, *cols_text = NULL;
+  const char *ms_text = NULL, *seed_text = NULL;
   int npos = 0, json = 0, check = 0, study = 0, quiet = 0, polish = 0, all = 0;
   const cli_opt opts[] = {{"json", 0, NULL, &json},
                           {"vehicle", 0, &veh, NULL},
@@ -350,8 +383,10 @@ int cli_cmd_solve(int argc, char **argv)
                           {"warm-start", 0, &warm_dir, NULL},
                           {"quiet", 0, NULL, &quiet},
                           {"all", 0, NULL, &all},
-                          {"columns", 0, &cols_text, NULL}};
-  const cli_spec spec = {"solve", usage, opts, 10, 1, 1};
+                          {"columns", 0, &cols_text, NULL},
+                          {"multistart", 0, &ms_text, NULL},
+                          {"seed", 0, &seed_text, NULL}};
+  const cli_spec spec = {"solve", usage, opts, 12, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   double ncols = RO_DERIV_SAMPLE;
@@ -363,6 +398,11 @@ int cli_cmd_solve(int argc, char **argv)
   if (ncols != floor(ncols))
     return cli_usage_error("solve", "--columns: %s is not an integer (allowed [1, 1e+07])", cols_text);
   if ((rc = refuse_ignored(check, study, json, out, polish, warm_dir)) != CLI_GO) return rc;
+  double nstarts = 0;
+  unsigned long long seed = RO_MULTISTART_SEED;
+  if ((rc = multistart_args(ms_text, seed_text, check || study || polish || warm_dir,
+                            &nstarts, &seed)) != CLI_GO)
+    return rc;
   static ro_problem p;
   ro_error err;
   if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;
@@ -373,6 +413,7 @@ int cli_cmd_solve(int argc, char **argv)
   int lock = -1;                                  /* held to the end of the process */
   if (ro_outdir_check(dir, &err) != RO_OK || ro_outdir_lock(dir, &lock, &err) != RO_OK)
     return cli_fail(&err);                                               /* before solving */
+  if (ms_text) return cli_solve_multistart(&p, dir, (int)nstarts, seed, json, quiet);
   ro_warm_start *warm = NULL;
   if (warm_dir && ro_warm_start_load(warm_dir, &warm, &err) != RO_OK) return cli_fail(&err);
   ro_design_options dopt = {.warm = warm, .warm_mesh = 1};
@@ -402,7 +443,7 @@ int cli_cmd_solve(int argc, char **argv)
     if (txt) printf("%s\n", txt);
     ro_free(txt);
   } else {
-    print_report(&p, &r);
+    cli_solve_print_report(&p, &r);
     printf("outputs     %s/{summary.json,solution.csv,simulation.csv,history.csv}\n", dir);
     if (polished) print_polish(&r, &pol, dir);
     if (polish && !conv) printf("polish      skipped: the collocation did not converge\n");

@@ -2,7 +2,7 @@
 # shared librailopt); no logic of its own.
 # Subcommands come from commands.def: CLI_COMMAND(name, ...) lives in cmd_<name>.c.
 fs = import('fs')
-cli_sources = files('main.c', 'cli.c')
+cli_sources = files('main.c', 'cli.c', 'solve_multistart.c')
 foreach line : fs.read('commands.def').split('\n')
   if line.startswith('CLI_COMMAND(')
     cli_sources += files('cmd_' + line.substring(12).split(',')[0].strip() + '.c')

@@ -3,6 +3,8 @@
 ro_sources += files(
   'design_sim.c',
   'solve.c',
+  'multistart.c',
+  'multistart_draw.c',
   'feasibility.c',
   'solve_check.c',
   'solve_mesh.c',

@@ -133,7 +133,7 @@ static void add_feasibility(cJSON *root, const ro_problem *p, const ro_design_re
 }
 
 /* The summary of one result as a JSON tree; NULL when out of memory. */
-static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
+cJSON *ro_design_tree_(const ro_problem *p, const ro_design_result *r)
 {
   cJSON *root = cJSON_CreateObject();
   if (!root) return NULL;
@@ -183,7 +183,7 @@ static cJSON *design_tree(const ro_problem *p, const ro_design_result *r)
 char *ro_design_json(const ro_problem *p, const ro_design_result *r,
                      const ro_design_result *polish)
 {
-  cJSON *root = design_tree(p, r), *pol = polish ? design_tree(p, polish) : NULL;
+  cJSON *root = ro_design_tree_(p, r), *pol = polish ? ro_design_tree_(p, polish) : NULL;
   int ok = root && (!polish || (pol && cJSON_AddItemToObject(root, "polish", pol)));
   if (!ok) cJSON_Delete(pol);
   char *txt = ok ? cJSON_Print(root) : NULL;
@@ -202,7 +202,7 @@ static ro_status open_in(const char *dir, const char *name, ro_afile **f, ro_err
   return ro_afile_open(path, f, err);
 }
 
-static ro_status write_text(const char *dir, const char *name, const char *text,
+ro_status ro_write_text_(const char *dir, const char *name, const char *text,
                             ro_error *err)
 {
   ro_afile *f;
@@ -272,7 +272,7 @@ ro_status ro_design_write_summary(const char *dir, const ro_problem *p,
 {
   char *json = ro_design_json(p, r, NULL);
   if (!json) return ro_error_set(err, RO_ERR_NOMEM, "report: out of memory");
-  ro_status st = write_text(dir, "summary.json", json, err);
+  ro_status st = ro_write_text_(dir, "summary.json", json, err);
   ro_free(json);
   return st;
 }

@@ -6,6 +6,7 @@
 
 #include "railopt/common.h"
 #include "railopt/problem.h"
+#include "railopt/pipeline.h"
 
 /* o[key] = v, or null when v is not finite (JSON has no NaN). */
 void ro_json_add_num_(cJSON *o, const char *key, double v);
@@ -23,5 +24,11 @@ void ro_json_add_path_(cJSON *o, const char *key, const char *path);
  * which vehicle produced a result (the problem's, or `--vehicle FILE`'s). */
 
 void ro_json_add_vehicle_(cJSON *o, const ro_problem *p);
+
+/* The JSON tree of a solve's summary (ro_design_json without "polish"); NULL on failure. */
+cJSON *ro_design_tree_(const ro_problem *p, const ro_design_result *r);
+
+/* Write text and a newline as dir/name, atomically. */
+ro_status ro_write_text_(const char *dir, const char *name, const char *text, ro_error *err);
 
 #endif

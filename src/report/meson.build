@@ -1,6 +1,7 @@
 # Report: JSON and CSV outputs, written atomically; sweep reports.
 ro_sources += files(
   'design_report.c',
+  'multistart_report.c',
   'classify.c',
   'compare_report.c',
   'sim_csv.c',

@@ -1,0 +1,153 @@
+/* Multi-start (pipeline.h, ro_design_multistart; docs/collocation.md section 16): one
+ * solve from each starting curve, the best converged optimum kept in full, the converged
+ * optima clustered into distinct local optima. */
+#include "pipeline/pipeline_impl.h"
+#include "railopt/alloc.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+static double now(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+const char *ro_start_kind_name(ro_start_kind k)
+{
+  static const char *const names[] = {"standard", "parabola", "random"};
+  return (unsigned)k < 3 ? names[k] : "?";
+}
+
+int ro_multistart_same(double Ja, const double *A, double Jb, const double *B, ro_int n)
+{
+  if (!(fabs(Ja - Jb) <= RO_MULTISTART_OBJ_RTOL * fmax(fabs(Ja), fabs(Jb)))) return 0;
+  double d = 0.0, size = 1.0;
+  for (ro_int i = 0; i < n; i++) d = fmax(d, fabs(A[i] - B[i])), size = fmax(size, fabs(B[i]));
+  return d <= RO_MULTISTART_COEF_RTOL * size;
+}
+
+/* What start st's solve gave, from its result r. */
+static void record(ro_multistart_start *st, const ro_design_result *r, ro_int ncoef)
+{
+  st->status = r->info.status;
+  st->converged = r->converged;
+  st->iterations = r->info.iterations;
+  st->objective = r->objective;
+  st->objective_sim = r->objective_sim;
+  st->qf1_sim = r->sim_opt.ok ? r->sim_opt.qf1 : NAN;
+  memcpy(st->A, r->A, sizeof(double) * (size_t)ncoef);
+}
+
+/* Keep r as ms->result if it is the first result or better than the kept one (a
+ * converged start over an unconverged one, then the lower objective); else free it. */
+static void keep_best(ro_multistart *ms, int k, int have, ro_design_result *r)
+{
+  const ro_multistart_start *st = &ms->start[k];
+  int better = !have || (st->converged && (ms->best < 0 ||
+                                           st->objective < ms->start[ms->best].objective));
+  if (!better) {
+    ro_design_result_clear(r);
+    return;
+  }
+  if (have) ro_design_result_clear(&ms->result);
+  ms->result = *r;
+  if (st->converged) ms->best = k;
+}
+
+/* Start k: its curve, its solve (q: room for the problem of the start).  *have:
+ * ms->result holds a result. */
+static void run_start(const ro_problem *p, ro_problem *q, int k, unsigned long long *rng,
+                      ro_multistart *ms, ro_progress_fn progress, void *ctx, int *have)
+{
+  ro_multistart_start *st = &ms->start[k];
+  ro_error e;
+  ro_error_clear(&e);
+  double t0 = now();
+  st->status = RO_SOLVE_NOT_RUN;
+  st->objective = st->objective_sim = st->qf1_sim = NAN;
+  st->error = ro_multistart_draw_(p, k, rng, st, &e);
+  if (st->error == RO_OK) {
+    *q = *p;
+    q->initial = RO_INIT_COEFFICIENTS;
+    memcpy(q->route.curve.A, st->A0, sizeof(double) * (size_t)q->route.curve.ncoef);
+    ro_design_result r;
+    st->error = ro_design_solve(q, NULL, progress, ctx, &r, &e);
+    if (st->error == RO_OK) record(st, &r, ms->ncoef);
+    if (st->error == RO_OK) keep_best(ms, k, *have, &r);
+    else ro_design_result_clear(&r);
+    *have |= st->error == RO_OK;
+  }
+  if (st->error != RO_OK) snprintf(st->message, sizeof st->message, "%s", e.msg);
+  st->wall_s = now() - t0;
+}
+
+/* Clusters of the converged starts: each joins the first cluster whose first member
+ * it matches (ro_multistart_same), then the clusters are numbered 1, 2, ... by
+ * ascending objective of their first member. */
+static void cluster(ro_multistart *ms)
+{
+  int first[RO_MULTISTART_MAX], nc = 0;
+  for (int k = 0; k < ms->nstarts; k++) {
+    ro_multistart_start *s = &ms->start[k];
+    s->cluster = 0;
+    if (!s->converged) continue;
+    for (int c = 0; c < nc && !s->cluster; c++) {
+      const ro_multistart_start *f = &ms->start[first[c]];
+      if (ro_multistart_same(s->objective, s->A, f->objective, f->A, ms->ncoef)) s->cluster = c + 1;
+    }
+    if (!s->cluster) first[nc] = k, s->cluster = ++nc;
+  }
+  int rank[RO_MULTISTART_MAX + 1];
+  for (int c = 0; c < nc; c++) {
+    rank[c + 1] = 1;
+    for (int d = 0; d < nc; d++)
+      rank[c + 1] += ms->start[first[d]].objective < ms->start[first[c]].objective ||
+                     (ms->start[first[d]].objective == ms->start[first[c]].objective && d < c);
+  }
+  for (int k = 0; k < ms->nstarts; k++)
+    if (ms->start[k].cluster) ms->start[k].cluster = rank[ms->start[k].cluster];
+  ms->nclusters = nc;
+}
+
+ro_status ro_design_multistart(const ro_problem *p, int nstarts, unsigned long long seed,
+                               ro_progress_fn progress, void *progress_ctx,
+                               ro_multistart_fn on_start, void *start_ctx,
+                               ro_multistart *ms, ro_error *err)
+{
+  memset(ms, 0, sizeof *ms);
+  ms->best = -1;
+  if (nstarts < 1 || nstarts > RO_MULTISTART_MAX)
+    return ro_error_set(err, RO_ERR_INPUT, "multi-start: %d starts (allowed 1 .. %d)",
+                        nstarts, RO_MULTISTART_MAX);
+  if (p->route.curve.family != RO_FAM_POLY)
+    return ro_error_set(err, RO_ERR_INPUT, "%s: [curve] family = %s: multi-start needs "
+                        "family = polynomial (allowed: polynomial)", p->path,
+                        ro_family_name(p->route.curve.family));
+  ro_problem *q = ro_malloc(sizeof *q); /* large: not on the stack */
+  if (!q) return ro_error_set(err, RO_ERR_NOMEM, "multi-start: out of memory");
+  ms->seed = seed, ms->ncoef = p->route.curve.ncoef;
+  unsigned long long rng = seed;
+  double t0 = now();
+  int have = 0;
+  for (int k = 0; k < nstarts; k++) {
+    ms->nstarts = k + 1;
+    run_start(p, q, k, &rng, ms, progress, progress_ctx, &have);
+    if (on_start) on_start(start_ctx, ms, k);
+    if (ms->start[k].status == RO_SOLVE_INTERRUPTED) break; /* Ctrl-C: stop all */
+  }
+  ro_free(q);
+  cluster(ms);
+  ms->t_total = now() - t0;
+  if (!have)
+    return ro_error_set(err, ms->start[0].error, "%s", ms->start[0].message);
+  return RO_OK;
+}
+
+void ro_multistart_clear(ro_multistart *ms)
+{
+  if (ms) ro_design_result_clear(&ms->result);
+}
