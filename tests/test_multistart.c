@@ -135,12 +135,12 @@ static void test_three_starts(void)
   char out[700], out2[700];
   snprintf(out, sizeof out, "%s/out1", dir);
   snprintf(out2, sizeof out2, "%s/out2", dir);
-  const char *a1[] = {"solve", file, "--multistart", "3", "--seed", "7", "-o", out, NULL};
-  const char *a2[] = {"solve", file, "--multistart", "3", "--seed", "7", "--json", "--quiet",
-                      "-o", out2, NULL};
+  const char *a1[] = {"solve", file, "--multistart", "3", "--seed", "1", "-o", out, NULL};
+  const char *a2[] = {"solve", file, "--multistart", "3", "--json", "--quiet", "-o", out2,
+                      NULL};  /* the default seed, 1 */
   char *so = NULL, *se = NULL, *so2 = NULL, *se2 = NULL;
   CU_ASSERT_EQUAL(pk_run(a1, &so, &se), 0);
-  CU_ASSERT(so && strstr(so, "multistart  3 starts (seed 7)"));
+  CU_ASSERT(so && strstr(so, "multistart  3 starts (seed 1)"));
   CU_ASSERT(se && strstr(se, "multistart: start 3 (random)"));
   cJSON *j = summary(out), *ms = cJSON_GetObjectItem(j, "multistart");
   TK_ASSERT_OR(cJSON_GetArraySize(ms) == 3, done);

@@ -304,12 +304,10 @@ typedef enum ro_start_kind {
   RO_START_RANDOM        /**< a random draw around the standard curve */
 } ro_start_kind;
 
-/** Name of a start kind: "standard", "parabola", "random". */
-const char *ro_start_kind_name(ro_start_kind k);
-
 /** One start of a multi-start and what its solve gave. */
 typedef struct ro_multistart_start {
   ro_start_kind kind;          /**< how it began */
+  char kind_name[12];          /**< its name: "standard", "parabola" or "random" */
   int draws;                   /**< random start: draws until one was accepted (0 else) */
   double rho;                  /**< random start: max |f - f_standard| of the draw (0 else) */
   ro_status error;             /**< RO_OK, or why the start could not be solved (message) */

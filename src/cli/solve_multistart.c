@@ -24,7 +24,7 @@ static void start_done(void *ctx, const ro_multistart *ms, int k)
   (void)ctx;
   const ro_multistart_start *s = &ms->start[k];
   fprintf(stderr, "multistart: start %d (%s): %s, %d iterations, objective %.10g, %.2f s%s%s\n",
-          k + 1, ro_start_kind_name(s->kind), s->converged ? "converged"
+          k + 1, s->kind_name, s->converged ? "converged"
           : ro_solve_status_name(s->status), s->iterations, s->objective, s->wall_s,
           s->error != RO_OK ? ": " : "", s->message);
 }
@@ -39,7 +39,7 @@ static void print_table(const ro_multistart *ms)
          "QF1", "QF1 re-simulated", "cluster", "time/s");
   for (int k = 0; k < ms->nstarts; k++) {
     const ro_multistart_start *s = &ms->start[k];
-    printf("%5d %-9s %-14s %5d %18.12g %18.12g", k + 1, ro_start_kind_name(s->kind),
+    printf("%5d %-9s %-14s %5d %18.12g %18.12g", k + 1, s->kind_name,
            s->converged ? "converged" : ro_solve_status_name(s->status), s->iterations,
            s->objective, s->qf1_sim);
     if (s->cluster) printf(" %7d", s->cluster);

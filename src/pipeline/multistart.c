@@ -16,12 +16,6 @@ static double now(void)
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-const char *ro_start_kind_name(ro_start_kind k)
-{
-  static const char *const names[] = {"standard", "parabola", "random"};
-  return (unsigned)k < 3 ? names[k] : "?";
-}
-
 int ro_multistart_same(double Ja, const double *A, double Jb, const double *B, ro_int n)
 {
   if (!(fabs(Ja - Jb) <= RO_MULTISTART_OBJ_RTOL * fmax(fabs(Ja), fabs(Jb)))) return 0;

@@ -7,6 +7,7 @@
 #include "railopt/geometry.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 /* splitmix64 (Steele, Lea, Flood 2014): the next 64 random bits of state *x. */
@@ -104,7 +105,9 @@ ro_status ro_multistart_draw_(const ro_problem *p, int k, unsigned long long *rn
   ro_bc *bc = NULL;
   ro_status s = ro_bc_setup(p->bc, p->nbc, n, r->R, r->l0, &bc, err);
   if (s != RO_OK) return s;
+  static const char *const names[] = {"standard", "parabola", "random"};
   st->kind = k == 0 ? RO_START_STANDARD : k == 1 ? RO_START_PARABOLA : RO_START_RANDOM;
+  snprintf(st->kind_name, sizeof st->kind_name, "%s", names[st->kind]);
   ro_curve c;
   if (st->kind == RO_START_RANDOM) s = draw_random(p, bc, rng, st, err);
   else s = st->kind == RO_START_STANDARD ? ro_curve_standard(n, &c, err)

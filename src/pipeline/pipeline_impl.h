@@ -14,7 +14,7 @@ ro_status ro_design_start_sim_(const ro_problem *p, const ro_model *m, const ro_
 /* The starting coefficients A[ncoef] of start k of a multi-start of p (docs/collocation.md
  * section 16): the standard curve (k = 0), the parabola (k = 1), or a random draw around
  * the standard curve from the generator state *rng (k >= 2), projected onto the boundary
- * conditions; st->kind, st->draws, st->rho, st->A0 filled.  RO_ERR_INPUT when no draw is
+ * conditions; st->kind, kind_name, draws, rho and A0 filled.  RO_ERR_INPUT when no draw is
  * accepted or the curve cannot be built. */
 ro_status ro_multistart_draw_(const ro_problem *p, int k, unsigned long long *rng,
                               ro_multistart_start *st, ro_error *err);

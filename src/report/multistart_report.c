@@ -16,7 +16,7 @@ static cJSON *start_item(const ro_problem *p, const ro_multistart *ms, int k)
   if (!o) return NULL;
   int qf1 = p->objective.kind == RO_OBJ_MEAN_ABS && strcmp(p->objective.output, "a_b") == 0;
   cJSON_AddNumberToObject(o, "start", k + 1);
-  cJSON_AddStringToObject(o, "kind", ro_start_kind_name(s->kind));
+  cJSON_AddStringToObject(o, "kind", s->kind_name);
   cJSON_AddNumberToObject(o, "draws", s->draws);
   ro_json_add_num_(o, "rho", s->kind == RO_START_RANDOM ? s->rho : NAN);
   cJSON_AddBoolToObject(o, "converged", s->converged);
