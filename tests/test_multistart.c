@@ -4,6 +4,7 @@
  * the same results, and bad --multistart / --seed values refused. */
 #include "pkit.h"
 #include "testkit.h"
+#include "railopt/pipeline.h"
 
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -53,17 +54,17 @@ static int coeffs(const cJSON *o, const char *key, double *A)
   return n;
 }
 
-/* The rule of docs/collocation.md 16, written out again here: objectives within 1e-6
- * relative, coefficients within 1e-3 max(1, max|B|). */
+/* The rule of docs/collocation.md 16.2, written out again here: objectives within 1e-5
+ * relative, coefficients within 1e-2 max(1, max|B|). */
 static int same(const cJSON *a, const cJSON *b)
 {
   double A[20], B[20], Ja = num(a, "objective"), Jb = num(b, "objective");
   int n = coeffs(a, "coefficients", A);
-  if (n != coeffs(b, "coefficients", B) || !(fabs(Ja - Jb) <= 1e-6 * fmax(fabs(Ja), fabs(Jb))))
+  if (n != coeffs(b, "coefficients", B) || !(fabs(Ja - Jb) <= 1e-5 * fmax(fabs(Ja), fabs(Jb))))
     return 0;
   double d = 0, s = 1;
   for (int i = 0; i < n; i++) d = fmax(d, fabs(A[i] - B[i])), s = fmax(s, fabs(B[i]));
-  return d <= 1e-3 * s;
+  return d <= 1e-2 * s;
 }
 
 /* Each converged start is in the cluster of the first start it matches, a new one when it
@@ -164,6 +165,25 @@ done:
   free(so), free(se), free(so2), free(se2);
 }
 
+/* The library's rule (ro_multistart_same) on either side of each tolerance: the same
+ * optimum needs both the objective and the coefficients to agree. */
+static void test_rule(void)
+{
+  double B[3] = {0.5, -2.0, 1.0}, A[3] = {0.5, -2.0, 1.0}, J = 0.0057;
+  CU_ASSERT(ro_multistart_same(J, A, J, B, 3));
+  CU_ASSERT(ro_multistart_same(J * (1 + 0.9e-5), A, J, B, 3));
+  CU_ASSERT(!ro_multistart_same(J * (1 + 1.1e-5), A, J, B, 3));
+  A[1] = -2.0 + 0.019;  /* 1e-2 max(1, max|B|) = 0.02 */
+  CU_ASSERT(ro_multistart_same(J, A, J, B, 3));
+  A[1] = -2.0 + 0.021;
+  CU_ASSERT(!ro_multistart_same(J, A, J, B, 3));
+  double b[3] = {0.1, 0.2, 0.3}, a[3] = {0.1, 0.2, 0.309};  /* small coefficients: 1e-2 */
+  CU_ASSERT(ro_multistart_same(J, a, J, b, 3));
+  a[2] = 0.311;
+  CU_ASSERT(!ro_multistart_same(J, a, J, b, 3));
+  CU_ASSERT(!ro_multistart_same(NAN, B, J, B, 3));
+}
+
 /* Bad values: exit 2 with one line naming the option; nothing solved. */
 static void test_bad_values(void)
 {
@@ -193,6 +213,7 @@ int main(void)
 {
   CU_TestInfo tests[] = {{"3 starts: clusters, best, same seed same results", test_three_starts},
                          {"bad --multistart and --seed values: exit 2", test_bad_values},
+                         {"the clustering rule at its tolerances", test_rule},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"multistart", setup, cleanup, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

@@ -292,10 +292,12 @@ ro_sim_settings ro_design_sim_settings(const ro_problem *p, const ro_model *m, d
 /** Draws of one random start before it is given up (reported as failed). */
 #define RO_MULTISTART_DRAWS 1000
 /** Clustering: two converged optima are one local optimum when their objectives agree
- *  within this relative difference ... */
-#define RO_MULTISTART_OBJ_RTOL 1e-6
+ *  within this relative difference (about case 2's mesh error, collocation against
+ *  CVODES; at Ipopt's tol 1e-9 one optimum is reached only to about 2e-6 from other
+ *  starts: docs/collocation.md 16.2) ... */
+#define RO_MULTISTART_OBJ_RTOL 1e-5
 /** ... and their coefficients within max_i |A_i - B_i| <= this * max(1, max_i |B_i|). */
-#define RO_MULTISTART_COEF_RTOL 1e-3
+#define RO_MULTISTART_COEF_RTOL 1e-2
 
 /** How a start of a multi-start began. */
 typedef enum ro_start_kind {
