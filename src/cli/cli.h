@@ -8,6 +8,7 @@
 
 #include "railopt/fileio.h"
 #include "railopt/ini.h"
+#include "railopt/pipeline.h"
 #include "railopt/problem.h"
 
 /** Exit codes of every subcommand (docs/cli.md). */
@@ -134,5 +135,15 @@ double cli_now(void);
 /** End the process with exit code rc (3 if standard output could not be written) without
  *  running exit handlers, which would tear down what the abandoned solve still uses. */
 _Noreturn void cli_watch_exit(int rc);
+
+/** The text report of a collocation solve r of p (`railopt solve`, cmd_solve.c). */
+void cli_solve_print_report(const ro_problem *p, const ro_design_result *r);
+
+/** `railopt solve FILE --multistart N [--seed S]` once the problem is loaded and the
+ *  output folder dir locked (solve_multistart.c; docs/cli.md): runs the starts, writes
+ *  the best optimum's files to dir, prints the report and the table of starts (or the
+ *  JSON); returns the exit status. */
+int cli_solve_multistart(const ro_problem *p, const char *dir, int nstarts,
+                         unsigned long long seed, int json, int quiet);
 
 #endif

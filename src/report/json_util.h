@@ -35,4 +35,10 @@ void ro_json_add_vehicle_(cJSON *o, const ro_problem *p);
  * docs/sensitivity.md). */
 void ro_json_add_sensitivity_(cJSON *root, const ro_problem *p, const ro_design_result *r);
 
+/* The JSON tree of a solve's summary (ro_design_json without "polish"); NULL on failure. */
+cJSON *ro_design_tree_(const ro_problem *p, const ro_design_result *r);
+
+/* Write text and a newline as dir/name, atomically. */
+ro_status ro_write_text_(const char *dir, const char *name, const char *text, ro_error *err);
+
 #endif

@@ -4,6 +4,7 @@ ro_sources += files(
   'sens_json.c',
   'ifc_spiral.c',
   'ifc_write.c',
+  'multistart_report.c',
   'classify.c',
   'compare_report.c',
   'sim_csv.c',
