@@ -142,3 +142,25 @@ int pk_line_of(const char *text, const char *marker)
   for (const char *p = text; p < hit; p++) line += *p == '\n';
   return line;
 }
+
+int pk_in_path(const char *name)
+{
+  const char *path = getenv("PATH");
+  char p[1200];
+  while (path && *path) {
+    size_t k = strcspn(path, ":");
+    snprintf(p, sizeof p, "%.*s/%s", (int)k, path, name);
+    if (access(p, X_OK) == 0) return 1;
+    path += k + (path[k] == ':');
+  }
+  return 0;
+}
+
+int pk_starts_with(const char *path, const char *magic, size_t n)
+{
+  char buf[16] = {0};
+  FILE *fp = n <= sizeof buf ? fopen(path, "rb") : NULL;
+  size_t got = fp ? fread(buf, 1, n, fp) : 0;
+  if (fp) fclose(fp);
+  return got == n && memcmp(buf, magic, n) == 0;
+}

@@ -34,4 +34,10 @@ int pk_lines(const char *text);
 /** Line number (1-based) of the first line containing marker in text, 0 if none. */
 int pk_line_of(const char *text, const char *marker);
 
+/** 1 when an executable `name` is in one of PATH's folders. */
+int pk_in_path(const char *name);
+
+/** 1 when the file at path starts with the n bytes magic (n <= 16). */
+int pk_starts_with(const char *path, const char *magic, size_t n);
+
 #endif

@@ -435,28 +435,6 @@ static void test_timeouts(void)
             strstr(c.message, "--sim-timeout"));
 }
 
-static int have_gnuplot(void)
-{
-  const char *path = getenv("PATH");
-  char p[1200];
-  while (path && *path) {
-    size_t k = strcspn(path, ":");
-    snprintf(p, sizeof p, "%.*s/gnuplot", (int)k, path);
-    if (access(p, X_OK) == 0) return 1;
-    path += k + (path[k] == ':');
-  }
-  return 0;
-}
-
-static int starts_with(const char *path, const char *magic, size_t n)
-{
-  char buf[16] = {0};
-  FILE *fp = fopen(path, "rb");
-  size_t got = fp ? fread(buf, 1, n, fp) : 0;
-  if (fp) fclose(fp);
-  return got == n && memcmp(buf, magic, n) == 0;
-}
-
 /* Figures of a solve folder and a sweep folder; gnuplot missing exits 4 with the data. */
 static void test_plot(void)
 {
@@ -467,7 +445,7 @@ static void test_plot(void)
   free(err);
   CU_ASSERT(access(sub("P0/plot.gp"), R_OK) == 0 && access(sub("P0/sim_parabola.csv"), R_OK) == 0);
   CU_ASSERT(access(sub("P0/fig7_body.png"), F_OK) != 0);
-  if (!have_gnuplot()) {
+  if (!pk_in_path("gnuplot")) {
     printf("\n  (gnuplot not in PATH: figure test skipped)\n");
     return;
   }
@@ -479,14 +457,14 @@ static void test_plot(void)
   for (int k = 0; k < 4; k++) {
     char p[100];
     snprintf(p, sizeof p, "A/cases/case02/plots/%s.png", figs[k]);
-    CU_ASSERT(starts_with(sub(p), "\x89PNG", 4));
+    CU_ASSERT(pk_starts_with(sub(p), "\x89PNG", 4));
     snprintf(p, sizeof p, "A/cases/case02/plots/%s.svg", figs[k]);
     char *svg = pk_read(sub(p));
     CU_ASSERT(svg && strstr(svg, "<svg") && strstr(svg, "</svg>"));
     free(svg);
   }
-  CU_ASSERT(starts_with(sub("M/plots/curvatures.png"), "\x89PNG", 4));
-  CU_ASSERT(starts_with(sub("M/plots/qf1_ratios.png"), "\x89PNG", 4));
+  CU_ASSERT(pk_starts_with(sub("M/plots/curvatures.png"), "\x89PNG", 4));
+  CU_ASSERT(pk_starts_with(sub("M/plots/qf1_ratios.png"), "\x89PNG", 4));
   CU_ASSERT(access(sub("M/plots/curvatures.svg"), F_OK) != 0);  /* --format png */
 }
 

@@ -92,10 +92,40 @@ int cli_parse(const cli_spec *spec, int argc, char **argv, const char **pos, int
       *o->flag = 1;
       continue;
     }
+    if (o->flag) { /* optional value */
+      *o->flag = 1;
+      if (!val && i + 1 < argc && argv[i + 1][0] != '-') val = argv[++i];
+      if (val) *o->value = val;
+      continue;
+    }
     if (!val && i + 1 >= argc) return cli_usage_error(spec->cmd, "option '%s' needs a value", a);
     *o->value = val ? val : argv[++i];
   }
   if (*npos < spec->min_pos) return cli_usage_error(spec->cmd, "missing argument");
+  return CLI_GO;
+}
+
+int cli_plot_format(const char *cmd, const char *f, ro_plot_options *o)
+{
+  if (!f) return CLI_GO;
+  o->png = !strcmp(f, "png") || !strcmp(f, "png,svg") || !strcmp(f, "svg,png");
+  o->svg = !strcmp(f, "svg") || !strcmp(f, "png,svg") || !strcmp(f, "svg,png");
+  if (o->png || o->svg) return CLI_GO;
+  return cli_usage_error(cmd, "--format: '%s' is not allowed (allowed: png, svg, png,svg)", f);
+}
+
+int cli_plot_report(FILE *out, ro_status st, const ro_plot_options *o, const ro_plot_result *res,
+                    const ro_error *err)
+{
+  if (st != RO_OK) {
+    int code = cli_fail(err);
+    return res->gnuplot_missing ? CLI_EXIT_NO_GNUPLOT : code;
+  }
+  for (int k = 0; k < res->nfig; k++)
+    fprintf(out, "%s/%s.{%s%s%s}\n", res->dir, res->fig[k], o->png ? "png" : "",
+            o->png && o->svg ? "," : "", o->svg ? "svg" : "");
+  fprintf(out, "(PNG terminal: %s; data and script: %s/plot.gp)\n",
+          res->terminal[0] ? res->terminal : "-", res->dir);
   return CLI_GO;
 }
 

@@ -8,6 +8,7 @@
 
 #include "railopt/fileio.h"
 #include "railopt/ini.h"
+#include "railopt/plot.h"
 #include "railopt/problem.h"
 
 /** Exit codes of every subcommand (docs/cli.md). */
@@ -15,7 +16,8 @@ enum cli_exit {
   CLI_EXIT_OK = 0,      /**< success */
   CLI_EXIT_FAILED = 1,  /**< a solve or simulation failed or did not converge */
   CLI_EXIT_USAGE = 2,   /**< bad input (problem file, parameter file) or bad usage */
-  CLI_EXIT_ERROR = 3    /**< input/output or internal error, out of memory */
+  CLI_EXIT_ERROR = 3,   /**< input/output or internal error, out of memory */
+  CLI_EXIT_NO_GNUPLOT = 4 /**< `plot`, `contact --plot`: gnuplot not found (data written) */
 };
 
 /** One subcommand. */
@@ -47,12 +49,14 @@ int cli_usage_error(const char *cmd, const char *fmt, ...)
 #endif
     ;
 
-/** An option: `--long VALUE`, `--long=VALUE`, `-s VALUE` or a flag. */
+/** An option: `--long VALUE`, `--long=VALUE`, `-s VALUE` or a flag.  With both value
+ *  and flag the value is optional (`--plot`, `--plot DIR`, `--plot=DIR`): flag is set,
+ *  and the next word is taken as the value unless it starts with '-'. */
 typedef struct cli_opt {
   const char *name;    /**< long name without "--", e.g. "ds" */
   char shrt;           /**< short letter or 0 */
   const char **value;  /**< receives the value (option takes one), or NULL for a flag */
-  int *flag;           /**< set to 1 when a flag is given (value == NULL) */
+  int *flag;           /**< set to 1 when given (a flag, or an optional value) */
 } cli_opt;
 
 /** What a command accepts. */
@@ -94,6 +98,22 @@ int cli_load_problem(const char *path, const char *vehicle, ro_problem *p);
 #define CLI_VEHICLE_HELP                                                                  \
   "  --vehicle FILE       replace the problem's vehicle by FILE (a vehicle file or a\n"    \
   "                       wagon2 parameter file; path from the working directory)\n"
+
+/** The help lines of `--format F` and `--gnuplot PROGRAM`, shared by the commands that
+ *  draw figures. */
+#define CLI_PLOT_HELP                                                                     \
+  "  --format F           png, svg or png,svg (default png,svg)\n"                        \
+  "  --gnuplot PROGRAM    gnuplot to run, a path or a name in PATH (default gnuplot)\n"
+
+/** Set o->png and o->svg from `--format` text f (NULL: left as they are).  Returns
+ *  CLI_GO, or 2 after printing the usage error. */
+int cli_plot_format(const char *cmd, const char *f, ro_plot_options *o);
+
+/** Report a plot call's outcome st: on success the figures (`FIGDIR/NAME.{png,svg}`, one
+ *  a line) and the PNG terminal on out, and CLI_GO; on failure the error on stderr and
+ *  its exit code (CLI_EXIT_NO_GNUPLOT when gnuplot was not found). */
+int cli_plot_report(FILE *out, ro_status st, const ro_plot_options *o, const ro_plot_result *res,
+                    const ro_error *err);
 
 /** Send standard output to standard error until cli_stdout_restore(): around library
  *  calls that run Ipopt, whose own log and messages go to stdout, so that stdout holds

@@ -9,9 +9,6 @@
 
 #include "railopt/plot.h"
 
-/* Exit status when gnuplot is missing: distinct from a failed solve (docs/cli.md). */
-#define PLOT_EXIT_NO_GNUPLOT 4
-
 static const char usage[] =
     "usage: railopt plot DIR [-o FIGDIR] [--format png|svg|png,svg] [--problem FILE]\n"
     "                        [--gnuplot PROGRAM] [--ds STEP] [--rtol TOL]\n"
@@ -25,9 +22,8 @@ static const char usage[] =
     "`railopt sweep` or `railopt merge`): curvatures (g(x) - x of every optimum) and\n"
     "qf1_ratios.  The data (CSV) and the script plot.gp are written first, atomically.\n"
     "  -o, --output FIGDIR  figure folder (default DIR/plots)\n"
-    "  --format F           png, svg or png,svg (default png,svg)\n"
+    CLI_PLOT_HELP
     "  --problem FILE       the problem file (default: the \"file\" of summary.json)\n"
-    "  --gnuplot PROGRAM    gnuplot to run, a path or a name in PATH (default gnuplot)\n"
     "  --ds STEP            output spacing of the simulations, m (default 0.1)\n"
     "  --rtol TOL           CVODES rtol of the simulations (default 1e-6: figures need no\n"
     "                       more; the QF1 values are those of the solve)\n"
@@ -42,13 +38,6 @@ static int has_file(const char *dir, const char *name)
   return access(path, R_OK) == 0;
 }
 
-static int parse_format(const char *f, ro_plot_options *o)
-{
-  o->png = !strcmp(f, "png") || !strcmp(f, "png,svg") || !strcmp(f, "svg,png");
-  o->svg = !strcmp(f, "svg") || !strcmp(f, "png,svg") || !strcmp(f, "svg,png");
-  return o->png || o->svg;
-}
-
 int cli_cmd_plot(int argc, char **argv)
 {
   const char *pos[8], *fmt = NULL, *ds = NULL, *rtol = NULL;
@@ -60,8 +49,7 @@ int cli_cmd_plot(int argc, char **argv)
   const cli_spec spec = {"plot", usage, opts, 6, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
-  if (fmt && !parse_format(fmt, &o))
-    return cli_usage_error("plot", "--format: '%s' is not allowed (allowed: png, svg, png,svg)", fmt);
+  if (cli_plot_format("plot", fmt, &o) != CLI_GO) return CLI_EXIT_USAGE;
   if (ds && cli_number("plot", "ds", ds, (ro_range){0, 10, 1, 0}, &o.ds) != CLI_GO) return CLI_EXIT_USAGE;
   if (rtol && cli_number("plot", "rtol", rtol, (ro_range){1e-12, 1e-3, 0, 0}, &o.rtol) != CLI_GO)
     return CLI_EXIT_USAGE;
@@ -71,14 +59,7 @@ int cli_cmd_plot(int argc, char **argv)
   ro_plot_result res;
   ro_error err;
   ro_status st = solve ? ro_plot_solve_dir(pos[0], &o, &res, &err) : ro_plot_sweep_dir(pos[0], &o, &res, &err);
-  if (st != RO_OK) {
-    int code = cli_fail(&err);
-    return res.gnuplot_missing ? PLOT_EXIT_NO_GNUPLOT : code;
-  }
-  for (int k = 0; k < res.nfig; k++)
-    printf("%s/%s.{%s%s%s}\n", res.dir, res.fig[k], o.png ? "png" : "", o.png && o.svg ? "," : "",
-           o.svg ? "svg" : "");
-  printf("(PNG terminal: %s; data and script: %s/plot.gp)\n", res.terminal[0] ? res.terminal : "-", res.dir);
+  if ((rc = cli_plot_report(stdout, st, &o, &res, &err)) != CLI_GO) return rc;
   if (res.sim_failed)
     fprintf(stderr, "railopt plot: %d simulation(s) stopped early, drawn up to there: %s\n",
             res.sim_failed, res.sim_message);

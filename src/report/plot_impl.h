@@ -5,6 +5,7 @@
 
 #include <stdio.h>
 
+#include "railopt/fileio.h"
 #include "railopt/plot.h"
 
 /* Draws one figure's plots into the current terminal (called once per format). */
@@ -24,6 +25,9 @@ void ro_plot_figure_(FILE *fp, const ro_plot_options *opt, const char *name, int
  * its path holds a single quote (gnuplot strings are single-quoted). */
 ro_status ro_plot_dir_(const char *dir, const ro_plot_options *opt, ro_plot_result *res,
                        ro_error *err);
+
+/* Open res->dir/name for an atomic write (ro_afile_open): the data and the script. */
+ro_status ro_plot_open_(const ro_plot_result *res, const char *name, ro_afile **f, ro_error *err);
 
 /* Run gnuplot on res->dir/plot.gp in that folder and rename the finished images;
  * RO_ERR_UNSUPPORTED with res->gnuplot_missing when gnuplot is not found. */

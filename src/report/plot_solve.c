@@ -187,10 +187,8 @@ static ro_status copy_history(const char *dir, const ro_plot_result *res, plot_c
 static ro_status write_script(const plot_ctx *c, const ro_plot_options *opt, ro_plot_result *res,
                               ro_error *err)
 {
-  char path[700];
-  snprintf(path, sizeof path, "%s/plot.gp", res->dir);
   ro_afile *f;
-  ro_status st = ro_afile_open(path, &f, err);
+  ro_status st = ro_plot_open_(res, "plot.gp", &f, err);
   if (st != RO_OK) return st;
   ro_plot_script_begin_(f->fp, c->title);
   fprintf(f->fp, "Ls = %.17g\nl0 = %.17g\n", c->p.route.Ls, c->p.route.l0);

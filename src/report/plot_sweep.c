@@ -156,10 +156,8 @@ static void find_degrees(sweep_plot *sp)
 
 static ro_status write_script(sweep_plot *sp, const ro_plot_options *opt, ro_plot_result *res, ro_error *err)
 {
-  char path[700];
-  snprintf(path, sizeof path, "%s/plot.gp", res->dir);
   ro_afile *f;
-  ro_status st = ro_afile_open(path, &f, err);
+  ro_status st = ro_plot_open_(res, "plot.gp", &f, err);
   if (st != RO_OK) return st;
   ro_plot_script_begin_(f->fp, "sweep figures");
   if (sp->ndeg) ro_plot_figure_(f->fp, opt, "curvatures", 1000, 450 * sp->ndeg, curvatures, sp, res);
