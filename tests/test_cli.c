@@ -13,6 +13,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include "railopt/version.h"
 
@@ -357,6 +358,59 @@ static void test_contact_cli(void)
   CU_ASSERT_EQUAL(run((const char *[]){"contact", "--step", "20", NULL}, NULL, NULL), 2);
 }
 
+/* Size of the file dir/sub/name, -1 if missing. */
+static long file_size(const char *sub, const char *name)
+{
+  char p[900];
+  snprintf(p, sizeof p, "%s/%s/%s", dir, sub, name);
+  struct stat st;
+  return stat(p, &st) == 0 ? (long)st.st_size : -1;
+}
+
+static const char *const contact_data[] = {"contact.csv", "conicity.csv", "plot.gp"};
+static const char *const contact_figs[] = {"contact_geometry", "contact_patch", "conicity"};
+
+/* railopt contact --plot: with a PATH without gnuplot exit 4, the message and the data
+ * in the default folder (--plot without DIR); with gnuplot the figures in DIR. */
+static void test_contact_plot(void)
+{
+  char cwd[600], *err = NULL, *out = NULL;
+  char *path = getenv("PATH") ? strdup(getenv("PATH")) : NULL;
+  CU_ASSERT_PTR_NOT_NULL_FATAL(getcwd(cwd, sizeof cwd));
+  CU_ASSERT_EQUAL(chdir(dir), 0);
+  setenv("PATH", dir, 1); /* a folder without gnuplot */
+  CU_ASSERT_EQUAL(run((const char *[]){"contact", "--plot", "--step", "0.5", NULL}, NULL, &err), 4);
+  if (path) setenv("PATH", path, 1);
+  CU_ASSERT_EQUAL(chdir(cwd), 0);
+  CU_ASSERT_PTR_NOT_NULL(err ? strstr(err, "gnuplot not found ('gnuplot' is not in PATH)") : NULL);
+  CU_ASSERT_PTR_NOT_NULL(err ? strstr(err, "gnuplot plot.gp") : NULL);
+  CU_ASSERT_EQUAL(pk_lines(err), 1);
+  free(err);
+  for (int k = 0; k < 3; k++) CU_ASSERT_TRUE(file_size("contact-plots", contact_data[k]) > 0);
+  CU_ASSERT_EQUAL(file_size("contact-plots", "conicity.png"), -1);
+  CU_ASSERT_EQUAL(run((const char *[]){"contact", "--format", "svg", NULL}, NULL, NULL), 2);
+  if (!pk_in_path("gnuplot")) {
+    printf("\n  (gnuplot not in PATH: figure test skipped)\n");
+    free(path);
+    return;
+  }
+  char figdir[700];
+  snprintf(figdir, sizeof figdir, "%s/cfig", dir);
+  CU_ASSERT_EQUAL(run((const char *[]){"contact", "--step", "0.5", "--plot", figdir, NULL}, &out, NULL), 0);
+  CU_ASSERT_PTR_NOT_NULL(out ? strstr(out, "cfig/conicity.{png,svg}") : NULL);
+  free(out);
+  for (int k = 0; k < 3; k++) {
+    char name[64];
+    CU_ASSERT_TRUE(file_size("cfig", contact_data[k]) > 0);
+    snprintf(name, sizeof name, "cfig/%s.png", contact_figs[k]);
+    snprintf(figdir, sizeof figdir, "%s/%s", dir, name);
+    CU_ASSERT_TRUE(pk_starts_with(figdir, "\x89PNG", 4));
+    snprintf(name, sizeof name, "%s.svg", contact_figs[k]);
+    CU_ASSERT_TRUE(file_size("cfig", name) > 0);
+  }
+  free(path);
+}
+
 int main(void)
 {
   static CU_TestInfo tests[] = {
@@ -368,6 +422,7 @@ int main(void)
       {"cases --json vs Table 1", test_cases_json},
       {"geometry CSV", test_geometry_csv},
       {"contact tables", test_contact_cli},
+      {"contact --plot", test_contact_plot},
       CU_TEST_INFO_NULL,
   };
   static CU_SuiteInfo suites[] = {

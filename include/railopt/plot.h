@@ -1,8 +1,8 @@
 /**
  * @file plot.h
- * @brief Figures of a solve folder (the seed's Figs. 6-8 and the Ipopt convergence) and
- *        of a sweep folder (the curvatures of all optima, the QF1 ratios), by gnuplot
- *        (docs/cli.md, "railopt plot").
+ * @brief Figures of a solve folder (the seed's Figs. 6-8 and the Ipopt convergence), of
+ *        a sweep folder (the curvatures of all optima, the QF1 ratios) and of contact
+ *        tables, by gnuplot (docs/cli.md, "railopt plot" and "railopt contact").
  *
  * The library simulates what the figures need (CVODES), writes the data as CSV and a
  * gnuplot script into the figure folder, all atomically, then runs gnuplot there (PNG
@@ -16,6 +16,7 @@
 #define RAILOPT_PLOT_H
 
 #include "railopt/common.h"
+#include "railopt/contact.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -72,6 +73,16 @@ ro_status ro_plot_solve_dir(const char *dir, const ro_plot_options *opt, ro_plot
  *  Same conventions as ro_plot_solve_dir(). */
 ro_status ro_plot_sweep_dir(const char *dir, const ro_plot_options *opt, ro_plot_result *res,
                             ro_error *err);
+
+/** Figures of a contact table t (docs/contact.md section 6) into opt->out_dir (NULL:
+ *  ./plots), title naming the setup (single quotes dropped): contact_geometry (delta r,
+ *  contact angles, wheelset roll, rolling radii against u), contact_patch (Hertz
+ *  semi-axes, Kalker's C11, C22, C23 against u) and conicity (lambda_e against the
+ *  amplitude, 0.1 mm steps up to the table's half range), with their data contact.csv
+ *  (ro_contact_write_csv) and conicity.csv.  opt->problem, ds and rtol are not used.
+ *  Same conventions as ro_plot_solve_dir(). */
+ro_status ro_plot_contact(const char *title, const ro_contact_table *t, const ro_plot_options *opt,
+                          ro_plot_result *res, ro_error *err);
 
 #ifdef __cplusplus
 }

@@ -6,6 +6,7 @@ ro_sources += files(
   'sim_csv.c',
   'sim_json.c',
   'json_util.c',
+  'plot_contact.c',
   'plot_run.c',
   'plot_solve.c',
   'plot_sweep.c',
