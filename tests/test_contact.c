@@ -33,8 +33,9 @@ static double knife_Z(double u, double phi, double lam, double b, double r0, dou
   return sn * (b + *s) - c * (r0 - lam * *s);
 }
 
-/* delta r of the cone on knife edges at Yk, exact: the roll by bisection. */
-static double knife_dr(double u, double lam, double b, double r0, double Yk)
+/* delta r of the cone on knife edges at Yk, exact: the roll by bisection; *z the axle
+ * centre's height above the knife tips. */
+static double knife_dr(double u, double lam, double b, double r0, double Yk, double *z)
 {
   double lo = -0.05, hi = 0.05, sl = 0, sr = 0;
   for (int it = 0; it < 200; it++) {
@@ -43,10 +44,12 @@ static double knife_dr(double u, double lam, double b, double r0, double Yk)
     if (d < 0) lo = mid;
     else hi = mid;
   }
+  *z = -knife_Z(u, 0.5 * (lo + hi), lam, b, r0, Yk, &sl);
   return -lam * (sl - sr);
 }
 
-/* Conical wheel (lambda 0.05) on knife-edge rails: delta r is the exact rigid solution;
+/* Conical wheel (lambda 0.05) on knife-edge rails: delta r and the axle centre's height
+ * are the exact rigid solution;
  * without roll it would be 2 lambda u exactly; the roll phi = dr / (2 Yk) moves the
  * contact by phi rc on both wheels, so to first order dr = 2 lambda u Yk / (Yk - lambda
  * rc) (Wickens), rc the rolling radius at u = 0. */
@@ -63,8 +66,13 @@ static void test_cone_knife(void)
     ro_contact_row row;
     ro_error err;
     CU_ASSERT_EQUAL_FATAL(ro_contact_at(&s, u, &row, &err), RO_OK);
-    double exact = knife_dr(u, lam, 750.0, s.r0, Yk);
+    double z, exact = knife_dr(u, lam, 750.0, s.r0, Yk, &z);
     CU_ASSERT_DOUBLE_EQUAL(row.dr, exact, 1e-7);
+    /* the centre's height (docs/contact.md 8); the crown y^2 / (2 rho) meets the wheel's
+     * line of slope t at y = rho t, which passes rho t^2 / 2 above the tip (to first
+     * order in rho: measured within 1.5e-9 mm at |u| <= 4 mm) */
+    double t = tan(atan(lam) + row.phi);
+    CU_ASSERT_DOUBLE_EQUAL(row.z, z + 0.5 * rho * t * t, 3e-9);
     CU_ASSERT_DOUBLE_EQUAL(row.side[0].Y, Yk, 1e-5);
     CU_ASSERT_DOUBLE_EQUAL(row.side[0].y, 0.0, 1e-5);
     CU_ASSERT_DOUBLE_EQUAL(row.side[0].gamma - row.phi, atan(lam), 1e-12);

@@ -45,6 +45,7 @@ static void test_s1002(void)
     worst = fmax(worst, diff_check(&sm.rho[w], -7.0, 7.0, 2e-5, 1.0));
     worst = fmax(worst, diff_check(&sm.tg[w], -7.0, 7.0, 2e-5, 1.0));
   }
+  worst = fmax(worst, diff_check(&sm.zc, -7.0, 7.0, 2e-5, 1.0));
   printf("\n    derivatives: worst %.2e", worst);
   CU_ASSERT(worst < 2e-6);
   double d[4], e[4], gap = 0.0;
@@ -90,6 +91,19 @@ static void test_cone(void)
       CU_ASSERT_DOUBLE_EQUAL(g[0], lam, 1e-12);
       CU_ASSERT(fabs(g[1]) < 1e-10);
     }
+    /* the centre's rise against the search's height (test contact: the closed form) */
+    ro_contact_row r0, r;
+    CU_ASSERT_EQUAL_FATAL(ro_contact_at(&s, 0.0, &r0, &err), RO_OK);
+    double zgap = 0.0, zmax = 0.0;
+    for (double u = -4.0; u <= 4.0; u += 0.31) {
+      double d[4];
+      CU_ASSERT_EQUAL_FATAL(ro_contact_at(&s, u, &r, &err), RO_OK);
+      ro_contact_fn_eval(&sm.zc, u, d);
+      zgap = fmax(zgap, fabs(d[0] - (r.z - r0.z))), zmax = fmax(zmax, fabs(r.z - r0.z));
+    }
+    printf("%s centre rise within %.1e mm of the search (largest %.2e mm)", k ? "," : "\n   ",
+           zgap, zmax);
+    CU_ASSERT(zgap < 1e-3 * zmax);
   }
 }
 

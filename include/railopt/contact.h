@@ -181,13 +181,15 @@ typedef struct ro_contact_fn {
 /** The contact geometry smoothed for the vehicle models (docs/contact.md section 8): per
  *  wheel (0 left, 1 right) the rolling-radius change rho(u) = r(u) - r(0) and the
  *  tangent tg(u) = -F'(s(u)) of the wheel profile's slope at the contact point (the
- *  contact angle to the wheelset axle), and the wheelset's roll, all smoothed over the
- *  width w. */
+ *  contact angle to the wheelset axle), the wheelset's roll and its centre's rise, all
+ *  smoothed over the width w. */
 typedef struct ro_contact_smooth {
   double w;                       /**< smoothing width (support of the kernel), mm */
   ro_contact_fn rho[2];           /**< r(u) - r(0), mm */
   ro_contact_fn tg[2];            /**< tan of the contact angle to the axle (-) */
   ro_contact_fn phi;              /**< wheelset roll, rad, > 0 raises the left wheel */
+  ro_contact_fn zc;               /**< rise of the axle centre z(u) - z(0) above the rails
+                                       (the search's, ro_contact_row.z), mm */
 } ro_contact_smooth;
 
 /** Build the smooth functions from the contact table over a grid of the given step (mm,

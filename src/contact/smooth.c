@@ -82,13 +82,17 @@ void ro_contact_fn_eval(const ro_contact_fn *f, double u, double d[4])
   d[0] += d[1] * (u - e), d[2] = d[3] = 0.0;  /* linear beyond the table */
 }
 
-/* The five tables of the functions: rho and tg per wheel, the roll. */
-static ro_status columns(const ro_contact_setup *s, const ro_contact_table *t, double *col[5],
+/* Number of smoothed functions: rho and tg per wheel, the roll, the centre's rise. */
+enum { NFN = 6 };
+
+/* The tables of the functions: rho and tg per wheel, the roll, the centre's rise. */
+static ro_status columns(const ro_contact_setup *s, const ro_contact_table *t, double *col[NFN],
                          ro_error *err)
 {
   ro_int half = t->n / 2;
   for (ro_int i = 0; i < t->n; i++) {
     col[4][i] = t->row[i].phi;
+    col[5][i] = t->row[i].z - t->row[half].z;
     for (int w = 0; w < 2; w++) {
       const ro_contact_point *p = &t->row[i].side[w];
       double F[3];
@@ -110,15 +114,17 @@ ro_status ro_contact_smooth_build(const ro_contact_setup *s, double step, double
   ro_contact_table t;
   ro_status st = ro_contact_table_build(s, step, &t, err);
   if (st != RO_OK) return st;
-  double *buf = ro_malloc(sizeof(double) * 5 * (size_t)t.n), *col[5];
+  double *buf = ro_malloc(sizeof(double) * NFN * (size_t)t.n), *col[NFN];
   if (!buf) st = ro_error_set(err, RO_ERR_NOMEM, "out of memory");
-  for (int k = 0; k < 5 && buf; k++) col[k] = buf + k * t.n;
+  for (int k = 0; k < NFN && buf; k++) col[k] = buf + k * t.n;
   if (st == RO_OK) st = columns(s, &t, col, err);
   out->w = w;
-  for (int k = 0; k < 5 && st == RO_OK; k++) {
-    ro_contact_fn *f = k < 2 ? &out->rho[k] : k < 4 ? &out->tg[k - 2] : &out->phi;
+  ro_contact_fn *fn[NFN] = {&out->rho[0], &out->rho[1], &out->tg[0], &out->tg[1], &out->phi,
+                            &out->zc};
+  for (int k = 0; k < NFN && st == RO_OK; k++) {
+    ro_contact_fn *f = fn[k];
     fit(col[k], t.n, t.row[0].u, t.row[1].u - t.row[0].u, w, f);
-    if (k < 2) {  /* rho(0) = 0 after smoothing (partition of unity) */
+    if (k < 2 || k == 5) {  /* rho(0) = zc(0) = 0 after smoothing (partition of unity) */
       double d[4];
       ro_contact_fn_eval(f, 0.0, d);
       for (ro_int j = 0; j < f->n; j++) f->c[j] -= d[0];

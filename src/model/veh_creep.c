@@ -51,6 +51,20 @@ kv veh_contact_roll(ro_ad_tape *T, const veh_contact *k, ro_ad u, ro_ad ud, kv r
   return kv_make(ro_ad_f1(T, u, -f[0], -1e3 * f[1], -1e6 * f[2]), ro_ad_mul(T, p1, ud));
 }
 
+void veh_contact_rise(ro_ad_tape *T, const veh_contact *k, ro_ad u, const ro_ad rho[2],
+                      ro_ad rise[2])
+{
+  if (k->model == VC_CONE) {  /* (5.1) */
+    rise[0] = ro_ad_scale(T, 0.5, ro_ad_add(T, rho[0], rho[1])), rise[1] = ro_ad_c(0.0);
+    return;
+  }
+  /* the search's centre height, mm of mm: zc(1000 u)/1000 (5.1b) */
+  double f[4];
+  ro_contact_fn_eval(&k->prof.zc, 1000.0 * u.v, f);
+  rise[0] = ro_ad_f1(T, u, 1e-3 * f[0], f[1], 1e3 * f[2]);
+  rise[1] = ro_ad_f1(T, u, f[1], 1e3 * f[2], 1e6 * f[3]);
+}
+
 /* Coefficients of tanh(r)/r = sum c_n q^n, q = r^2 (from the Bernoulli numbers:
  * c_n = 2^(2n+2) (2^(2n+2) - 1) B_(2n+2) / (2n+2)!). */
 static const double sat_c[12] = {1.0, -1.0 / 3.0, 2.0 / 15.0, -17.0 / 315.0,

@@ -115,20 +115,24 @@ static void wheelset(veh_ctx *c, int slot, veh_bst *b, const veh_body *B)
                                    : ro_ad_f1(T, u, g[0], g[1], g[2]);
     b->tg[w] = kv_make(tg, ro_ad_c(0.0));
   }
-  /* z = -(r0 + (rho_+ + rho_-)/2), u' = w_y + phi_t' z */
-  ro_ad zc = ro_ad_sub(T, ro_ad_scale(T, -0.5, ro_ad_add(T, rho[0], rho[1])), ro_ad_c(B->h));
+  /* z = -(r0 + (rho_+ + rho_-)/2), or the profile table's rise; u' = w_y + phi_t' z */
+  ro_ad rise[2];
+  veh_contact_rise(T, k, u, rho, rise);
+  ro_ad zc = ro_ad_sub(T, ro_ad_neg(T, rise[0]), ro_ad_c(B->h));
   ro_ad ud = ro_ad_add(T, wy, ro_ad_mul(T, t->om[0], zc));
   for (int w = 0; w < 2; w++) b->rho[w] = kv_make(rho[w], ro_ad_mul(T, drho[w], ud));
   /* phi_r = -(rho_+ - rho_-)/(2 b0), or the profile table's */
   kv rsum = kv_add(T, b->rho[0], b->rho[1]), rdif = kv_sub(T, b->rho[0], b->rho[1]);
   kv phi = veh_contact_roll(T, k, u, ud, rdif);
   b->y = kv_make(u, ud);
-  b->z = kv_make(zc, ro_ad_scale(T, -0.5, rsum.d));
+  b->z = kv_make(zc, k->model == VC_CONE ? ro_ad_scale(T, -0.5, rsum.d)
+                                         : ro_ad_neg(T, ro_ad_mul(T, rise[1], ud)));
   b->w[1] = wy;
   b->w[2] = ro_ad_add(T, b->z.d, ro_ad_mul(T, t->om[0], u));
   b->w[0] = ro_ad_mul(T, t->Psid, ro_ad_sub(T, ro_ad_mul(T, t->t.s.x, zc),
                                             ro_ad_mul(T, t->t.c.x, u)));
-  b->rref = ro_ad_neg(T, zc);
+  /* the mean rolling radius (5.3), the centre's height on the cone */
+  b->rref = k->model == VC_CONE ? ro_ad_neg(T, zc) : ro_ad_addc(T, ro_ad_scale(T, 0.5, rsum.x), B->h);
   /* Omega_x = phi_r' + phi_t' + Psi' psi s_t */
   b->Om[0] = ro_ad_add(T, ro_ad_add(T, phi.d, t->om[0]), ro_ad_mul(T, t->om[1], psi));
   angular(c, b, phi, psi, veh_q(c, slot, 3, 1), B->dofs & DOF_YAW);

@@ -90,6 +90,11 @@ void veh_contact_geom(const veh_contact *k, int w, double u, double d[4], double
  * 5.1): the cone's -(rho_+ - rho_-)/(2 b0) from rdif = rho_+ - rho_- with its rate, or
  * the profile table's roll at u (rate ud). */
 kv veh_contact_roll(ro_ad_tape *T, const veh_contact *k, ro_ad u, ro_ad ud, kv rdif);
+/* The rise of the wheelset's centre over r0, rise[0] (m), and its u-derivative rise[1]
+ * (docs/vehicle-model.md 5.1): the cone's mean (rho_+ + rho_-)/2 of rho[2] (rise[1] 0:
+ * its rate is taken from rho's), or the profile table's rise at u (5.1b). */
+void veh_contact_rise(ro_ad_tape *T, const veh_contact *k, ro_ad u, const ro_ad rho[2],
+                      ro_ad rise[2]);
 /* Kalker's linear creep forces with the smooth saturation of MODEL.md 7:
  * Tx, Ty, Msp of wheel sigma from the creepages and the normal force N. */
 void veh_creep(ro_ad_tape *T, const veh_contact *k, ro_ad xx, ro_ad xy, ro_ad xs, ro_ad N,
