@@ -102,12 +102,13 @@ ro_tests += [['nomem', ['test_nomem.c', 'pkit.c'], 'fast', 'public']]
 #                tolerances                         regression cases at all three
 ro_split = ['shoot', 'design', 'profile_cli', 'sim']
 
-# tools/test runs the whole suite 'fast' in the sanitizer build (build-asan/,
-# docs/testing.md section 2); in the plain build/ it runs only the suite 'plain': the
-# tests of what the sanitizer build compiles differently (ad.c's constant-stride and
-# AVX2 kernels of the vehicle models' tape: vehicle, vehicle_kin) and a solve of case 2
-# by the uninstrumented CLI (determinism).  A new test needs no entry here.
-ro_plain = ['vehicle', 'vehicle_kin']
+# tools/test runs the whole suite 'fast' in the plain build/, and again in the sanitizer
+# build (build-asan/, docs/testing.md section 2) all of it but the suite 'noasan': the
+# programs whose sanitized run would take CI past its 10 minutes (their ASan + UBSan wall
+# times, measured once on the whole suite: docs/testing.md 2).  `tools/test --asan-all`
+# runs them sanitized too.  A new test is in both runs unless it is listed here.
+ro_noasan = ['solve_cli', 'shoot', 'sensitivity', 'nomem', 'vehicle_cli', 'profile_cli',
+             'sweep', 'multistart', 'sim', 'spline_solve']
 
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
@@ -116,7 +117,7 @@ test_deps = {
 foreach t : ro_tests
   exe = executable('test_' + t[0], t[1] + ['testkit.c'],
     dependencies: test_deps[t[3]])
-  test(t[0], exe, suite: ro_plain.contains(t[0]) ? [t[2], 'plain'] : t[2], env: test_env,
+  test(t[0], exe, suite: ro_noasan.contains(t[0]) ? [t[2], 'noasan'] : t[2], env: test_env,
     timeout: 600, workdir: meson.project_source_root())
   if ro_split.contains(t[0])
     test(t[0] + '_slow', exe, args: ['--slow'], suite: 'slow', env: test_env,
@@ -134,7 +135,7 @@ test('exports', find_program(meson.project_source_root() / 'tools' / 'check-expo
 # --- determinism: the same solve twice gives the same results (issue 11 point 23) ---
 test('determinism', find_program(meson.project_source_root() / 'tools' / 'check-determinism'),
   args: [railopt_exe, meson.project_source_root() / 'problems' / 'zboinski2021' / 'case02.ini'],
-  env: script_env, suite: ['fast', 'plain'], timeout: 300,
+  env: script_env, suite: ['fast', 'noasan'], timeout: 300,
   workdir: meson.project_source_root())
 
 # --- doc-refs: every docs/<name>.md that a source comment cites exists ------------
