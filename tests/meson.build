@@ -102,13 +102,17 @@ ro_tests += [['nomem', ['test_nomem.c', 'pkit.c'], 'fast', 'public']]
 #                tolerances                         regression cases at all three
 ro_split = ['shoot', 'design', 'profile_cli', 'sim']
 
-# tools/test runs the whole suite 'fast' in the plain build/, and again in the sanitizer
-# build (build-asan/, docs/testing.md section 2) all of it but the suite 'noasan': the
-# programs whose sanitized run would take CI past its 10 minutes (their ASan + UBSan wall
-# times, measured once on the whole suite: docs/testing.md 2).  `tools/test --asan-all`
-# runs them sanitized too.  A new test is in both runs unless it is listed here.
+# tools/test runs each test of the suite 'fast' once (docs/testing.md section 2): in the
+# sanitizer build (build-asan/) all of it but the suite 'noasan', and in the plain build/
+# the suite 'plain', which is 'noasan' (the programs whose sanitized run would take CI
+# past its 10 minutes, measured; the scripts, which check files, not memory) plus the
+# tests of what the sanitizer build compiles differently (ad.c's constant-stride and AVX2
+# kernels of the vehicle models' tape: vehicle, vehicle_kin).  `tools/test --asan-all`
+# sanitizes 'noasan' too; `tools/test --no-asan` runs the whole suite 'fast' in build/.
+# A new test is sanitized unless it is listed here.
 ro_noasan = ['solve_cli', 'shoot', 'sensitivity', 'nomem', 'vehicle_cli', 'profile_cli',
              'sweep', 'multistart', 'sim', 'spline_solve']
+ro_plain = ['vehicle', 'vehicle_kin']
 
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
@@ -117,7 +121,13 @@ test_deps = {
 foreach t : ro_tests
   exe = executable('test_' + t[0], t[1] + ['testkit.c'],
     dependencies: test_deps[t[3]])
-  test(t[0], exe, suite: ro_noasan.contains(t[0]) ? [t[2], 'noasan'] : t[2], env: test_env,
+  suites = [t[2]]
+  if ro_noasan.contains(t[0])
+    suites += ['noasan', 'plain']
+  elif ro_plain.contains(t[0])
+    suites += ['plain']
+  endif
+  test(t[0], exe, suite: suites, env: test_env,
     timeout: 600, workdir: meson.project_source_root())
   if ro_split.contains(t[0])
     test(t[0] + '_slow', exe, args: ['--slow'], suite: 'slow', env: test_env,
@@ -130,17 +140,18 @@ endforeach
 test('exports', find_program(meson.project_source_root() / 'tools' / 'check-exports'),
   args: [librailopt, meson.project_source_root() / 'include',
          meson.project_build_root() / 'include'],
-  env: script_env, suite: 'fast', timeout: 300, workdir: meson.project_source_root())
+  env: script_env, suite: ['fast', 'noasan', 'plain'], timeout: 300, workdir: meson.project_source_root())
 
 # --- determinism: the same solve twice gives the same results (issue 11 point 23) ---
 test('determinism', find_program(meson.project_source_root() / 'tools' / 'check-determinism'),
   args: [railopt_exe, meson.project_source_root() / 'problems' / 'zboinski2021' / 'case02.ini'],
-  env: script_env, suite: ['fast', 'noasan'], timeout: 300,
+  env: script_env, suite: ['fast', 'noasan', 'plain'], timeout: 300,
   workdir: meson.project_source_root())
 
 # --- doc-refs: every docs/<name>.md that a source comment cites exists ------------
 test('doc-refs', find_program(meson.project_source_root() / 'tools' / 'check-doc-refs'),
-  args: [meson.project_source_root()], env: script_env, suite: 'fast', timeout: 300, workdir: meson.project_source_root())
+  args: [meson.project_source_root()], env: script_env, suite: ['fast', 'noasan', 'plain'],
+  timeout: 300, workdir: meson.project_source_root())
 
 # --- layers: the folders of src/ call each other one way only; each public header ---
 # --- declares the functions of one folder ---------------------------------------
@@ -148,7 +159,7 @@ test('layers', find_program(meson.project_source_root() / 'tools' / 'check-layer
   args: [meson.project_build_root() / 'librailopt_internal.a.p',
          meson.project_source_root() / 'src', meson.project_source_root() / 'include',
          meson.project_build_root() / 'include'],
-  depends: ro_internal, env: script_env, suite: 'fast', timeout: 300, workdir: meson.project_source_root())
+  depends: ro_internal, env: script_env, suite: ['fast', 'noasan', 'plain'], timeout: 300, workdir: meson.project_source_root())
 
 # --- fuzz: the problem-file and vehicle-file readers over a seed corpus and ---------
 # --- deterministic mutations of it (issue 11 point 21; docs/robustness.md) ----------
