@@ -435,6 +435,40 @@ static void test_timeouts(void)
             strstr(c.message, "--sim-timeout"));
 }
 
+static int nonempty(const char *path)
+{
+  struct stat st;
+  return stat(path, &st) == 0 && st.st_size > 0;
+}
+
+/* The [constraints] bounds on k and dh are drawn (dh on the ramp gradient and, times the
+ * speed, on the cant rate), one on an output that is not plotted is not; another
+ * objective is named on the convergence axis.  With gnuplot the script runs. */
+static void test_plot_bounds(void)
+{
+  char *text = pk_read(sub("zb/case10.ini")), *o = text ? strstr(text, "kind = mean_abs\noutput = a_b") : NULL;
+  CU_ASSERT_PTR_NOT_NULL_FATAL(o);
+  *o = '\0';
+  char all[8192];
+  snprintf(all, sizeof all, "%skind = mean_square\noutput = a_t\n%s\n[constraints]\ndh = -0.0025, 0.0025\n"
+           "k = 0, inf\nu_1 = -0.01, 0.01\n", text, o + strlen("kind = mean_abs\noutput = a_b"));
+  free(text);
+  mkdir(sub("bnd"), 0777);  /* beside zb/: the same ../vehicles/wagon2.ini */
+  CU_ASSERT_PTR_NOT_NULL_FATAL(pk_write(sub("bnd"), "bounds.ini", all));
+  int gnuplot = pk_in_path("gnuplot");
+  const char *a[] = {"plot", sub("A/cases/case10"), "--problem", sub("bnd/bounds.ini"), "-o", sub("P2"),
+                     "--format", "svg", "--gnuplot", gnuplot ? "gnuplot" : "/nonexistent/gnuplot", NULL};
+  CU_ASSERT_EQUAL(pk_run(a, NULL, NULL), gnuplot ? 0 : 4);
+  char *gp = pk_read(sub("P2/plot.gp"));
+  CU_ASSERT(gp && strstr(gp, "set ylabel 'objective: mean square a_t, (m/s^2)^2'"));
+  CU_ASSERT(gp && strstr(gp, "t 'dh/ds <= 2.5 (bound on dh, line ") && strstr(gp, "t 'dh/ds >= -2.5 (bound on dh"));
+  CU_ASSERT(gp && strstr(gp, "t 'v dh/ds <= 60.65 (bound on dh, line "));
+  CU_ASSERT(gp && strstr(gp, "t 'k >= 0 (bound on k, line ") && !strstr(gp, "k <= "));
+  CU_ASSERT(gp && !strstr(gp, "bound on u_1"));
+  free(gp);
+  if (gnuplot) CU_ASSERT(nonempty(sub("P2/cant_rate_ramp.svg")) && nonempty(sub("P2/curvature_cant.svg")));
+}
+
 /* Figures of a solve folder and a sweep folder; gnuplot missing exits 4 with the data. */
 static void test_plot(void)
 {
@@ -445,6 +479,12 @@ static void test_plot(void)
   free(err);
   CU_ASSERT(access(sub("P0/plot.gp"), R_OK) == 0 && access(sub("P0/sim_parabola.csv"), R_OK) == 0);
   CU_ASSERT(access(sub("P0/fig7_body.png"), F_OK) != 0);
+  CU_ASSERT(nonempty(sub("P0/plan.csv")) && nonempty(sub("P0/chainage.csv")));
+  char *gp = pk_read(sub("P0/plot.gp"));  /* the convergence axis names the objective */
+  CU_ASSERT(gp && strstr(gp, "set ylabel 'objective: mean |a_b| (QF1), m/s^2'"));
+  CU_ASSERT(gp && strstr(gp, "'.plan.png.part'") && strstr(gp, "'.cant_rate_ramp.svg.part'"));
+  free(gp);
+  test_plot_bounds();
   if (!pk_in_path("gnuplot")) {
     printf("\n  (gnuplot not in PATH: figure test skipped)\n");
     return;
@@ -453,8 +493,9 @@ static void test_plot(void)
   const char *s[] = {"plot", sub("M"), "--format", "png", NULL};
   CU_ASSERT_EQUAL(pk_run(a, NULL, NULL), 0);
   CU_ASSERT_EQUAL(pk_run(s, NULL, NULL), 0);
-  const char *figs[] = {"fig6_curves", "fig7_body", "fig8_roll", "convergence"};
-  for (int k = 0; k < 4; k++) {
+  const char *figs[] = {"fig6_curves", "fig7_body", "fig8_roll", "convergence", "plan", "curvature_cant",
+                        "cant_rate_ramp"};
+  for (int k = 0; k < 7; k++) {
     char p[100];
     snprintf(p, sizeof p, "A/cases/case02/plots/%s.png", figs[k]);
     CU_ASSERT(pk_starts_with(sub(p), "\x89PNG", 4));

@@ -60,7 +60,10 @@ typedef struct ro_plot_result {
  *  fig6_curves (offsets, curvatures and offsets relative to the parabola of the
  *  starting curve, the optimum and the parabola, over the transition), fig7_body (car
  *  body lateral displacement y_b and acceleration a_b along the route), fig8_roll
- *  (body roll acceleration), convergence (Ipopt history).  The three curves are
+ *  (body roll acceleration), plan (the optimum in true coordinates: x-y and the offset
+ *  from the main tangent against chainage), curvature_cant and cant_rate_ramp (against
+ *  chainage, with the problem's [constraints] bounds on k, h and dh drawn),
+ *  convergence (Ipopt history, the axis naming the objective).  The three curves are
  *  re-simulated with the problem's settings.  RO_ERR_UNSUPPORTED with
  *  res->gnuplot_missing = 1 when gnuplot cannot be found; RO_ERR_IO when it fails (its
  *  messages are in FIGDIR/gnuplot.log). */

@@ -1,5 +1,6 @@
 /* railopt plot DIR [-o FIGDIR] [--format F] [--problem FILE] [--gnuplot PROGRAM] [--ds STEP]
- * (docs/cli.md): figures of a solve folder (the seed's Figs. 6-8, Ipopt convergence) or
+ * (docs/cli.md): figures of a solve folder (the seed's Figs. 6-8, the designer's plan,
+ * curvature, cant, cant rate and ramp figures, Ipopt convergence) or
  * of a sweep folder (curvatures of all optima, QF1 ratios) by gnuplot. */
 #include "cli.h"
 
@@ -18,7 +19,10 @@ static const char usage[] =
     "the optimum and the parabola of the same length and draws fig6_curves (offsets,\n"
     "curvatures, offsets relative to the parabola; the seed's Fig. 6), fig7_body (car-body\n"
     "lateral displacement y_b and acceleration a_b; Fig. 7), fig8_roll (body roll\n"
-    "acceleration; Fig. 8) and convergence (history.csv).  DIR a sweep folder (shard.json of\n"
+    "acceleration; Fig. 8), plan (the optimum in true coordinates: x-y and the offset from\n"
+    "the main tangent against chainage), curvature_cant, cant_rate_ramp (against chainage,\n"
+    "with the [constraints] bounds on k, h, dh) and convergence (history.csv; its axis\n"
+    "names the objective).  DIR a sweep folder (shard.json of\n"
     "`railopt sweep` or `railopt merge`): curvatures (g(x) - x of every optimum) and\n"
     "qf1_ratios.  The data (CSV) and the script plot.gp are written first, atomically.\n"
     "  -o, --output FIGDIR  figure folder (default DIR/plots)\n"

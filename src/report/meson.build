@@ -11,6 +11,7 @@ ro_sources += files(
   'sim_json.c',
   'json_util.c',
   'plot_contact.c',
+  'plot_design.c',
   'plot_run.c',
   'plot_solve.c',
   'plot_sweep.c',

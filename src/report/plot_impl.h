@@ -7,6 +7,7 @@
 
 #include "railopt/fileio.h"
 #include "railopt/plot.h"
+#include "railopt/problem.h"
 
 /* Draws one figure's plots into the current terminal (called once per format). */
 typedef void (*ro_plot_body_fn)(FILE *fp, const void *ctx);
@@ -32,5 +33,31 @@ ro_status ro_plot_open_(const ro_plot_result *res, const char *name, ro_afile **
 /* Run gnuplot on res->dir/plot.gp in that folder and rename the finished images;
  * RO_ERR_UNSUPPORTED with res->gnuplot_missing when gnuplot is not found. */
 ro_status ro_plot_run_(const ro_plot_options *opt, ro_plot_result *res, ro_error *err);
+
+/* Dotted vertical lines at the transition's ends (script variables Ls, l0). */
+void ro_plot_ends_(FILE *fp);
+
+/* What the designer's figures (plot_design.c) draw from: the problem (route, speed,
+ * bounds, f_adm) and the title. */
+typedef struct ro_plot_design_ctx_ {
+  const ro_problem *p;
+  const char *title;
+} ro_plot_design_ctx_;
+
+/* plan.csv (the optimum curve[opt_index]: x, y, offset by element; TS, SC) and
+ * chainage.csv (k, h, cant rate at p->v, ramp gradient of the ncurve curves, each
+ * named name[j]) into res->dir (docs/cli.md, "railopt plot"). */
+ro_status ro_plot_design_data_(const ro_problem *p, const ro_curve *curve, const char *const *name,
+                               int ncurve, int opt_index, const ro_plot_result *res, ro_error *err);
+
+/* The figures plan, curvature_cant and cant_rate_ramp (their data: the call above with
+ * the curves initial, optimum, parabola in that order), with the [constraints] bounds
+ * on k, h and dh drawn as horizontal lines. */
+void ro_plot_design_figures_(FILE *fp, const ro_plot_options *opt, const ro_plot_design_ctx_ *c,
+                             ro_plot_result *res);
+
+/* Axis label naming objective o of an output in unit: "mean |a_b| (QF1), m/s^2",
+ * "mean square a_p, (m/s^2)^2", "max |y|, U", "integral of y ds, (U) m". */
+void ro_plot_objective_label_(const ro_objective_spec *o, const char *unit, char *buf, size_t len);
 
 #endif

@@ -1,7 +1,8 @@
 /* Figures of a solve folder (plot.h, ro_plot_solve_dir): the starting curve, the
  * optimum and the parabola of the same length, re-simulated by CVODES; the seed's
  * Fig. 6 (offsets, curvatures), Fig. 7 (body lateral displacement and acceleration),
- * Fig. 8 (body roll acceleration) and the Ipopt convergence (history.csv). */
+ * Fig. 8 (body roll acceleration), the designer's figures (plot_design.c) and the Ipopt
+ * convergence (history.csv). */
 #include "railopt/plot.h"
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
@@ -25,6 +26,7 @@ typedef struct plot_ctx {
   ro_curve curve[NCURVE];
   char title[128];
   char history[600];   /* history.csv, relative to the figure folder ("" if none) */
+  char objective[160]; /* the convergence plot's objective axis label */
 } plot_ctx;
 
 /* Problem and the three curves from dir/summary.json. */
@@ -83,12 +85,15 @@ static ro_status write_sim(const ro_model *m, const ro_sim_result *r, const char
 }
 
 /* Simulate the three curves and write their CSVs. */
-static ro_status simulate(const plot_ctx *c, const ro_plot_options *opt, ro_plot_result *pr, ro_error *err)
+static ro_status simulate(plot_ctx *c, const ro_plot_options *opt, ro_plot_result *pr, ro_error *err)
 {
   const char *figdir = pr->dir;
   const ro_problem *p = &c->p;
   ro_model *m = NULL;
   ro_status st = ro_problem_model(p, &m, err);
+  ro_int io = st == RO_OK ? ro_model_output_index(m, p->objective.output) : -1;
+  ro_plot_objective_label_(&p->objective, io >= 0 ? m->output_units[io] : NULL, c->objective,
+                           sizeof c->objective);
   for (int j = 0; st == RO_OK && j < NCURVE; j++) {
     ro_route r = p->route;
     r.curve = c->curve[j];
@@ -106,13 +111,6 @@ static ro_status simulate(const plot_ctx *c, const ro_plot_options *opt, ro_plot
   }
   ro_model_free(m);
   return st;
-}
-
-/* Dotted vertical lines at the transition's ends. */
-static void ends(FILE *fp)
-{
-  fprintf(fp, "set arrow 1 from Ls, graph 0 to Ls, graph 1 nohead dt 3 lc rgb '#888888'\n"
-              "set arrow 2 from Ls + l0, graph 0 to Ls + l0, graph 1 nohead dt 3 lc rgb '#888888'\n");
 }
 
 static void fig6(FILE *fp, const void *ctx)
@@ -133,7 +131,7 @@ static void fig7(FILE *fp, const void *ctx)
 {
   const plot_ctx *c = ctx;
   fprintf(fp, "set multiplot layout 2,1 title '%s: car body (seed Fig. 7)' noenhanced\n", c->title);
-  ends(fp);
+  ro_plot_ends_(fp);
   fprintf(fp, "set key left top\nset xlabel 's (m)'\nset ylabel 'lateral displacement y_b (mm)'\n"
               "plot 'sim_initial.csv' u 1:2 w l ls 1 t 'initial (standard)', 'sim_optimum.csv' u 1:2 w l ls 2 t "
               "'optimum', 'sim_parabola.csv' u 1:2 w l ls 3 t 'parabola'\n");
@@ -147,7 +145,7 @@ static void fig8(FILE *fp, const void *ctx)
 {
   const plot_ctx *c = ctx;
   fprintf(fp, "set title '%s: car body roll acceleration (seed Fig. 8)' noenhanced\n", c->title);
-  ends(fp);
+  ro_plot_ends_(fp);
   fprintf(fp, "set key left top\nset xlabel 's (m)'\nset ylabel 'roll acceleration (rad/s^2)'\n"
               "plot 'sim_initial.csv' u 1:4 w l ls 1 t 'initial (standard)', 'sim_optimum.csv' u 1:4 w l ls 2 t "
               "'optimum', 'sim_parabola.csv' u 1:4 w l ls 3 t 'parabola'\n");
@@ -158,8 +156,9 @@ static void convergence(FILE *fp, const void *ctx)
 {
   const plot_ctx *c = ctx;
   fprintf(fp, "set multiplot layout 2,1 title '%s: Ipopt iterations' noenhanced\n", c->title);
-  fprintf(fp, "set key right top\nset xlabel 'iteration'\nset ylabel 'objective'\n"
-              "plot '%s' skip 1 u 1:3 w lp ls 2 pt 7 ps 0.5 t 'objective (Ipopt)'\n", c->history);
+  fprintf(fp, "set key right top\nset xlabel 'iteration'\nset ylabel 'objective: %s'\n"
+              "plot '%s' skip 1 u 1:3 w lp ls 2 pt 7 ps 0.5 t 'objective (Ipopt)'\n", c->objective,
+          c->history);
   fprintf(fp, "set logscale y\nset format y '10^{%%L}'\nset ylabel 'infeasibility, barrier'\n"
               "plot '%s' skip 1 u 1:($4 > 0 ? $4 : 1/0) w lp ls 1 pt 7 ps 0.5 t 'inf_{pr}', "
               "'' skip 1 u 1:($5 > 0 ? $5 : 1/0) w lp ls 4 pt 5 ps 0.5 t 'inf_{du}', "
@@ -197,6 +196,8 @@ static ro_status write_script(const plot_ctx *c, const ro_plot_options *opt, ro_
   ro_plot_figure_(f->fp, opt, "fig6_curves", 1000, 1100, fig6, c, res);
   ro_plot_figure_(f->fp, opt, "fig7_body", 1000, 800, fig7, c, res);
   ro_plot_figure_(f->fp, opt, "fig8_roll", 1000, 500, fig8, c, res);
+  ro_plot_design_ctx_ d = {&c->p, c->title};
+  ro_plot_design_figures_(f->fp, opt, &d, res);
   if (c->history[0]) ro_plot_figure_(f->fp, opt, "convergence", 1000, 800, convergence, c, res);
   return ro_afile_commit(f, err);
 }
@@ -213,6 +214,7 @@ ro_status ro_plot_solve_dir(const char *dir, const ro_plot_options *opt, ro_plot
   if (st == RO_OK && strchr(c->title, '\'')) c->title[strcspn(c->title, "'")] = '\0';
   if (st == RO_OK) st = copy_history(dir, res, c, err);
   if (st == RO_OK) st = write_geometry(c, res->dir, err);
+  if (st == RO_OK) st = ro_plot_design_data_(&c->p, c->curve, curve_name, NCURVE, CV_OPTIMUM, res, err);
   if (st == RO_OK) st = simulate(c, &o, res, err);
   if (st == RO_OK) st = write_script(c, &o, res, err);
   if (st == RO_OK) st = ro_plot_run_(&o, res, err);
