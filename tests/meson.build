@@ -113,6 +113,10 @@ ro_split = ['shoot', 'design', 'profile_cli', 'sim']
 ro_noasan = ['solve_cli', 'shoot', 'sensitivity', 'nomem', 'vehicle_cli', 'profile_cli',
              'sweep', 'multistart', 'sim', 'spline_solve']
 ro_plain = ['vehicle', 'vehicle_kin']
+# The longest programs start first (meson's priority), so that with two at a time none of
+# them is the tail of a run (the clean-clone CI's nomem and design came last: 587 s).
+ro_first = ['solve_cli', 'nomem', 'shoot', 'vehicle_cli', 'sensitivity', 'design', 'refine',
+            'vehicle']
 
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
@@ -127,7 +131,7 @@ foreach t : ro_tests
   elif ro_plain.contains(t[0])
     suites += ['plain']
   endif
-  test(t[0], exe, suite: suites, env: test_env,
+  test(t[0], exe, suite: suites, env: test_env, priority: ro_first.contains(t[0]) ? 10 : 0,
     timeout: 600, workdir: meson.project_source_root())
   if ro_split.contains(t[0])
     test(t[0] + '_slow', exe, args: ['--slow'], suite: 'slow', env: test_env,
@@ -168,7 +172,7 @@ fuzz_corpus = [meson.project_source_root() / 'problems' / 'zboinski2021',
                meson.project_source_root() / 'tests' / 'fuzz' / 'corpus']
 fuzz_replay = executable('fuzz_replay',
   ['fuzz/fuzz_replay.c', 'fuzz/fuzz_readers.c'], dependencies: [railopt_dep])
-test('fuzz_replay', fuzz_replay, args: ['-n', '20000'] + fuzz_corpus, suite: 'fast',
+test('fuzz_replay', fuzz_replay, args: ['-n', '20000'] + fuzz_corpus, suite: 'fast', priority: 5,
   env: test_env, timeout: 300, workdir: meson.project_source_root())
 if get_option('fuzz')
   executable('fuzz_readers', ['fuzz/fuzz_main.c', 'fuzz/fuzz_readers.c'],
