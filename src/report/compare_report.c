@@ -78,10 +78,5 @@ char *ro_compare_json(const ro_problem *p, const ro_compare_result *r)
   add_agreement(root, r, r->curve[RO_CMP_COLLOCATION].ncoef);
   cJSON_AddBoolToObject(root, "agree", r->agree);
   cJSON_AddStringToObject(root, "verdict", r->verdict);
-  char *txt = cJSON_Print(root);
-  cJSON_Delete(root);
-  if (!txt) return NULL;
-  char *out = ro_strdup(txt);  /* memory of railopt's allocator */
-  cJSON_free(txt);
-  return out;
+  return ro_json_text_(root);
 }

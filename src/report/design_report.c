@@ -188,13 +188,12 @@ char *ro_design_json(const ro_problem *p, const ro_design_result *r,
 {
   cJSON *root = ro_design_tree_(p, r), *pol = polish ? ro_design_tree_(p, polish) : NULL;
   int ok = root && (!polish || (pol && cJSON_AddItemToObject(root, "polish", pol)));
-  if (!ok) cJSON_Delete(pol);
-  char *txt = ok ? cJSON_Print(root) : NULL;
-  cJSON_Delete(root);
-  if (!txt) return NULL;
-  char *out = ro_strdup(txt); /* hand back memory of railopt's allocator */
-  cJSON_free(txt);
-  return out;
+  if (!ok) {
+    cJSON_Delete(pol);
+    cJSON_Delete(root);
+    return NULL;
+  }
+  return ro_json_text_(root);
 }
 
 /* Start writing dir/name atomically. */

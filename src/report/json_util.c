@@ -55,3 +55,12 @@ void ro_json_add_path_(cJSON *o, const char *key, const char *path)
   snprintf(full, sizeof full, "%s/%s", strcmp(cwd, "/") == 0 ? "" : cwd, rel);
   cJSON_AddStringToObject(o, key, full);
 }
+
+char *ro_json_text_(cJSON *root)
+{
+  char *txt = root ? cJSON_Print(root) : NULL;
+  cJSON_Delete(root);
+  char *out = txt ? ro_strdup(txt) : NULL; /* hand back memory of railopt's allocator */
+  cJSON_free(txt);
+  return out;
+}

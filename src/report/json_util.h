@@ -38,6 +38,10 @@ void ro_json_add_sensitivity_(cJSON *root, const ro_problem *p, const ro_design_
 /* The JSON tree of a solve's summary (ro_design_json without "polish"); NULL on failure. */
 cJSON *ro_design_tree_(const ro_problem *p, const ro_design_result *r);
 
+/* root printed as JSON text in memory of railopt's allocator (ro_free), root deleted;
+ * NULL if root is NULL or out of memory. */
+char *ro_json_text_(cJSON *root);
+
 /* Write text and a newline as dir/name, atomically. */
 ro_status ro_write_text_(const char *dir, const char *name, const char *text, ro_error *err);
 

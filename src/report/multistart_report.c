@@ -62,13 +62,11 @@ static int add_starts(cJSON *root, const ro_problem *p, const ro_multistart *ms)
 char *ro_multistart_json(const ro_problem *p, const ro_multistart *ms)
 {
   cJSON *root = ro_design_tree_(p, &ms->result);
-  int ok = root && add_starts(root, p, ms);
-  char *txt = ok ? cJSON_Print(root) : NULL;
-  cJSON_Delete(root);
-  if (!txt) return NULL;
-  char *out = ro_strdup(txt); /* hand back memory of railopt's allocator */
-  cJSON_free(txt);
-  return out;
+  if (root && !add_starts(root, p, ms)) {
+    cJSON_Delete(root);
+    return NULL;
+  }
+  return ro_json_text_(root);
 }
 
 ro_status ro_multistart_write_summary(const char *dir, const ro_problem *p,

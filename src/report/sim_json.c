@@ -40,9 +40,5 @@ char *ro_sim_json(const ro_problem *p, const char *curve, const ro_sim_result *r
   cJSON_AddNumberToObject(o, "jacobians", (double)r->njac);
   ro_json_add_num_(o, "wall_s", r->wall_s);
   cJSON_AddStringToObject(o, "trajectory", trajectory);
-  char *txt = cJSON_Print(o);
-  cJSON_Delete(o);
-  char *out = txt ? ro_strdup(txt) : NULL;  /* memory of railopt's allocator */
-  cJSON_free(txt);
-  return out;
+  return ro_json_text_(o);
 }
