@@ -98,12 +98,13 @@ static int check_cold(const ro_pareto_spec *s, const ro_pareto_point *pt, ro_int
   CU_ASSERT_EQUAL_FATAL(ro_design_solve(&q, NULL, NULL, NULL, &r, &err), RO_OK);
   CU_ASSERT_FATAL(r.converged);
   double dA = 0.0, size = 1.0;
-  for (ro_int i = 0; i < ncoef; i++) dA = fmax(dA, fabs(r.A[i] - pt->A[i])), size = fmax(size, fabs(r.A[i]));
+  const ro_solve_outcome *o = &pt->outcome;
+  for (ro_int i = 0; i < ncoef; i++) dA = fmax(dA, fabs(r.A[i] - o->A[i])), size = fmax(size, fabs(r.A[i]));
   printf("\n    %s = %.6g: warm %d iterations, cold %d; objective rel. diff %.2e, coefficients %.2e",
-         s->name, pt->value, pt->iterations, r.info.iterations,
-         fabs(pt->objective - r.objective) / r.objective, dA / size);
-  CU_ASSERT(fabs(pt->objective - r.objective) <= 1e-6 * r.objective);
-  CU_ASSERT(fabs(pt->objective_sim - r.objective_sim) <= 1e-6 * r.objective_sim);
+         s->name, pt->value, o->iterations, r.info.iterations,
+         fabs(o->objective - r.objective) / r.objective, dA / size);
+  CU_ASSERT(fabs(o->objective - r.objective) <= 1e-6 * r.objective);
+  CU_ASSERT(fabs(o->objective_sim - r.objective_sim) <= 1e-6 * r.objective_sim);
   CU_ASSERT(dA <= 1e-4 * size);
   int it = r.info.iterations;
   if (keep) *keep = r;
@@ -127,14 +128,15 @@ static void test_epsilon_front(void)
   CU_ASSERT_EQUAL_FATAL(f.npoints, 3);
   for (int k = 0; k < 3; k++) {
     const ro_pareto_point *pt = &f.pt[k];
-    CU_ASSERT(pt->converged && pt->warm == (k > 0));
+    const ro_solve_outcome *o = &pt->outcome;
+    CU_ASSERT(o->converged && pt->warm == (k > 0));
     CU_ASSERT(pt->max_abs <= pt->value * (1 + 1e-6));       /* the bound holds */
-    CU_ASSERT(pt->objective >= J * (1 - 1e-7));             /* no better than unconstrained */
-    CU_ASSERT(isfinite(pt->qf1_sim) && fabs(pt->qf1_sim - pt->objective_sim) <= 1e-12);
-    if (k) CU_ASSERT(pt->objective <= f.pt[k - 1].objective * (1 + 1e-7)); /* monotone */
+    CU_ASSERT(o->objective >= J * (1 - 1e-7));              /* no better than unconstrained */
+    CU_ASSERT(isfinite(o->qf1_sim) && fabs(o->qf1_sim - o->objective_sim) <= 1e-12);
+    if (k) CU_ASSERT(o->objective <= f.pt[k - 1].outcome.objective * (1 + 1e-7)); /* monotone */
   }
-  CU_ASSERT(f.pt[0].objective > J * (1 + 1e-4));  /* the tight bound binds */
-  CU_ASSERT(fabs(f.pt[2].objective - J) <= 1e-6 * J); /* the loose one does not */
+  CU_ASSERT(f.pt[0].outcome.objective > J * (1 + 1e-4));  /* the tight bound binds */
+  CU_ASSERT(fabs(f.pt[2].outcome.objective - J) <= 1e-6 * J); /* the loose one does not */
   printf("\n    unconstrained: QF1 %.10g, max |dh| %.6g", J, M);
   for (int k = 1; k < 3; k++) check_cold(&s, &f.pt[k], f.ncoef, NULL);
 }
@@ -149,10 +151,11 @@ static void test_param_front(void)
   ro_pareto_spec s = {RO_PARETO_PARAM, "vehicle.speed", 24.0, 25.0, 1.0, 0};
   CU_ASSERT_EQUAL_FATAL(ro_pareto_run(&base, &s, NULL, NULL, &f, &err), RO_OK);
   CU_ASSERT_EQUAL_FATAL(f.npoints, 2);
-  CU_ASSERT(f.pt[0].converged && f.pt[1].converged && !f.pt[0].warm && f.pt[1].warm);
+  CU_ASSERT(f.pt[0].outcome.converged && f.pt[1].outcome.converged);
+  CU_ASSERT(!f.pt[0].warm && f.pt[1].warm);
   CU_ASSERT(isnan(f.pt[1].max_abs));
   int cold = check_cold(&s, &f.pt[1], f.ncoef, &cold25);
-  CU_ASSERT(4 * f.pt[1].iterations <= 5 * cold);
+  CU_ASSERT(4 * f.pt[1].outcome.iterations <= 5 * cold);
 }
 
 /* RO_WARM_MESH_MAPPED (the warm points of a front that refines): the neighbour's final

@@ -16,6 +16,7 @@
 #define RAILOPT_PARETO_H
 
 #include "railopt/common.h"
+#include "railopt/pipeline.h"
 #include "railopt/problem.h"
 #include "railopt/solver.h"
 #include "railopt/transcription.h"
@@ -66,17 +67,12 @@ typedef struct ro_pareto_point {
   double value;              /**< the parameter's value, or eps */
   ro_status error;           /**< RO_OK, or why the point could not be solved (message) */
   char message[RO_ERROR_LEN]; /**< "" or the error */
-  ro_solve_status status;    /**< the solve's verdict (RO_SOLVE_NOT_RUN after an error) */
-  int converged;             /**< 1: converged and verified (ro_design_result_verdict) */
+  ro_solve_outcome outcome;  /**< what its solve gave (status RO_SOLVE_NOT_RUN after an
+                                  error) */
   int warm;                  /**< 1: warm-started from the previous converged point */
-  int iterations;            /**< Ipopt iterations, all meshes */
-  double objective;          /**< the collocation objective at the final point */
-  double objective_sim;      /**< the same by CVODES (verify_rtol) */
-  double qf1_sim;            /**< QF1 = mean |a_b| of the final curve by CVODES */
   double max_abs;            /**< epsilon: max |q| over the collocation solution's points
                                   (NaN: param mode, or q not among its outputs and states) */
   double l0;                 /**< transition length of the point, m */
-  double A[RO_MAX_COEF];     /**< final coefficients */
   double wall_s;             /**< wall time of the point, s */
 } ro_pareto_point;
 

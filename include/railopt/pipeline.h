@@ -351,6 +351,19 @@ typedef enum ro_start_kind {
   RO_START_RANDOM        /**< a random draw around the standard curve */
 } ro_start_kind;
 
+/** What one design solve gave, in brief: the figures a multi-start keeps of each start
+ *  (ro_multistart_start) and a front of each point (ro_pareto_point, pareto.h). */
+typedef struct ro_solve_outcome {
+  ro_solve_status status;      /**< the solve's verdict (RO_SOLVE_NOT_RUN: not solved) */
+  int converged;               /**< 1: converged and verified (ro_design_result_verdict) */
+  int iterations;              /**< Ipopt iterations, all meshes */
+  double objective;            /**< collocation objective at the final point (NaN: none) */
+  double objective_sim;        /**< the same by CVODES (verify_rtol) */
+  double qf1_sim;              /**< QF1 = mean |a_b| of the final curve by CVODES (NaN:
+                                    the re-simulation failed) */
+  double A[RO_MAX_COEF];       /**< final coefficients */
+} ro_solve_outcome;
+
 /** One start of a multi-start and what its solve gave. */
 typedef struct ro_multistart_start {
   ro_start_kind kind;          /**< how it began */
@@ -359,14 +372,9 @@ typedef struct ro_multistart_start {
   double rho;                  /**< random start: max |f - f_standard| of the draw (0 else) */
   ro_status error;             /**< RO_OK, or why the start could not be solved (message) */
   char message[RO_ERROR_LEN];  /**< "" or the error of the start */
-  ro_solve_status status;      /**< the solve's verdict (RO_SOLVE_NOT_RUN after an error) */
-  int converged;               /**< 1: converged and verified (ro_design_result_verdict) */
-  int iterations;              /**< Ipopt iterations, all meshes */
-  double objective;            /**< collocation objective at the final point */
-  double objective_sim;        /**< the same by CVODES (verify_rtol) */
-  double qf1_sim;              /**< QF1 = mean |a_b| of the final curve by CVODES */
+  ro_solve_outcome outcome;    /**< what its solve gave (status RO_SOLVE_NOT_RUN after
+                                    an error) */
   double A0[RO_MAX_COEF];      /**< starting coefficients (projected onto the conditions) */
-  double A[RO_MAX_COEF];       /**< final coefficients */
   double wall_s;               /**< wall time of the start, s */
   int cluster;                 /**< local optimum it belongs to, 1 = the lowest objective;
                                     0: not converged */

@@ -45,17 +45,19 @@ static void on_sigint(int sig)
 
 static const char *point_status(const ro_pareto_point *pt)
 {
-  return pt->error != RO_OK ? "error" : pt->converged ? "converged" : ro_solve_status_name(pt->status);
+  const ro_solve_outcome *o = &pt->outcome;
+  return pt->error != RO_OK ? "error" : o->converged ? "converged" : ro_solve_status_name(o->status);
 }
 
 static void point_done(void *ctx, const ro_pareto *f, int k)
 {
   (void)ctx;
   const ro_pareto_point *pt = &f->pt[k];
+  const ro_solve_outcome *o = &pt->outcome;
   fprintf(stderr, "pareto: point %d/%d %s = %.10g (%s): %s, %d iterations, objective %.10g, "
           "CVODES %.10g, %.2f s%s%s\n", k + 1, ro_pareto_npoints(&f->spec), f->spec.name,
-          pt->value, pt->warm ? "warm" : "cold", point_status(pt), pt->iterations,
-          pt->objective, pt->objective_sim, pt->wall_s, pt->error ? ": " : "", pt->message);
+          pt->value, pt->warm ? "warm" : "cold", point_status(pt), o->iterations,
+          o->objective, o->objective_sim, pt->wall_s, pt->error ? ": " : "", pt->message);
 }
 
 static void print_table(const ro_pareto *f, const char *dir)
@@ -67,9 +69,10 @@ static void print_table(const ro_pareto *f, const char *dir)
          "iter", "objective", "objective CVODES", "max |q|", "time/s");
   for (int k = 0; k < f->npoints; k++) {
     const ro_pareto_point *pt = &f->pt[k];
+    const ro_solve_outcome *o = &pt->outcome;
     printf("%5d %16.10g %-12s %4s %5d %18.12g %18.12g %14.6g %8.2f\n", k + 1, pt->value,
-           point_status(pt), pt->warm ? "yes" : "no", pt->iterations, pt->objective,
-           pt->objective_sim, pt->max_abs, pt->wall_s);
+           point_status(pt), pt->warm ? "yes" : "no", o->iterations, o->objective,
+           o->objective_sim, pt->max_abs, pt->wall_s);
     if (pt->error != RO_OK) printf("      error: %s\n", pt->message);
   }
   printf("outputs     %s/{pareto.csv,pareto.json}\n", dir);
@@ -92,7 +95,7 @@ static int parse_range(const char *param, const char *eps, int cold, ro_pareto_s
 static int all_converged(const ro_pareto *f)
 {
   int ok = f->npoints == ro_pareto_npoints(&f->spec);
-  for (int k = 0; k < f->npoints; k++) ok &= f->pt[k].converged;
+  for (int k = 0; k < f->npoints; k++) ok &= f->pt[k].outcome.converged;
   return ok;
 }
 

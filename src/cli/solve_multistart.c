@@ -23,9 +23,10 @@ static void start_done(void *ctx, const ro_multistart *ms, int k)
 {
   (void)ctx;
   const ro_multistart_start *s = &ms->start[k];
+  const ro_solve_outcome *o = &s->outcome;
   fprintf(stderr, "multistart: start %d (%s): %s, %d iterations, objective %.10g, %.2f s%s%s\n",
-          k + 1, s->kind_name, s->converged ? "converged"
-          : ro_solve_status_name(s->status), s->iterations, s->objective, s->wall_s,
+          k + 1, s->kind_name, o->converged ? "converged"
+          : ro_solve_status_name(o->status), o->iterations, o->objective, s->wall_s,
           s->error != RO_OK ? ": " : "", s->message);
 }
 
@@ -39,9 +40,10 @@ static void print_table(const ro_multistart *ms)
          "QF1", "QF1 re-simulated", "cluster", "time/s");
   for (int k = 0; k < ms->nstarts; k++) {
     const ro_multistart_start *s = &ms->start[k];
+    const ro_solve_outcome *o = &s->outcome;
     printf("%5d %-9s %-14s %5d %18.12g %18.12g", k + 1, s->kind_name,
-           s->converged ? "converged" : ro_solve_status_name(s->status), s->iterations,
-           s->objective, s->qf1_sim);
+           o->converged ? "converged" : ro_solve_status_name(o->status), o->iterations,
+           o->objective, o->qf1_sim);
     if (s->cluster) printf(" %7d", s->cluster);
     else printf(" %7s", "-");
     printf(" %8.2f%s\n", s->wall_s, k == ms->best ? "  best" : "");

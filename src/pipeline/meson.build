@@ -3,6 +3,7 @@
 ro_sources += files(
   'design_sim.c',
   'solve.c',
+  'outcome.c',
   'multistart.c',
   'multistart_draw.c',
   'pareto.c',

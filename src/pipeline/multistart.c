@@ -24,32 +24,20 @@ int ro_multistart_same(double Ja, const double *A, double Jb, const double *B, r
   return d <= RO_MULTISTART_COEF_RTOL * size;
 }
 
-/* What start st's solve gave, from its result r. */
-static void record(ro_multistart_start *st, const ro_design_result *r, ro_int ncoef)
-{
-  st->status = r->info.status;
-  st->converged = r->converged;
-  st->iterations = r->info.iterations;
-  st->objective = r->objective;
-  st->objective_sim = r->objective_sim;
-  st->qf1_sim = r->sim_opt.ok ? r->sim_opt.qf1 : NAN;
-  memcpy(st->A, r->A, sizeof(double) * (size_t)ncoef);
-}
-
 /* Keep r as ms->result if it is the first result or better than the kept one (a
  * converged start over an unconverged one, then the lower objective); else free it. */
 static void keep_best(ro_multistart *ms, int k, int have, ro_design_result *r)
 {
-  const ro_multistart_start *st = &ms->start[k];
-  int better = !have || (st->converged && (ms->best < 0 ||
-                                           st->objective < ms->start[ms->best].objective));
+  const ro_solve_outcome *o = &ms->start[k].outcome;
+  int better = !have || (o->converged && (ms->best < 0 ||
+                                          o->objective < ms->start[ms->best].outcome.objective));
   if (!better) {
     ro_design_result_clear(r);
     return;
   }
   if (have) ro_design_result_clear(&ms->result);
   ms->result = *r;
-  if (st->converged) ms->best = k;
+  if (o->converged) ms->best = k;
 }
 
 /* Start k: its curve, its solve (q: room for the problem of the start).  *have:
@@ -61,8 +49,7 @@ static void run_start(const ro_problem *p, ro_problem *q, int k, unsigned long l
   ro_error e;
   ro_error_clear(&e);
   double t0 = now();
-  st->status = RO_SOLVE_NOT_RUN;
-  st->objective = st->objective_sim = st->qf1_sim = NAN;
+  ro_solve_outcome_none_(&st->outcome);
   st->error = ro_multistart_draw_(p, k, rng, st, &e);
   if (st->error == RO_OK) {
     *q = *p;
@@ -70,7 +57,7 @@ static void run_start(const ro_problem *p, ro_problem *q, int k, unsigned long l
     memcpy(q->route.curve.A, st->A0, sizeof(double) * (size_t)q->route.curve.ncoef);
     ro_design_result r;
     st->error = ro_design_solve(q, NULL, progress, ctx, &r, &e);
-    if (st->error == RO_OK) record(st, &r, ms->ncoef);
+    if (st->error == RO_OK) ro_solve_outcome_of_(&st->outcome, &r, ms->ncoef);
     if (st->error == RO_OK) keep_best(ms, k, *have, &r);
     else ro_design_result_clear(&r);
     *have |= st->error == RO_OK;
@@ -87,20 +74,23 @@ static void cluster(ro_multistart *ms)
   int first[RO_MULTISTART_MAX], nc = 0;
   for (int k = 0; k < ms->nstarts; k++) {
     ro_multistart_start *s = &ms->start[k];
+    const ro_solve_outcome *o = &s->outcome;
     s->cluster = 0;
-    if (!s->converged) continue;
+    if (!o->converged) continue;
     for (int c = 0; c < nc && !s->cluster; c++) {
-      const ro_multistart_start *f = &ms->start[first[c]];
-      if (ro_multistart_same(s->objective, s->A, f->objective, f->A, ms->ncoef)) s->cluster = c + 1;
+      const ro_solve_outcome *f = &ms->start[first[c]].outcome;
+      if (ro_multistart_same(o->objective, o->A, f->objective, f->A, ms->ncoef)) s->cluster = c + 1;
     }
     if (!s->cluster) first[nc] = k, s->cluster = ++nc;
   }
   int rank[RO_MULTISTART_MAX + 1];
   for (int c = 0; c < nc; c++) {
+    double Jc = ms->start[first[c]].outcome.objective;
     rank[c + 1] = 1;
-    for (int d = 0; d < nc; d++)
-      rank[c + 1] += ms->start[first[d]].objective < ms->start[first[c]].objective ||
-                     (ms->start[first[d]].objective == ms->start[first[c]].objective && d < c);
+    for (int d = 0; d < nc; d++) {
+      double Jd = ms->start[first[d]].outcome.objective;
+      rank[c + 1] += Jd < Jc || (Jd == Jc && d < c);
+    }
   }
   for (int k = 0; k < ms->nstarts; k++)
     if (ms->start[k].cluster) ms->start[k].cluster = rank[ms->start[k].cluster];
@@ -134,7 +124,7 @@ ro_status ro_design_multistart(const ro_problem *p, int nstarts, unsigned long l
     ms->nstarts = k + 1;
     run_start(p, q, k, &rng, ms, progress, progress_ctx, &have);
     if (on_start) on_start(start_ctx, ms, k);
-    if (ms->start[k].status == RO_SOLVE_INTERRUPTED) break; /* Ctrl-C: stop all */
+    if (ms->start[k].outcome.status == RO_SOLVE_INTERRUPTED) break; /* Ctrl-C: stop all */
   }
   ro_free(q);
   cluster(ms);

@@ -3,6 +3,7 @@
  * converged point's optimum, the parameter or the epsilon bound set on a copy of the
  * problem. */
 #include "railopt/pareto.h"
+#include "pipeline/pipeline_impl.h"
 #include "railopt/alloc.h"
 #include "railopt/pipeline.h"
 
@@ -107,20 +108,6 @@ static double max_abs_of(const ro_colloc_traj *t, const char *name)
   return m;
 }
 
-/* What point pt's solve gave, from its result r. */
-static void record(ro_pareto_point *pt, const ro_pareto_spec *s, const ro_design_result *r,
-                   ro_int ncoef)
-{
-  pt->status = r->info.status;
-  pt->converged = r->converged;
-  pt->iterations = r->info.iterations;
-  pt->objective = r->objective;
-  pt->objective_sim = r->objective_sim;
-  pt->qf1_sim = r->sim_opt.ok ? r->sim_opt.qf1 : NAN;
-  pt->max_abs = s->mode == RO_PARETO_EPSILON ? max_abs_of(&r->traj, s->name) : NAN;
-  memcpy(pt->A, r->A, sizeof(double) * (size_t)ncoef);
-}
-
 /* Point k, from *warm when not NULL; a converged point's warm start replaces *warm. */
 static ro_status run_point(const ro_problem *p, ro_problem *q, ro_pareto *f, int k,
                            ro_warm_start **warm)
@@ -130,8 +117,8 @@ static ro_status run_point(const ro_problem *p, ro_problem *q, ro_pareto *f, int
   ro_error_clear(&e);
   double t0 = now();
   pt->value = point_value(&f->spec, k);
-  pt->status = RO_SOLVE_NOT_RUN;
-  pt->objective = pt->objective_sim = pt->qf1_sim = pt->max_abs = NAN;
+  ro_solve_outcome_none_(&pt->outcome);
+  pt->max_abs = NAN;
   pt->warm = *warm != NULL;
   pt->error = point_problem(p, &f->spec, pt->value, q, &e);
   if (*warm) q->solver.warm_mu = RO_PARETO_WARM_MU; /* section 17.2: another problem */
@@ -143,7 +130,8 @@ static ro_status run_point(const ro_problem *p, ro_problem *q, ro_pareto *f, int
   ro_design_options opt = {.warm = *warm, .warm_mesh = q->mesh.tol > 0 ? RO_WARM_MESH_MAPPED : 0};
   if (pt->error == RO_OK) pt->error = ro_design_solve(q, &opt, NULL, NULL, &r, &e);
   if (pt->error == RO_OK) {
-    record(pt, &f->spec, &r, f->ncoef);
+    ro_solve_outcome_of_(&pt->outcome, &r, f->ncoef);
+    if (f->spec.mode == RO_PARETO_EPSILON) pt->max_abs = max_abs_of(&r.traj, f->spec.name);
     if (r.converged && r.warm && !f->spec.cold) ro_warm_start_free(*warm), *warm = r.warm, r.warm = NULL;
   }
   ro_design_result_clear(&r);
@@ -175,7 +163,7 @@ ro_status ro_pareto_run(const ro_problem *p, const ro_pareto_spec *spec, ro_pare
       break;
     }
     if (on_point) on_point(ctx, f, k);
-    if (f->pt[k].status == RO_SOLVE_INTERRUPTED) break; /* Ctrl-C: stop the front */
+    if (f->pt[k].outcome.status == RO_SOLVE_INTERRUPTED) break; /* Ctrl-C: stop the front */
   }
   ro_warm_start_free(warm);
   ro_free(q);

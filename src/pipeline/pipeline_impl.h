@@ -23,4 +23,11 @@ ro_status ro_design_start_sim_(const ro_problem *p, const ro_model *m, const ro_
 ro_status ro_multistart_draw_(const ro_problem *p, int k, unsigned long long *rng,
                               ro_multistart_start *st, ro_error *err);
 
+/* An outcome before its solve (outcome.c): status RO_SOLVE_NOT_RUN, no iterations, the
+ * figures NaN. */
+void ro_solve_outcome_none_(ro_solve_outcome *o);
+
+/* What the solve of result r gave (outcome.c), its first ncoef coefficients. */
+void ro_solve_outcome_of_(ro_solve_outcome *o, const ro_design_result *r, ro_int ncoef);
+
 #endif

@@ -19,21 +19,21 @@ static cJSON *start_item(const ro_problem *p, const ro_multistart *ms, int k)
   cJSON_AddStringToObject(o, "kind", s->kind_name);
   cJSON_AddNumberToObject(o, "draws", s->draws);
   ro_json_add_num_(o, "rho", s->kind == RO_START_RANDOM ? s->rho : NAN);
-  cJSON_AddBoolToObject(o, "converged", s->converged);
-  cJSON_AddStringToObject(o, "status", ro_solve_status_name(s->status));
+  cJSON_AddBoolToObject(o, "converged", s->outcome.converged);
+  cJSON_AddStringToObject(o, "status", ro_solve_status_name(s->outcome.status));
   if (s->error != RO_OK) cJSON_AddStringToObject(o, "error", s->message);
   else cJSON_AddNullToObject(o, "error");
-  cJSON_AddNumberToObject(o, "iterations", s->iterations);
-  ro_json_add_num_(o, "objective", s->objective);
-  ro_json_add_num_(o, "objective_simulated", s->objective_sim);
-  ro_json_add_num_(o, "qf1", qf1 ? s->objective : NAN);
-  ro_json_add_num_(o, "qf1_simulated", s->qf1_sim);
+  cJSON_AddNumberToObject(o, "iterations", s->outcome.iterations);
+  ro_json_add_num_(o, "objective", s->outcome.objective);
+  ro_json_add_num_(o, "objective_simulated", s->outcome.objective_sim);
+  ro_json_add_num_(o, "qf1", qf1 ? s->outcome.objective : NAN);
+  ro_json_add_num_(o, "qf1_simulated", s->outcome.qf1_sim);
   if (s->cluster) cJSON_AddNumberToObject(o, "cluster", s->cluster);
   else cJSON_AddNullToObject(o, "cluster");
   cJSON_AddBoolToObject(o, "best", k == ms->best);
   ro_json_add_num_(o, "wall_s", s->wall_s);
   ro_json_add_coeffs_(o, "initial_coefficients", s->A0, ms->ncoef);
-  if (s->error == RO_OK) ro_json_add_coeffs_(o, "coefficients", s->A, ms->ncoef);
+  if (s->error == RO_OK) ro_json_add_coeffs_(o, "coefficients", s->outcome.A, ms->ncoef);
   return o;
 }
 

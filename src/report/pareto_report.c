@@ -23,20 +23,20 @@ static cJSON *point_item(const ro_problem *p, const ro_pareto *f, int k)
   if (!o) return NULL;
   cJSON_AddNumberToObject(o, "point", k + 1);
   ro_json_add_num_(o, "value", pt->value);
-  cJSON_AddBoolToObject(o, "converged", pt->converged);
-  cJSON_AddStringToObject(o, "status", ro_solve_status_name(pt->status));
+  cJSON_AddBoolToObject(o, "converged", pt->outcome.converged);
+  cJSON_AddStringToObject(o, "status", ro_solve_status_name(pt->outcome.status));
   if (pt->error != RO_OK) cJSON_AddStringToObject(o, "error", pt->message);
   else cJSON_AddNullToObject(o, "error");
   cJSON_AddBoolToObject(o, "warm", pt->warm);
-  cJSON_AddNumberToObject(o, "iterations", pt->iterations);
-  ro_json_add_num_(o, "objective", pt->objective);
-  ro_json_add_num_(o, "objective_simulated", pt->objective_sim);
-  ro_json_add_num_(o, "qf1", is_qf1(p) ? pt->objective : NAN);
-  ro_json_add_num_(o, "qf1_simulated", pt->qf1_sim);
+  cJSON_AddNumberToObject(o, "iterations", pt->outcome.iterations);
+  ro_json_add_num_(o, "objective", pt->outcome.objective);
+  ro_json_add_num_(o, "objective_simulated", pt->outcome.objective_sim);
+  ro_json_add_num_(o, "qf1", is_qf1(p) ? pt->outcome.objective : NAN);
+  ro_json_add_num_(o, "qf1_simulated", pt->outcome.qf1_sim);
   ro_json_add_num_(o, "max_abs", pt->max_abs);
   ro_json_add_num_(o, "l0", pt->l0);
   ro_json_add_num_(o, "wall_s", pt->wall_s);
-  if (pt->error == RO_OK) ro_json_add_coeffs_(o, "coefficients", pt->A, f->ncoef);
+  if (pt->error == RO_OK) ro_json_add_coeffs_(o, "coefficients", pt->outcome.A, f->ncoef);
   return o;
 }
 
@@ -77,11 +77,12 @@ static ro_status write_csv(const char *dir, const ro_problem *p, const ro_pareto
   fputc('\n', af->fp);
   for (int k = 0; k < f->npoints; k++) {
     const ro_pareto_point *pt = &f->pt[k];
+    const ro_solve_outcome *o = &pt->outcome;
     fprintf(af->fp, "%d,%.17g,%s,%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.3f", k + 1,
-            pt->value, pt->error != RO_OK ? "error" : ro_solve_status_name(pt->status),
-            pt->converged, pt->warm, pt->iterations, pt->objective, pt->objective_sim,
-            is_qf1(p) ? pt->objective : NAN, pt->qf1_sim, pt->max_abs, pt->l0, pt->wall_s);
-    for (ro_int i = 0; i < f->ncoef; i++) fprintf(af->fp, ",%.17g", pt->error ? NAN : pt->A[i]);
+            pt->value, pt->error != RO_OK ? "error" : ro_solve_status_name(o->status),
+            o->converged, pt->warm, o->iterations, o->objective, o->objective_sim,
+            is_qf1(p) ? o->objective : NAN, o->qf1_sim, pt->max_abs, pt->l0, pt->wall_s);
+    for (ro_int i = 0; i < f->ncoef; i++) fprintf(af->fp, ",%.17g", pt->error ? NAN : o->A[i]);
     fputc('\n', af->fp);
   }
   return ro_afile_commit(af, err);
