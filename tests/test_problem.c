@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "railopt/alloc.h"
+#include "railopt/geometry.h"
 #include "railopt/problem.h"
 
 static const char *dir; /* temporary folder of this run */
@@ -534,6 +535,38 @@ static void test_derived(void)
   CU_ASSERT_FALSE(ro_problem_l0_flagged(&p));
 }
 
+/* Scenarios of different speeds (docs/problem-file.md, "[scenario NAME]"): the length
+ * rule and cant_rate take the highest speed (30 m/s, the second scenario), the same as
+ * one vehicle at 30 m/s; a_unb at each speed; a positive lower cant_rate that no dh/ds
+ * meets at both speeds is refused. */
+static void test_scenario_speeds(void)
+{
+  static const char fmt[] = "[route]\nradius = 600\ncant = 0.15\nf_adm = 0.056\n"
+                            "straight = 50\narc = 30\n%s\n[constraints]\ncant_rate = %s\n";
+  static const char two[] = "[scenario slow]\nspeed = 24.26\n"
+                            "[scenario fast]\nspeed = 30\nrole = constraint\n";
+  char text[1024], path[1024];
+  ro_problem p, one;
+  ro_error err;
+  snprintf(text, sizeof text, fmt, "[vehicle]\nspeed = 30", "-0.07, 0.07");
+  CU_ASSERT_EQUAL_FATAL(load_text("one.ini", text, &one, &err, path, sizeof path), RO_OK);
+  snprintf(text, sizeof text, fmt, two, "-0.07, 0.07");
+  CU_ASSERT_EQUAL_FATAL(load_text("two.ini", text, &p, &err, path, sizeof path), RO_OK);
+  CU_ASSERT_EQUAL(p.v, 30.0);
+  CU_ASSERT_DOUBLE_EQUAL(p.route.l0, ro_standard_peak_slope(p.route.curve.degree) * 0.15 * 30 / 0.056, 1e-9);
+  CU_ASSERT_EQUAL(p.route.l0, one.route.l0);
+  CU_ASSERT_EQUAL(p.bounds[0].hi, 0.07 / 30); /* |v dh/ds| <= 0.07 at both speeds */
+  CU_ASSERT_EQUAL(p.bounds[0].lo, -0.07 / 30);
+  CU_ASSERT_DOUBLE_EQUAL(ro_problem_a_unb_at(&p, 24.26), 24.26 * 24.26 / 600 - 0.981, 1e-15);
+  CU_ASSERT_EQUAL(ro_problem_a_unb(&p), ro_problem_a_unb(&one));
+  snprintf(text, sizeof text, fmt, two, "0.05, 0.06"); /* 0.05 / 24.26 > 0.06 / 30 */
+  CU_ASSERT_EQUAL(load_text("two.ini", text, &p, &err, path, sizeof path), RO_ERR_INPUT);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "two.ini:14: cant_rate: 0.05, 0.06 as dh/ds is empty"));
+  snprintf(text, sizeof text, fmt, two, "0.05, 0.07"); /* 0.05 / 24.26 <= 0.07 / 30 */
+  CU_ASSERT_EQUAL_FATAL(load_text("two.ini", text, &p, &err, path, sizeof path), RO_OK);
+  CU_ASSERT_EQUAL(p.bounds[0].lo, 0.05 / 24.26);
+}
+
 int main(void)
 {
   static CU_TestInfo tests[] = {
@@ -550,6 +583,7 @@ int main(void)
       {"the 24 seed cases vs Table 1", test_seed_cases},
       {"allocation failures", test_nomem},
       {"a_unb and the length flag", test_derived},
+      {"scenarios of different speeds: rule, cant_rate, a_unb", test_scenario_speeds},
       {"a vehicle file against the route", test_vehicle_route},
       CU_TEST_INFO_NULL,
   };

@@ -99,7 +99,9 @@ typedef struct ro_problem {
   char model[32];                /**< [vehicle] model (default "wagon2") */
   char vehicle_file[RO_PATH_LEN];/**< [vehicle] parameters: path resolved against the problem
                                       file's folder ("" : model defaults) */
-  double v;                      /**< [vehicle] speed, m/s */
+  double v;                      /**< [vehicle] speed, m/s; with scenarios the highest of
+                                      their speeds (the design speed of the length rule,
+                                      cant_rate and a_unb) */
   char veh_key[32];              /**< a wagon2 parameter set over the parameter file's
                                       value ("" : none; ro_problem_param_set, for
                                       sensitivities: docs/sensitivity.md) */
@@ -153,9 +155,13 @@ ro_status ro_problem_load(const char *path, ro_problem *p, ro_error *err);
 ro_status ro_problem_load_flags(const char *path, unsigned flags, ro_problem *p,
                                 ro_error *err);
 
-/** Unbalanced lateral acceleration on the arc, linearised:
- *  a_unb = v^2/R - g H/(2 b0), m/s^2 (docs/problem-file.md). */
+/** Unbalanced lateral acceleration on the arc at the problem's speed p->v (with
+ *  scenarios the highest): ro_problem_a_unb_at(p, p->v). */
 double ro_problem_a_unb(const ro_problem *p);
+
+/** Unbalanced lateral acceleration on the arc at speed v, linearised:
+ *  a_unb = v^2/R - g H/(2 b0), m/s^2 (docs/problem-file.md, "Derived quantity a_unb"). */
+double ro_problem_a_unb_at(const ro_problem *p, double v);
 
 /** Replace the problem's vehicle by the file at path, taken as given (relative to the
  *  working directory; `--vehicle FILE`, docs/cli.md): an element-based vehicle file

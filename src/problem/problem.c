@@ -99,11 +99,13 @@ ro_status ro_problem_load_flags(const char *path, unsigned flags, ro_problem *p,
   return st;
 }
 
-double ro_problem_a_unb(const ro_problem *p)
+double ro_problem_a_unb_at(const ro_problem *p, double v)
 {
   const ro_route *r = &p->route;
-  return p->v * p->v / r->R - RO_G * r->H / (2.0 * r->b0); /* docs/problem-file.md */
+  return v * v / r->R - RO_G * r->H / (2.0 * r->b0); /* docs/problem-file.md */
 }
+
+double ro_problem_a_unb(const ro_problem *p) { return ro_problem_a_unb_at(p, p->v); }
 
 int ro_problem_l0_flagged(const ro_problem *p)
 {

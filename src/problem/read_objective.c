@@ -156,6 +156,18 @@ static int is_quantity(const ro_problem *p, const char *key)
   return ro_pb_is_name(head) && ro_pb_is_name(dot + 1);
 }
 
+/* cant_rate = lo, hi (v dh/ds, m/s) as a bound on dh: the tightest over the speeds (each
+ * scenario's), so that every scenario's v dh/ds keeps within it (docs/problem-file.md). */
+static void cant_rate_to_dh(const ro_problem *p, double *lo, double *hi)
+{
+  double l = -INFINITY, h = INFINITY;
+  for (ro_int i = 0; i < (p->nscen ? p->nscen : 1); i++) {
+    double v = p->nscen ? p->scen[i].v : p->v;
+    l = fmax(l, *lo / v), h = fmin(h, *hi / v);
+  }
+  *lo = l, *hi = h;
+}
+
 static ro_status read_bound(ro_pb_reader *rd, const ro_ini_entry *e)
 {
   ro_problem *p = rd->p;
@@ -182,7 +194,10 @@ static ro_status read_bound(ro_pb_reader *rd, const ro_ini_entry *e)
   ro_bound_spec *b = &p->bounds[p->nbounds++];
   snprintf(b->name, sizeof b->name, "%s", e->key);
   if (strcmp(e->key, "cant_rate") == 0) /* v dh/ds in m/s: a bound on dh (problem-file.md) */
-    snprintf(b->name, sizeof b->name, "dh"), lo /= p->v, hi /= p->v;
+    snprintf(b->name, sizeof b->name, "dh"), cant_rate_to_dh(p, &lo, &hi);
+  if (!(lo <= hi)) /* a cant_rate with lo > 0 or hi < 0 and scenarios of different speeds */
+    return ro_ini_error(rd->ini, e, rd->err, "%s as dh/ds is empty over the scenarios' "
+                        "speeds (%g > %g; allowed: lo, hi that one dh/ds meets at every speed)", e->value, lo, hi);
   b->lo = lo;
   b->hi = hi;
   b->line = e->line;

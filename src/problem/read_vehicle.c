@@ -89,7 +89,9 @@ static ro_status read_scenario(ro_pb_reader *rd, const char *section, int line)
 }
 
 /* Every [scenario NAME] section; with some, at least one objective scenario (the first
- * is scen_obj) and no [vehicle]; p's model, file and speed are then the first scenario's. */
+ * is scen_obj) and no [vehicle]; p's model and file are then the first scenario's, its
+ * speed the highest of theirs, the design speed of the length rule, cant_rate and a_unb
+ * (docs/problem-file.md, "[scenario NAME]"). */
 static ro_status read_scenarios(ro_pb_reader *rd)
 {
   ro_problem *p = rd->p;
@@ -112,7 +114,8 @@ static ro_status read_scenarios(ro_pb_reader *rd)
                         rd->ini->path, p->scen[0].line, p->scen[0].name);
   snprintf(p->model, sizeof p->model, "%s", p->scen[0].model);
   snprintf(p->vehicle_file, sizeof p->vehicle_file, "%s", p->scen[0].vehicle_file);
-  p->v = p->scen[0].v;
+  p->v = 0.0;
+  for (ro_int i = 0; i < p->nscen; i++) p->v = fmax(p->v, p->scen[i].v);
   return RO_OK;
 }
 

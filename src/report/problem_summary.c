@@ -60,6 +60,26 @@ static void summary_route(FILE *fp, const ro_problem *p)
           2 * r->b0);
 }
 
+/* The vehicle and a_unb lines: one of each per scenario with [scenario NAME] sections. */
+static void summary_vehicles(FILE *fp, const ro_problem *p)
+{
+  for (ro_int i = 0; i < p->nscen; i++) {
+    const ro_scenario *c = &p->scen[i];
+    fprintf(fp, "scenario    %s: %s at v %g m/s, %s, weight %g, parameters %s\n", c->name,
+            c->model, c->v, c->role == RO_ROLE_OBJECTIVE ? "objective" : "constraint",
+            c->weight, c->vehicle_file[0] ? c->vehicle_file : "(model defaults)");
+    fprintf(fp, "a_unb       %s: v^2/R - g H/(2 b0) = %.4f m/s^2\n", c->name,
+            ro_problem_a_unb_at(p, c->v));
+  }
+  if (p->nscen) {
+    fprintf(fp, "design v    %g m/s, the highest: the length rule and cant_rate\n", p->v);
+    return;
+  }
+  fprintf(fp, "vehicle     %s at v %g m/s, parameters %s\n", p->model, p->v,
+          p->vehicle_file[0] ? p->vehicle_file : "(model defaults)");
+  fprintf(fp, "a_unb       v^2/R - g H/(2 b0) = %.4f m/s^2\n", ro_problem_a_unb(p));
+}
+
 void ro_problem_write_summary(FILE *fp, const ro_problem *p)
 {
   const ro_route *r = &p->route;
@@ -69,9 +89,7 @@ void ro_problem_write_summary(FILE *fp, const ro_problem *p)
   if (p->case_number) fprintf(fp, ", seed case %d", p->case_number);
   fprintf(fp, "\n");
   summary_route(fp, p);
-  fprintf(fp, "vehicle     %s at v %g m/s, parameters %s\n", p->model, p->v,
-          p->vehicle_file[0] ? p->vehicle_file : "(model defaults)");
-  fprintf(fp, "a_unb       v^2/R - g H/(2 b0) = %.4f m/s^2\n", ro_problem_a_unb(p));
+  summary_vehicles(fp, p);
   summary_curve(fp, p);
   fprintf(fp, "end         k(l0) R = %.10g, peak cant rate v |dh/ds| = %.6f m/s\n", g.k * r->R,
           p->v * peak_ramp(r));
