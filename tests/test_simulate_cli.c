@@ -239,6 +239,64 @@ done:
   free(err);
 }
 
+/* Scenario i's own run of the problem at path by the library: *ab its max |a_b|. */
+static double library_scenario_qf1(const char *path, ro_int i, double *ab)
+{
+  ro_problem *p = malloc(sizeof *p);
+  ro_model *m = NULL;
+  ro_sim_result r;
+  ro_error err;
+  double q = NAN;
+  memset(&r, 0, sizeof r);
+  if (p && ro_problem_load(path, p, &err) == RO_OK &&
+      ro_problem_scenario_model(p, i, &m, &err) == RO_OK &&
+      ro_sim_run(m, &p->route, &p->sim, &r, &err) == RO_OK && r.ok)
+    q = r.qf1, *ab = r.max_abs_ab;
+  ro_sim_result_clear(&r);
+  ro_model_free(m);
+  free(p);
+  return q;
+}
+
+/* [scenario NAME] sections (tests/data/scenarios-speeds.ini, 24.26 and 30 m/s): --json's
+ * "scenarios" holds each scenario's own run, equal to the library's; the top-level qf1
+ * is the objective scenario's (weight 1), max_abs_ab the larger; the text report names
+ * both scenarios and prints no nan (before: QF1 and max |a_b| nan, no per-scenario
+ * figures). */
+static void test_scenarios(void)
+{
+  char path[800], *err = NULL, *out = NULL;
+  int rc;
+  snprintf(path, sizeof path, "%s", tk_path("tests/data/scenarios-speeds.ini"));
+  const char *args[] = {"simulate", path, "--json", "-o", dir, NULL};
+  cJSON *j = run_json(args, &rc, &err);
+  CU_ASSERT_EQUAL(rc, 0);
+  TK_ASSERT_OR(j != NULL, done);
+  const cJSON *a = cJSON_GetObjectItemCaseSensitive(j, "scenarios");
+  TK_ASSERT_OR(cJSON_GetArraySize(a) == 2, done);
+  double q[2], ab[2] = {NAN, NAN};
+  for (int i = 0; i < 2; i++) {
+    const cJSON *s = cJSON_GetArrayItem(a, i);
+    q[i] = library_scenario_qf1(path, i, &ab[i]);
+    CU_ASSERT(isfinite(q[i]) && fabs(num(s, "qf1") - q[i]) <= 1e-14 * q[i]);
+    CU_ASSERT(fabs(num(s, "max_abs_ab") - ab[i]) <= 1e-14 * ab[i]);
+  }
+  CU_ASSERT(fabs(q[1] - q[0]) > 0.01 * q[0]); /* 30 m/s is not 24.26 m/s */
+  CU_ASSERT_DOUBLE_EQUAL(num(cJSON_GetArrayItem(a, 1), "a_unb"), 1.5 - 9.81 * 0.15 / 1.5, 1e-12);
+  CU_ASSERT_EQUAL(num(j, "qf1"), num(cJSON_GetArrayItem(a, 0), "qf1"));
+  CU_ASSERT_EQUAL(num(j, "max_abs_ab"), fmax(ab[0], ab[1]));
+  CU_ASSERT_EQUAL(num(j, "speed"), 30.0); /* the design speed: the highest */
+  const char *text[] = {"simulate", path, "-o", dir, NULL};
+  CU_ASSERT_EQUAL(pk_run(text, &out, NULL), 0);
+  TK_ASSERT_OR(out != NULL, done);
+  CU_ASSERT_PTR_NOT_NULL(strstr(out, "scenario    fast: wagon2 at 30 m/s, constraint"));
+  CU_ASSERT_PTR_NULL(strstr(out, "nan"));
+done:
+  cJSON_Delete(j);
+  free(out);
+  free(err);
+}
+
 int main(void)
 {
   CU_TestInfo t[] = {{"JSON equals the library", test_json_matches_library},
@@ -246,6 +304,7 @@ int main(void)
                      {"bad input", test_bad_input},
                      {"wheel lift exits 1", test_lift},
                      {"coach on the profile contact", test_profile_coach},
+                     {"scenarios: each one's own figures", test_scenarios},
                      CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"simulate", setup, cleanup, NULL, NULL, t}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

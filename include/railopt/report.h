@@ -84,15 +84,20 @@ ro_status ro_sim_write_csv(const char *path, const char *const *x_names,
                            ro_error *err);
 
 /** The summary of simulation r of problem p with the curve named `curve` (e.g.
- *  "parabola") as one JSON object (owned by the caller, ro_free; NULL on failure): the
- *  keys status ("completed" or "failed"), message, problem, curve, speed, rtol,
+ *  "parabola"; with [scenario NAME] sections r is the stacked model's run and scen[i]
+ *  scenario i's own run, NULL without scenarios) as one JSON object (owned by the
+ *  caller, ro_free; NULL on failure): the keys status ("completed" or "failed"), message, problem, curve, speed, rtol,
  *  objective_kind, objective_output, objective (ro_sim_objective: null for a failed run
  *  or an output that was not integrated), qf1,
  *  qf1_at, ms_ab (null for a failed run), max_abs_ab, max_abs_jerk, max_abs_u,
  *  min_wheel_load, max_yq, s_fail (null for a completed run), steps, rhs, jacobians,
- *  wall_s, trajectory (the path of its CSV, as given). */
+ *  wall_s, trajectory (the path of its CSV, as given).  With scenarios the figures are
+ *  the scenarios' own runs combined (docs/cli.md, simulate): qf1, qf1_at and ms_ab the
+ *  weighted sums over the objective scenarios, the max figures the largest and
+ *  min_wheel_load the smallest over all, status "failed" if any run failed; "scenarios"
+ *  lists each one's name, speed, weight, role, a_unb, status, message and figures. */
 char *ro_sim_json(const ro_problem *p, const char *curve, const ro_sim_result *r,
-                  const char *trajectory);
+                  const ro_sim_result *scen, const char *trajectory);
 
 /** Write the solve outputs into dir (created): ro_design_write_files(), then
  *  ro_design_write_summary().  A failure part-way leaves no summary.json beside files of

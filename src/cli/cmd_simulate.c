@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "railopt/alloc.h"
 #include "railopt/fileio.h"
@@ -35,32 +36,82 @@ static const char usage[] =
     "Exit status: 0 completed, 1 simulation failed (wheel lift, non-finite values),\n"
     "2 bad input or usage, 3 input/output error.\n";
 
-static void print_text(const ro_problem *p, const char *curve, const ro_sim_result *r,
-                       const char *csv)
+static void print_objective(const ro_problem *p, const ro_sim_result *r)
 {
-  printf("problem     %s, curve %s, %s at %g m/s, rtol %g\n", p->name, curve, p->model, p->v,
-         p->sim.rtol);
-  printf("status      %s\n", r->ok ? "completed" : r->message);
-  printf("QF1         %.10g m/s^2   (track-plane a_t: %.10g m/s^2)\n", r->qf1, r->qf1_at);
   printf("objective   %s of %s = %.10g\n", ro_objective_name(p->objective.kind),
          p->objective.output, r->ok ? ro_sim_objective(r, &p->objective) : NAN);
+}
+
+/* The figures of one vehicle's run r, with p's objective line after QF1 (p NULL: none). */
+static void print_figures(const ro_sim_result *r, const ro_problem *p)
+{
+  printf("QF1         %.10g m/s^2   (track-plane a_t: %.10g m/s^2)\n", r->qf1, r->qf1_at);
+  if (p) print_objective(p, r);
   printf("max |a_b|   %.6g m/s^2, max |jerk| %.6g m/s^3, mean square a_b %.6g m^2/s^4\n",
          r->max_abs_ab, r->max_abs_jerk, r->ms_ab);
   printf("max |u_j|   %.6g m\nmin N       %.6g N\nmax Y/Q     %.6g\n", r->max_abs_u,
          r->min_wheel_load, r->max_yq);
   cli_print_pct(&r->pct);
+}
+
+static void print_cvodes(const ro_sim_result *r)
+{
   printf("CVODES      %ld steps, %ld RHS, %ld Jacobians, %ld segments, %.3f s\n", r->steps,
          r->nrhs, r->njac, r->nsegments, r->wall_s);
+}
+
+/* With [scenario NAME] sections: each scenario's own run sc[i], its figures. */
+static void print_scenarios(const ro_problem *p, const ro_sim_result *sc)
+{
+  for (ro_int i = 0; i < p->nscen; i++) {
+    const ro_scenario *c = &p->scen[i];
+    printf("\nscenario    %s: %s at %g m/s, %s, weight %g, a_unb %.4f m/s^2 (its own run)\n",
+           c->name, c->model, c->v, c->role == RO_ROLE_OBJECTIVE ? "objective" : "constraint",
+           c->weight, ro_problem_a_unb_at(p, c->v));
+    printf("status      %s\n", sc[i].ok ? "completed" : sc[i].message);
+    print_figures(&sc[i], NULL);
+    print_cvodes(&sc[i]);
+  }
+}
+
+static void print_text(const ro_problem *p, const char *curve, const ro_sim_result *r,
+                       const ro_sim_result *sc, const char *csv)
+{
+  if (p->nscen)
+    printf("problem     %s, curve %s, %d scenarios (stacked model), rtol %g\n", p->name,
+           curve, (int)p->nscen, p->sim.rtol);
+  else
+    printf("problem     %s, curve %s, %s at %g m/s, rtol %g\n", p->name, curve, p->model,
+           p->v, p->sim.rtol);
+  printf("status      %s\n", r->ok ? "completed" : r->message);
+  if (p->nscen) print_objective(p, r);
+  else print_figures(r, p);
+  print_cvodes(r);
   printf("trajectory  %s\n", csv);
+  print_scenarios(p, sc);
 }
 
 static int print_json(const ro_problem *p, const char *curve, const ro_sim_result *r,
-                      const char *csv)
+                      const ro_sim_result *sc, const char *csv)
 {
-  char *txt = ro_sim_json(p, curve, r, csv);
+  char *txt = ro_sim_json(p, curve, r, sc, csv);
   if (txt) printf("%s\n", txt);
   ro_free(txt);
   return txt != NULL;
+}
+
+/* Each scenario's own run into sc[p->nscen]: its model at its speed,
+ * the problem's [simulation] settings. */
+static ro_status run_scenarios(const ro_problem *p, ro_sim_result *sc, ro_error *err)
+{
+  ro_status st = RO_OK;
+  for (ro_int i = 0; st == RO_OK && i < p->nscen; i++) {
+    ro_model *m = NULL;
+    st = ro_problem_scenario_model(p, i, &m, err);
+    if (st == RO_OK) st = ro_sim_run(m, &p->route, &p->sim, &sc[i], err);
+    ro_model_free(m);
+  }
+  return st;
 }
 
 /* Run and write; returns an exit code. */
@@ -75,15 +126,21 @@ static int simulate(const ro_problem *p, const char *curve, const char *dir, int
     return cli_fail(&err);
   }
   ro_sim_settings set = ro_design_sim_settings(p, m, 0.0);
+  ro_sim_result sc[RO_MAX_SCENARIOS];
+  memset(sc, 0, sizeof sc);
   ro_status st = ro_sim_run(m, &p->route, &set, &r, &err);
+  if (st == RO_OK) st = run_scenarios(p, sc, &err);
+  int ok = st == RO_OK && r.ok;
+  for (ro_int i = 0; ok && i < p->nscen; i++) ok = sc[i].ok;
   snprintf(csv, sizeof csv, "%s/simulation_%s.csv", dir, curve);
   if (st == RO_OK && r.traj.n > 0) st = ro_mkdir_p(dir, &err);
   if (st == RO_OK && r.traj.n > 0)
     st = ro_sim_write_csv(csv, m->state_names, m->output_names, &r, &err);
   if (st == RO_OK && r.traj.n == 0) snprintf(csv, sizeof csv, "(none: [simulation] ds_out = 0)");
-  int rc = st != RO_OK ? cli_fail(&err) : r.ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
-  if (st == RO_OK && json && !print_json(p, curve, &r, csv)) rc = CLI_EXIT_ERROR;
-  if (st == RO_OK && !json) print_text(p, curve, &r, csv);
+  int rc = st != RO_OK ? cli_fail(&err) : ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
+  if (st == RO_OK && json && !print_json(p, curve, &r, sc, csv)) rc = CLI_EXIT_ERROR;
+  if (st == RO_OK && !json) print_text(p, curve, &r, sc, csv);
+  for (ro_int i = 0; i < p->nscen; i++) ro_sim_result_clear(&sc[i]);
   ro_sim_result_clear(&r);
   ro_model_free(m);
   return rc;
