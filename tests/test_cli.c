@@ -140,8 +140,8 @@ static void test_io_errors(void)
   free(err);
 }
 
-/* --vehicle and the one-vehicle sensitivity parameters on a problem with [scenario NAME]
- * sections: exit 2 with one line, before any solve (docs/problem-file.md). */
+/* --vehicle, the one-vehicle sensitivity parameters and compare on a problem with
+ * [scenario NAME] sections: exit 2 with one line, before any solve (docs/problem-file.md). */
 static void test_scenarios_refused(void)
 {
   char twin[600], veh[600], *err;
@@ -155,6 +155,11 @@ static void test_scenarios_refused(void)
                       NULL, &err), 2);
   CU_ASSERT_EQUAL(pk_lines(err), 1);
   CU_ASSERT_PTR_NOT_NULL(strstr(err, "unknown parameter"));
+  free(err);
+  /* compare's table is one vehicle's: refused, naming the first scenario's line */
+  CU_ASSERT_EQUAL(run((const char *[]){"compare", twin, NULL}, NULL, &err), 2);
+  CU_ASSERT_EQUAL(pk_lines(err), 1);
+  CU_ASSERT_PTR_NOT_NULL(strstr(err, "scenarios-twin.ini:26: [scenario coach]: compare is for one vehicle"));
   free(err);
 }
 

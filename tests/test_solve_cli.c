@@ -208,6 +208,15 @@ static void test_scenarios_json(void)
   CU_ASSERT_EQUAL(qs, cJSON_GetObjectItem(c, "qf1_simulated")->valuedouble);
   CU_ASSERT(fabs(cJSON_GetObjectItem(t, "qf1_simulated")->valuedouble - qs) <= 1e-8 * qs);
   CU_ASSERT(fabs(qs - q) <= 0.05 * qs); /* an 8 m mesh */
+  /* the text report: a line per scenario, no nan QF1 or max|a_b| (stop 21) */
+  char out[700], *so = NULL;
+  snprintf(out, sizeof out, "%s/out_scen_text", dir);
+  CU_ASSERT_EQUAL(pk_run((const char *[]){"solve", f, "--quiet", "-o", out, NULL}, &so, NULL), 0);
+  TK_ASSERT_OR(so != NULL, done);
+  CU_ASSERT_PTR_NOT_NULL(strstr(so, "scenario    twin (constraint, weight 1, 24.26 m/s): QF1 "));
+  CU_ASSERT_PTR_NULL(strstr(so, "QF1         nan"));
+  CU_ASSERT_PTR_NULL(strstr(so, "max|a_b| nan"));
+  free(so);
 done:
   cJSON_Delete(j);
 }

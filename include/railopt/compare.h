@@ -102,7 +102,7 @@ typedef struct ro_compare_result {
 } ro_compare_result;
 
 /** Run the comparison on problem p (a polynomial curve of odd degree, an objective
- *  shooting supports).  Returns RO_OK when every curve could be computed (the verdict
+ *  shooting supports, one vehicle: RO_ERR_UNSUPPORTED with [scenario NAME] sections).  Returns RO_OK when every curve could be computed (the verdict
  *  tells whether the optima agree); RO_ERR_* with a message otherwise. */
 ro_status ro_compare_run(const ro_problem *p, const ro_compare_options *opt,
                          ro_compare_result *res, ro_error *err);

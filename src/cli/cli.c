@@ -242,6 +242,20 @@ int cli_load_route(const char *cmd, const char *arg, const char *problem, ro_pro
   return CLI_GO;
 }
 
+void cli_print_resim(const ro_problem *p, const ro_sim_result *s, const char *indent)
+{
+  const char *state = s->ok ? "completed" : s->message;
+  if (p->nscen)
+    printf("%sCVODES re-simulation (stacked model of %d scenarios): %s; max|u| %.4g m, "
+           "min N %.4g N, max Y/Q %.3g\n", indent, (int)p->nscen, state, s->max_abs_u,
+           s->min_wheel_load, s->max_yq);
+  else
+    printf("%sCVODES re-simulation: %s; max|a_b| %.4g m/s^2, max|u| %.4g m, min N %.4g N, "
+           "max Y/Q %.3g\n", indent, state, s->max_abs_ab, s->max_abs_u, s->min_wheel_load,
+           s->max_yq);
+  cli_print_pct(&s->pct);
+}
+
 void cli_print_pct(const ro_pct *pct)
 {
   if (!isfinite(pct->standing)) {

@@ -160,6 +160,11 @@ _Noreturn void cli_watch_exit(int rc);
  *  the three maxima, or why it is not known. */
 void cli_print_pct(const ro_pct *pct);
 
+/** Print the re-simulation line of a solve (indent before it) and its P_CT: with
+ *  [scenario NAME] sections the stacked model's run, without max |a_b| (no output is
+ *  plain a_b; each scenario's QF1 is on its `scenario` line, docs/cli.md). */
+void cli_print_resim(const ro_problem *p, const ro_sim_result *s, const char *indent);
+
 /** The text report of a collocation solve r of p (`railopt solve`, cmd_solve.c). */
 void cli_solve_print_report(const ro_problem *p, const ro_design_result *r);
 

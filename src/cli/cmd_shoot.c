@@ -84,10 +84,7 @@ static void print_report(const ro_problem *p, const ro_design_result *r, double 
   if (isfinite(r->info.kkt_dual))
     printf("gradient    max |dJ/dw| %.3e at the last iterate (w: docs/shooting.md 4)\n",
            r->info.kkt_dual);
-  printf("CVODES re-simulation: %s; max|a_b| %.4g m/s^2, max|u| %.4g m, min N %.4g N, max Y/Q %.3g\n",
-         r->sim_opt.ok ? "completed" : r->sim_opt.message, r->sim_opt.max_abs_ab,
-         r->sim_opt.max_abs_u, r->sim_opt.min_wheel_load, r->sim_opt.max_yq);
-  cli_print_pct(&r->sim_opt.pct);
+  cli_print_resim(p, &r->sim_opt, "");
   printf("timings/s   setup %.3f, initial simulation %.3f, sensitivity setup %.3f,\n"
          "            optimizer %.3f, verification %.3f, total %.3f\n",
          r->t_setup, r->t_guess, r->t_transcription, r->t_solve, r->t_verify, r->t_total);

@@ -99,6 +99,19 @@ static void print_coeffs(const ro_problem *p, const char *title, const double *A
 static const char *const form_names[] = {"slacks", "band", "exact"}; /* ro_mesh_form */
 
 /* The estimated errors beside the true one and every NLP of the solve (docs/cli.md). */
+/* With [scenario NAME] sections: each scenario's QF1 on the collocation solution and by
+ * its own CVODES run (docs/cli.md, "scenarios"), in place of the one vehicle's QF1. */
+static void print_scenarios(const ro_problem *p, const ro_design_result *r)
+{
+  for (ro_int i = 0; i < p->nscen && i < r->nscen; i++) {
+    const ro_scenario *c = &p->scen[i];
+    printf("scenario    %s (%s, weight %g, %g m/s): QF1 %.10g m/s^2 (collocation), %.10g "
+           "(its own CVODES run, rtol %g)\n", c->name,
+           c->role == RO_ROLE_OBJECTIVE ? "objective" : "constraint", c->weight, c->v,
+           r->scen[i].qf1, r->scen[i].qf1_sim, p->verify_rtol);
+  }
+}
+
 static void print_mesh(const ro_problem *p, const ro_design_result *r)
 {
   if (r->nmesh == 0) return;
@@ -202,7 +215,8 @@ void cli_solve_print_report(const ro_problem *p, const ro_design_result *r)
   printf("            %.10g (CVODES, rtol %g), relative difference %.2e\n", r->objective_sim,
          p->verify_rtol, r->objective_rel_diff);
   printf("            starting curve: %.10g (CVODES)\n", r->objective_init_sim);
-  if (!(p->objective.kind == RO_OBJ_MEAN_ABS && strcmp(p->objective.output, "a_b") == 0))
+  if (p->nscen) print_scenarios(p, r);
+  else if (!(p->objective.kind == RO_OBJ_MEAN_ABS && strcmp(p->objective.output, "a_b") == 0))
     printf("QF1         %.10g m/s^2 = mean |a_b| (CVODES, rtol %g); starting curve %.10g\n",
            r->sim_opt.ok ? r->sim_opt.qf1 : NAN, p->verify_rtol,
            r->sim_init.ok ? r->sim_init.qf1 : NAN);
@@ -223,10 +237,7 @@ void cli_solve_print_report(const ro_problem *p, const ro_design_result *r)
          r->info.kkt_primal, r->info.kkt_dual, r->info.kkt_compl);
   printf("  Ipopt's last scaled inf_pr %.2e, inf_du %.2e (objective scaled by %.3g)\n",
          r->info.inf_pr, r->info.inf_du, r->info.obj_scaling);
-  printf("  CVODES re-simulation: %s; max|a_b| %.4g m/s^2, max|u| %.4g m, min N %.4g N, max Y/Q %.3g\n",
-         r->sim_opt.ok ? "completed" : r->sim_opt.message, r->sim_opt.max_abs_ab,
-         r->sim_opt.max_abs_u, r->sim_opt.min_wheel_load, r->sim_opt.max_yq);
-  cli_print_pct(&r->sim_opt.pct);
+  cli_print_resim(p, &r->sim_opt, "  ");
   if (r->sizes.ncon > 0)
     printf("NLP         %d variables, %d constraints, %d Jacobian and %d Hessian nonzeros\n",
            r->sizes.nvar, r->sizes.ncon, r->sizes.nnz_jac, r->sizes.nnz_hess);

@@ -168,6 +168,11 @@ ro_status ro_compare_run(const ro_problem *p, const ro_compare_options *opt,
   ro_compare_options dflt = ro_compare_options_default();
   if (!opt) opt = &dflt;
   memset(res, 0, sizeof *res);
+  if (p->nscen > 0) /* its table holds one vehicle's figures */
+    return ro_error_set(err, RO_ERR_UNSUPPORTED, "%s:%d: [scenario %s]: compare is for one "
+                        "vehicle, not %d scenarios (allowed: a problem with [vehicle]; "
+                        "`railopt solve` and `railopt simulate --coefficients` report each "
+                        "scenario)", p->path, p->scen[0].line, p->scen[0].name, (int)p->nscen);
   if (p->route.curve.family != RO_FAM_POLY) /* the standard curve of the degree */
     return ro_error_set(err, RO_ERR_INPUT, "%s: [curve] family = %s: compare needs the "
                         "polynomial family (allowed: polynomial)", p->path,
