@@ -216,6 +216,16 @@ static void test_scenarios_json(void)
   CU_ASSERT_PTR_NOT_NULL(strstr(so, "scenario    twin (constraint, weight 1, 24.26 m/s): QF1 "));
   CU_ASSERT_PTR_NULL(strstr(so, "QF1         nan"));
   CU_ASSERT_PTR_NULL(strstr(so, "max|a_b| nan"));
+  free(so), so = NULL;
+  /* plot: fig 7 from the objective scenario's own model (before: y_b and a_b all nan,
+   * gnuplot failed, exit 3) */
+  char figs[800], path[900];
+  snprintf(figs, sizeof figs, "%s/figs", out);
+  int rc = pk_run((const char *[]){"plot", out, "-o", figs, "--format", "svg", NULL}, NULL, NULL);
+  CU_ASSERT(rc == 0 || rc == 4); /* 4: no gnuplot; the data were written */
+  snprintf(path, sizeof path, "%s/sim_optimum.csv", figs);
+  so = pk_read(path);
+  CU_ASSERT(so && pk_lines(so) > 100 && !strstr(so, "nan"));
   free(so);
 done:
   cJSON_Delete(j);

@@ -99,13 +99,16 @@ static const char *quantity_unit(const ro_model *m, const char *q)
   return "";
 }
 
-/* Simulate the three curves and write their CSVs. */
+/* Simulate the three curves and write their CSVs: with [scenario NAME] sections the
+ * objective scenario's own model (the stacked model has no plain y_b or a_b), whose name
+ * fig 7's title gives. */
 static ro_status simulate(plot_ctx *c, const ro_plot_options *opt, ro_plot_result *pr, ro_error *err)
 {
   const char *figdir = pr->dir;
   const ro_problem *p = &c->p;
-  ro_model *m = NULL;
+  ro_model *m = NULL, *ms = NULL;
   ro_status st = ro_problem_model(p, &m, err);
+  if (st == RO_OK && p->nscen) st = ro_problem_scenario_model(p, p->scen_obj, &ms, err);
   ro_int io = st == RO_OK ? ro_model_output_index(m, p->objective.output) : -1;
   ro_plot_objective_label_(&p->objective, io >= 0 ? m->output_units[io] : NULL, c->objective,
                            sizeof c->objective);
@@ -117,14 +120,15 @@ static ro_status simulate(plot_ctx *c, const ro_plot_options *opt, ro_plot_resul
     s.ds_out = opt->ds > 0 ? opt->ds : 0.1;
     s.rtol = opt->rtol > 0 ? opt->rtol : RO_PLOT_RTOL;
     ro_sim_result res;
-    st = ro_sim_run(m, &r, &s, &res, err);
+    st = ro_sim_run(ms ? ms : m, &r, &s, &res, err);
     if (st == RO_OK && !res.ok && !pr->sim_failed++)
       snprintf(pr->sim_message, sizeof pr->sim_message, "%s: %s", curve_name[j], res.message);
     char path[700];
     snprintf(path, sizeof path, "%s/sim_%s.csv", figdir, curve_name[j]);
-    if (st == RO_OK) st = write_sim(m, &res, path, err);
+    if (st == RO_OK) st = write_sim(ms ? ms : m, &res, path, err);
     ro_sim_result_clear(&res);
   }
+  ro_model_free(ms);
   ro_model_free(m);
   return st;
 }
@@ -146,7 +150,11 @@ static void fig6(FILE *fp, const void *ctx)
 static void fig7(FILE *fp, const void *ctx)
 {
   const plot_ctx *c = ctx;
-  fprintf(fp, "set multiplot layout 2,1 title '%s: car body (seed Fig. 7)' noenhanced\n", c->title);
+  if (c->p.nscen)
+    fprintf(fp, "set multiplot layout 2,1 title '%s: car body of scenario %s (seed Fig. 7)' "
+            "noenhanced\n", c->title, c->p.scen[c->p.scen_obj].name);
+  else
+    fprintf(fp, "set multiplot layout 2,1 title '%s: car body (seed Fig. 7)' noenhanced\n", c->title);
   ro_plot_ends_(fp);
   fprintf(fp, "set key left top\nset xlabel 's (m)'\nset ylabel 'lateral displacement y_b (mm)'\n"
               "plot 'sim_initial.csv' u 1:2 w l ls 1 t 'initial (standard)', 'sim_optimum.csv' u 1:2 w l ls 2 t "
