@@ -316,6 +316,12 @@ static void test_bad_keys(void)
   CU_ASSERT_EQUAL(pk_run(args, &so, &se), 2);
   CU_ASSERT(se && strstr(se, "length = free: not supported by shooting"));
   free(so), free(se);
+  /* geometry --summary names the free length (before stop 21: "length      rule") */
+  const char *sum[] = {"geometry", f, "--summary", NULL};
+  CU_ASSERT_EQUAL(pk_run(sum, &so, &se), 0);
+  CU_ASSERT(so && strstr(so, "\nlength      free in [60, 140] m, the transition above its start; "
+                         "length cost 0 per m; arc 30 m + (length_max - l0), rule c H v"));
+  free(so), free(se);
 }
 
 int main(void)

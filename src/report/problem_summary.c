@@ -51,7 +51,11 @@ static void summary_route(FILE *fp, const ro_problem *p)
   const ro_route *r = &p->route;
   fprintf(fp, "route       straight %g m + transition %.4f m + arc %g m = %.4f m\n", r->Ls,
           r->l0, r->La, ro_route_length(r));
-  fprintf(fp, "length      %s", p->length_from_rule ? "rule" : "given");
+  if (p->length_free) /* docs/problem-file.md, "Free length" */
+    fprintf(fp, "length      free in [%g, %g] m, the transition above its start; length cost "
+            "%g per m; arc %g m + (length_max - l0)", p->l0_min, p->l0_max, p->length_cost,
+            p->arc_min);
+  else fprintf(fp, "length      %s", p->length_from_rule ? "rule" : "given");
   if (p->l0_rule > 0) fprintf(fp, ", rule c H v / f_adm = %.4f m (f_adm %g m/s)", p->l0_rule,
                               p->f_adm);
   if (p->l0_printed > 0) fprintf(fp, ", printed %.2f m%s", p->l0_printed,
