@@ -52,19 +52,22 @@ static double num(const cJSON *j, const char *key)
   return cJSON_IsNumber(v) ? v->valuedouble : NAN;
 }
 
-/* QF1 of the same problem by the library directly. */
-/* QF1 and P_CT (*pct, docs/comfort.md) of the problem file's run by the library. */
-static double library_qf1(const char *path, ro_pct *pct)
+/* QF1, P_CT (*pct, docs/comfort.md) and max |a_b| (*ab) of the problem file's run by the
+ * library: its vehicle (scen < 0) or scenario scen's own model. */
+static double library_qf1(const char *path, ro_int scen, ro_pct *pct, double *ab)
 {
   ro_problem *p = malloc(sizeof *p);
   ro_model *m = NULL;
   ro_sim_result r;
   ro_error err;
   double q = NAN;
-  if (p && ro_problem_load(path, p, &err) == RO_OK &&
-      ro_model_create(p->model, p->vehicle_file, p->v, &m, &err) == RO_OK &&
-      ro_sim_run(m, &p->route, &p->sim, &r, &err) == RO_OK && r.ok)
-    q = r.qf1, *pct = r.pct;
+  memset(&r, 0, sizeof r);
+  ro_status st = p ? ro_problem_load(path, p, &err) : RO_ERR_NOMEM;
+  if (st == RO_OK)
+    st = scen < 0 ? ro_model_create(p->model, p->vehicle_file, p->v, &m, &err)
+                  : ro_problem_scenario_model(p, scen, &m, &err);
+  if (st == RO_OK && ro_sim_run(m, &p->route, &p->sim, &r, &err) == RO_OK && r.ok)
+    q = r.qf1, *pct = r.pct, *ab = r.max_abs_ab;
   ro_sim_result_clear(&r);
   ro_model_free(m);
   free(p);
@@ -83,7 +86,7 @@ static void test_json_matches_library(void)
   const cJSON *st = cJSON_GetObjectItemCaseSensitive(j, "status");
   CU_ASSERT(cJSON_IsString(st) && strcmp(st->valuestring, "completed") == 0);
   ro_pct pct = ro_pct_none();
-  double q = library_qf1(case_file(), &pct);
+  double ab = NAN, q = library_qf1(case_file(), -1, &pct, &ab);
   CU_ASSERT(fabs(num(j, "qf1") - q) <= 1e-14 * q);
   /* "p_ct" (docs/comfort.md): the library's P_CT of the same run */
   const cJSON *pc = cJSON_GetObjectItemCaseSensitive(j, "p_ct");
@@ -239,25 +242,6 @@ done:
   free(err);
 }
 
-/* Scenario i's own run of the problem at path by the library: *ab its max |a_b|. */
-static double library_scenario_qf1(const char *path, ro_int i, double *ab)
-{
-  ro_problem *p = malloc(sizeof *p);
-  ro_model *m = NULL;
-  ro_sim_result r;
-  ro_error err;
-  double q = NAN;
-  memset(&r, 0, sizeof r);
-  if (p && ro_problem_load(path, p, &err) == RO_OK &&
-      ro_problem_scenario_model(p, i, &m, &err) == RO_OK &&
-      ro_sim_run(m, &p->route, &p->sim, &r, &err) == RO_OK && r.ok)
-    q = r.qf1, *ab = r.max_abs_ab;
-  ro_sim_result_clear(&r);
-  ro_model_free(m);
-  free(p);
-  return q;
-}
-
 /* [scenario NAME] sections (tests/data/scenarios-speeds.ini, 24.26 and 30 m/s): --json's
  * "scenarios" holds each scenario's own run, equal to the library's; the top-level qf1
  * is the objective scenario's (weight 1), max_abs_ab the larger; the text report names
@@ -277,7 +261,8 @@ static void test_scenarios(void)
   double q[2], ab[2] = {NAN, NAN};
   for (int i = 0; i < 2; i++) {
     const cJSON *s = cJSON_GetArrayItem(a, i);
-    q[i] = library_scenario_qf1(path, i, &ab[i]);
+    ro_pct pct;
+    q[i] = library_qf1(path, i, &pct, &ab[i]);
     CU_ASSERT(isfinite(q[i]) && fabs(num(s, "qf1") - q[i]) <= 1e-14 * q[i]);
     CU_ASSERT(fabs(num(s, "max_abs_ab") - ab[i]) <= 1e-14 * ab[i]);
   }
