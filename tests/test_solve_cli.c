@@ -201,6 +201,8 @@ static void test_scenarios_json(void)
   CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(c, "name")->valuestring, "coach");
   CU_ASSERT_STRING_EQUAL(cJSON_GetObjectItem(t, "role")->valuestring, "constraint");
   CU_ASSERT_EQUAL(cJSON_GetObjectItem(t, "weight")->valuedouble, 1.0);
+  CU_ASSERT_DOUBLE_EQUAL(cJSON_GetObjectItem(t, "a_unb")->valuedouble,
+                         24.26 * 24.26 / 600 - 9.81 * 0.15 / 1.5, 1e-12);
   double q = cJSON_GetObjectItem(j, "qf1")->valuedouble;
   double qs = cJSON_GetObjectItem(j, "qf1_simulated")->valuedouble;
   CU_ASSERT_EQUAL(q, cJSON_GetObjectItem(c, "qf1")->valuedouble);

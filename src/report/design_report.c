@@ -18,7 +18,8 @@ static int is_qf1(const ro_problem *p)
   return p->objective.kind == RO_OBJ_MEAN_ABS && strcmp(o, "a_b") == 0;
 }
 
-/* "scenarios": each one's name, weight, role, qf1 and qf1_simulated (docs/cli.md). */
+/* "scenarios": each one's name, speed, a_unb, weight, role, qf1 and qf1_simulated
+ * (docs/cli.md). */
 static void json_scenarios(cJSON *root, const ro_problem *p, const ro_design_result *r)
 {
   cJSON *a = p->nscen ? cJSON_AddArrayToObject(root, "scenarios") : NULL;
@@ -30,6 +31,7 @@ static void json_scenarios(cJSON *root, const ro_problem *p, const ro_design_res
     }
     cJSON_AddStringToObject(o, "name", p->scen[i].name);
     cJSON_AddNumberToObject(o, "speed", p->scen[i].v);
+    ro_json_add_num_(o, "a_unb", ro_problem_a_unb_at(p, p->scen[i].v));
     cJSON_AddNumberToObject(o, "weight", p->scen[i].weight);
     cJSON_AddStringToObject(o, "role", p->scen[i].role == RO_ROLE_OBJECTIVE ? "objective" : "constraint");
     ro_json_add_num_(o, "qf1", r->scen[i].qf1);
