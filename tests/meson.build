@@ -108,20 +108,24 @@ ro_split = ['shoot', 'design', 'profile_cli', 'sim']
 
 # tools/test runs each test of the suite 'fast' once (docs/testing.md section 2): in the
 # sanitizer build (build-asan/) all of it but the suite 'noasan', and in the plain build/
-# the suite 'plain', which is 'noasan' (the programs whose sanitized run would take CI
-# past its 10 minutes, measured; the scripts, which check files, not memory) plus the
-# tests of what the sanitizer build compiles differently (ad.c's constant-stride and AVX2
-# kernels of the vehicle models' tape: vehicle, vehicle_kin).  `tools/test --asan-all`
-# sanitizes 'noasan' too; `tools/test --no-asan` runs the whole suite 'fast' in build/.
-# A new test is sanitized unless it is listed here.
-ro_noasan = ['solve_cli', 'free_length', 'shoot', 'sensitivity', 'nomem', 'vehicle_cli',
-             'profile_cli', 'sweep', 'multistart', 'pareto', 'sim', 'spline_solve']
+# the suite 'plain', which is 'noasan' plus the tests of what the sanitizer build compiles
+# differently (ad.c's constant-stride and AVX2 kernels of the vehicle models' tape:
+# vehicle, vehicle_kin, run in both builds).  'noasan' holds the programs whose sanitized
+# run does not fit CI's 10 minutes beside the rest (measured: 478 s CPU sanitized against
+# 120 s plain, docs/testing.md section 2) and the scripts exports, doc-refs and layers,
+# which run no railopt code (symbols, docs, object files of the shipped build).
+# `tools/test --asan-all` sanitizes 'noasan' too; `tools/test --no-asan` runs the whole
+# suite 'fast' in build/.  A new test is sanitized unless it is listed here.
+ro_noasan = ['solve_cli', 'free_length', 'shoot', 'sensitivity', 'profile_cli', 'pareto',
+             'sim']
 ro_plain = ['vehicle', 'vehicle_kin']
-# The longest programs start first (meson's priority), so that with two at a time none of
-# them is the tail of a run (the clean-clone CI's nomem and design came last: 587 s; on
-# 2026-12-18 obj_terms, 60 s sanitized, started last and ran alone for 55 s: 572 s).
-ro_first = ['solve_cli', 'nomem', 'shoot', 'vehicle_cli', 'sensitivity', 'design', 'refine',
-            'vehicle', 'obj_terms']
+# The longest programs start first (meson's priority: the first of this list highest), so
+# that with two at a time none of them is the tail of a run (the clean-clone CI's nomem and
+# design came last: 587 s; on 2026-12-18 obj_terms, 60 s sanitized, started last and ran
+# alone for 55 s: 572 s).  Ordered by the measured cost of the run each is in
+# (docs/testing.md section 2): sanitized, then plain.
+ro_first = ['refine', 'obj_terms', 'design', 'nomem', 'vehicle_cli', 'sweep', 'vehicle',
+            'multistart', 'solve_cli', 'shoot', 'free_length', 'sensitivity', 'pareto']
 
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
@@ -136,7 +140,13 @@ foreach t : ro_tests
   elif ro_plain.contains(t[0])
     suites += ['plain']
   endif
-  test(t[0], exe, suite: suites, env: test_env, priority: ro_first.contains(t[0]) ? 10 : 0,
+  prio = 0
+  rank = ro_first.length()
+  foreach f : ro_first
+    prio = f == t[0] ? 10 + rank : prio
+    rank = rank - 1
+  endforeach
+  test(t[0], exe, suite: suites, env: test_env, priority: prio,
     timeout: 600, workdir: meson.project_source_root())
   if ro_split.contains(t[0])
     test(t[0] + '_slow', exe, args: ['--slow'], suite: 'slow', env: test_env,
@@ -152,9 +162,10 @@ test('exports', find_program(meson.project_source_root() / 'tools' / 'check-expo
   env: script_env, suite: ['fast', 'noasan', 'plain'], timeout: 300, workdir: meson.project_source_root())
 
 # --- determinism: the same solve twice gives the same results (issue 11 point 23) ---
+# (sanitized in tools/test: its two CLI solves run railopt's code; 17 s CPU under ASan)
 test('determinism', find_program(meson.project_source_root() / 'tools' / 'check-determinism'),
   args: [railopt_exe, meson.project_source_root() / 'problems' / 'zboinski2021' / 'case02.ini'],
-  env: script_env, suite: ['fast', 'noasan', 'plain'], timeout: 300,
+  env: script_env, suite: 'fast', priority: 5, timeout: 300,
   workdir: meson.project_source_root())
 
 # --- doc-refs: every docs/<name>.md that a source comment cites exists ------------
