@@ -111,8 +111,8 @@ ro_split = ['shoot', 'design', 'profile_cli', 'sim']
 # the suite 'plain', which is 'noasan' plus the tests of what the sanitizer build compiles
 # differently (ad.c's constant-stride and AVX2 kernels of the vehicle models' tape:
 # vehicle, vehicle_kin, run in both builds).  'noasan' holds the programs whose sanitized
-# run does not fit CI's 10 minutes beside the rest (measured: 478 s CPU sanitized against
-# 120 s plain, docs/testing.md section 2) and the scripts exports, doc-refs and layers,
+# run does not fit CI's 10 minutes beside the rest (measured: 541 s CPU sanitized against
+# 130 s plain, docs/testing.md section 2) and the scripts exports, doc-refs and layers,
 # which run no railopt code (symbols, docs, object files of the shipped build).
 # `tools/test --asan-all` sanitizes 'noasan' too; `tools/test --no-asan` runs the whole
 # suite 'fast' in build/.  A new test is sanitized unless it is listed here.
