@@ -155,6 +155,33 @@ static void test_param_front(void)
   CU_ASSERT(4 * f.pt[1].iterations <= 5 * cold);
 }
 
+/* The secant predictor (docs/collocation.md section 17.4): the speed front 23, 24, 25 with
+ * and without it.  Point 3 starts from the line through points 1 and 2's curves and
+ * converges in fewer iterations than from point 2's curve, to the same optimum (the same
+ * NLP: mesh_tol 0, the problem's own mesh). */
+static void test_predictor(void)
+{
+  ro_error err;
+  static ro_pareto f[2];
+  for (int k = 0; k < 2; k++) {
+    ro_pareto_spec s = {RO_PARETO_PARAM, "vehicle.speed", 23.0, 25.0, 1.0, 0, !k};
+    CU_ASSERT_EQUAL_FATAL(ro_pareto_run(&base, &s, NULL, NULL, &f[k], &err), RO_OK);
+    CU_ASSERT_EQUAL_FATAL(f[k].npoints, 3);
+    CU_ASSERT_FATAL(f[k].pt[1].converged && f[k].pt[2].converged);
+  }
+  const ro_pareto_point *a = &f[0].pt[2], *b = &f[1].pt[2];
+  CU_ASSERT(!f[0].pt[1].predicted && a->predicted && !b->predicted);
+  double dA = 0.0, size = 1.0;
+  for (ro_int i = 0; i < f[0].ncoef; i++) dA = fmax(dA, fabs(a->A[i] - b->A[i])), size = fmax(size, fabs(b->A[i]));
+  printf("\n    25 m/s: %d iterations from the predictor, %d from 24 m/s's curve; objective "
+         "rel. diff %.2e, coefficients %.2e", a->iterations, b->iterations,
+         fabs(a->objective - b->objective) / b->objective, dA / size);
+  CU_ASSERT(a->iterations < b->iterations);
+  CU_ASSERT(fabs(a->objective - b->objective) <= 1e-6 * b->objective);
+  CU_ASSERT(fabs(a->objective_sim - b->objective_sim) <= 1e-6 * b->objective_sim);
+  CU_ASSERT(dA <= 1e-4 * size);
+}
+
 /* RO_WARM_MESH_MAPPED (the warm points of a front that refines): the neighbour's final
  * mesh mapped onto the new route (here l0 follows the speed through the rule), not the
  * problem's own mesh, and the optimum of that NLP.  From the cold solve at 25 m/s of
@@ -248,13 +275,14 @@ static void test_cli_bad(void)
   free(so), free(se);
 }
 
-/* Without gnuplot: exit 4, the message says so, the table and the script are written. */
+/* Without gnuplot: exit 4, the message says so, the table and the script are written
+ * (--predictor accepted; one point, so none predicted). */
 static void test_cli_no_gnuplot(void)
 {
   char out[700], path[800];
   snprintf(out, sizeof out, "%s/front", dir);
   const char *args[] = {"pareto", file, "--param", "vehicle.speed=24.26:24.26:1", "-o", out,
-                        "--gnuplot", "/nonexistent/gnuplot", "--quiet", NULL};
+                        "--gnuplot", "/nonexistent/gnuplot", "--quiet", "--predictor", NULL};
   char *so = NULL, *se = NULL;
   CU_ASSERT_EQUAL(pk_run(args, &so, &se), 4);
   CU_ASSERT(se && strstr(se, "gnuplot"));
@@ -270,6 +298,7 @@ static void test_cli_no_gnuplot(void)
   cJSON *j = js ? cJSON_Parse(js) : NULL;
   const cJSON *pt = cJSON_GetArrayItem(cJSON_GetObjectItem(j, "points"), 0);
   CU_ASSERT(cJSON_IsTrue(cJSON_GetObjectItem(pt, "converged")));
+  CU_ASSERT(cJSON_IsFalse(cJSON_GetObjectItem(pt, "predicted"))); /* point 1: no secant */
   CU_ASSERT(cJSON_IsNumber(cJSON_GetObjectItem(pt, "qf1")) &&
             cJSON_IsNumber(cJSON_GetObjectItem(pt, "qf1_simulated")) &&
             cJSON_IsNumber(cJSON_GetObjectItem(pt, "iterations")));
@@ -286,6 +315,7 @@ int main(void)
                          {"epsilon front on max |dh|: monotone, each point = cold", test_epsilon_front},
                          {"speed front: the warm point = cold", test_param_front},
                          {"warm start on the neighbour's mesh, mapped", test_mapped_mesh},
+                         {"secant predictor: fewer iterations, the same optimum", test_predictor},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"pareto", setup, cleanup, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

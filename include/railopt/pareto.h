@@ -49,6 +49,9 @@ typedef struct ro_pareto_spec {
   int cold;                 /**< 1: every point from the problem's own starting curve
                                  (for comparison); 0: each from the previous converged
                                  point's optimum */
+  int predictor;            /**< 1: a warm point's starting curve the secant through the
+                                 last two converged points' curves; 0: its neighbour's
+                                 (docs/collocation.md section 17.4) */
 } ro_pareto_spec;
 
 /** Parse `NAME=FROM:TO:STEP` (`--param`, `--epsilon` of `railopt pareto`) into s (mode
@@ -69,6 +72,7 @@ typedef struct ro_pareto_point {
   ro_solve_status status;    /**< the solve's verdict (RO_SOLVE_NOT_RUN after an error) */
   int converged;             /**< 1: converged and verified (ro_design_result_verdict) */
   int warm;                  /**< 1: warm-started from the previous converged point */
+  int predicted;             /**< 1: its starting curve the secant predictor's (section 17.4) */
   int iterations;            /**< Ipopt iterations, all meshes */
   double objective;          /**< the collocation objective at the final point */
   double objective_sim;      /**< the same by CVODES (verify_rtol) */

@@ -1,7 +1,7 @@
 /* railopt pareto FILE (--param NAME=FROM:TO:STEP | --epsilon Q=FROM:TO:STEP) [-o DIR]
- * [--cold] [--json] [--no-plot] [--format F] [--gnuplot PROGRAM] [--vehicle FILE]
- * [--quiet] (docs/cli.md): a front of optima, each point warm-started from its
- * neighbour, its table and its figure. */
+ * [--cold] [--predictor] [--json] [--no-plot] [--format F] [--gnuplot PROGRAM]
+ * [--vehicle FILE] [--quiet] (docs/cli.md): a front of optima, each point warm-started
+ * from its neighbour, its table and its figure. */
 #include "cli.h"
 
 #include <signal.h>
@@ -14,7 +14,7 @@
 
 static const char usage[] =
     "usage: railopt pareto FILE (--param NAME=FROM:TO:STEP | --epsilon Q=FROM:TO:STEP)\n"
-    "                      [-o DIR] [--cold] [--json] [--no-plot] [--format F]\n"
+    "                      [-o DIR] [--cold] [--predictor] [--json] [--no-plot] [--format F]\n"
     "                      [--gnuplot PROGRAM] [--vehicle FILE] [--quiet]\n"
     "\n"
     "Solves the problem at every point of a range, each solve warm-started from the last\n"
@@ -29,6 +29,8 @@ static const char usage[] =
     "                       Q), eps > 0 at FROM, FROM+STEP, ... up to TO\n"
     "  -o, --output DIR     output folder (default out/pareto-<problem name>)\n"
     "  --cold               every point from the problem's starting curve (no warm start)\n"
+    "  --predictor          a warm point from the secant through the last two points'\n"
+    "                       curves, not its neighbour's curve\n"
     "  --json               print pareto.json on stdout instead of the table\n"
     "  --no-plot            no figure (gnuplot not run)\n"
     CLI_PLOT_HELP CLI_VEHICLE_HELP
@@ -120,18 +122,20 @@ static int finish(const ro_problem *p, const ro_pareto *f, const char *dir, int 
 int cli_cmd_pareto(int argc, char **argv)
 {
   const char *pos[8], *param = NULL, *eps = NULL, *out = NULL, *veh = NULL, *fmt = NULL;
-  int npos = 0, cold = 0, json = 0, noplot = 0, quiet = 0;
+  int npos = 0, cold = 0, json = 0, noplot = 0, quiet = 0, pred = 0;
   ro_plot_options o = ro_plot_options_default();
   const cli_opt opts[] = {{"param", 0, &param, NULL}, {"epsilon", 0, &eps, NULL},
                           {"output", 'o', &out, NULL}, {"cold", 0, NULL, &cold},
                           {"json", 0, NULL, &json}, {"no-plot", 0, NULL, &noplot},
                           {"format", 0, &fmt, NULL}, {"gnuplot", 0, &o.gnuplot, NULL},
-                          {"vehicle", 0, &veh, NULL}, {"quiet", 0, NULL, &quiet}};
-  const cli_spec spec = {"pareto", usage, opts, 10, 1, 1};
+                          {"vehicle", 0, &veh, NULL}, {"quiet", 0, NULL, &quiet},
+                          {"predictor", 0, NULL, &pred}};
+  const cli_spec spec = {"pareto", usage, opts, 11, 1, 1};
   int rc = cli_parse(&spec, argc, argv, pos, &npos);
   if (rc != CLI_GO) return rc;
   static ro_pareto_spec s;
   if ((rc = parse_range(param, eps, cold, &s)) != CLI_GO) return rc;
+  s.predictor = pred;
   if (cli_plot_format("pareto", fmt, &o) != CLI_GO) return CLI_EXIT_USAGE;
   static ro_problem p;
   if ((rc = cli_load_problem(pos[0], veh, &p)) != CLI_GO) return rc;

@@ -121,6 +121,26 @@ static void record(ro_pareto_point *pt, const ro_pareto_spec *s, const ro_design
   memcpy(pt->A, r->A, sizeof(double) * (size_t)ncoef);
 }
 
+/* Index of the converged point before point k, -1 if none. */
+static int last_converged(const ro_pareto *f, int k)
+{
+  while (--k >= 0 && !(f->pt[k].error == RO_OK && f->pt[k].converged)) {}
+  return k;
+}
+
+/* The secant predictor of point k's starting curve (section 17.4): the line through the
+ * last two converged points' curves, at point k's value, into w->A; 0 if there are not
+ * two such points. */
+static int predict_curve(const ro_pareto *f, int k, ro_warm_start *w)
+{
+  int a = last_converged(f, k), b = a >= 0 ? last_converged(f, a) : -1;
+  if (b < 0 || !f->spec.predictor || f->spec.cold) return 0;
+  const ro_pareto_point *pa = &f->pt[a], *pb = &f->pt[b];
+  double t = (f->pt[k].value - pa->value) / (pa->value - pb->value);
+  for (ro_int i = 0; i < f->ncoef; i++) w->A[i] = pa->A[i] + t * (pa->A[i] - pb->A[i]);
+  return 1;
+}
+
 /* Point k, from *warm when not NULL; a converged point's warm start replaces *warm. */
 static ro_status run_point(const ro_problem *p, ro_problem *q, ro_pareto *f, int k,
                            ro_warm_start **warm)
@@ -141,11 +161,16 @@ static ro_status run_point(const ro_problem *p, ro_problem *q, ro_pareto *f, int
   /* with refinement, the neighbour's final mesh (mapped): no refinement from the first
    * mesh again; without, the problem's own mesh, the same NLP as a cold solve */
   ro_design_options opt = {.warm = *warm, .warm_mesh = q->mesh.tol > 0 ? RO_WARM_MESH_MAPPED : 0};
+  ro_warm_start *from = *warm;
+  double A[RO_MAX_COEF]; /* the neighbour's curve, back in *warm after a failed point */
+  if (from) memcpy(A, from->A, sizeof A);
+  pt->predicted = *warm && pt->error == RO_OK && predict_curve(f, k, *warm);
   if (pt->error == RO_OK) pt->error = ro_design_solve(q, &opt, NULL, NULL, &r, &e);
   if (pt->error == RO_OK) {
     record(pt, &f->spec, &r, f->ncoef);
     if (r.converged && r.warm && !f->spec.cold) ro_warm_start_free(*warm), *warm = r.warm, r.warm = NULL;
   }
+  if (pt->predicted && *warm == from) memcpy(from->A, A, sizeof A);
   ro_design_result_clear(&r);
   if (pt->error != RO_OK) snprintf(pt->message, sizeof pt->message, "%s", e.msg);
   pt->wall_s = now() - t0;

@@ -28,6 +28,7 @@ static cJSON *point_item(const ro_problem *p, const ro_pareto *f, int k)
   if (pt->error != RO_OK) cJSON_AddStringToObject(o, "error", pt->message);
   else cJSON_AddNullToObject(o, "error");
   cJSON_AddBoolToObject(o, "warm", pt->warm);
+  cJSON_AddBoolToObject(o, "predicted", pt->predicted);
   cJSON_AddNumberToObject(o, "iterations", pt->iterations);
   ro_json_add_num_(o, "objective", pt->objective);
   ro_json_add_num_(o, "objective_simulated", pt->objective_sim);
