@@ -172,7 +172,8 @@ static void test_predictor(void)
   const ro_pareto_point *a = &f[0].pt[2], *b = &f[1].pt[2];
   CU_ASSERT(!f[0].pt[1].predicted && a->predicted && !b->predicted);
   double dA = 0.0, size = 1.0;
-  for (ro_int i = 0; i < f[0].ncoef; i++) dA = fmax(dA, fabs(a->A[i] - b->A[i])), size = fmax(size, fabs(b->A[i]));
+  for (ro_int i = 0; i < f[0].ncoef; i++)
+    dA = fmax(dA, fabs(a->A[i] - b->A[i])), size = fmax(size, fabs(b->A[i]));
   printf("\n    25 m/s: %d iterations from the predictor, %d from 24 m/s's curve; objective "
          "rel. diff %.2e, coefficients %.2e", a->iterations, b->iterations,
          fabs(a->objective - b->objective) / b->objective, dA / size);
