@@ -123,7 +123,7 @@ static void test_epsilon_front(void)
   ro_design_result_clear(&r);
   CU_ASSERT_FATAL(r.converged && isfinite(M) && M > 0);
   static ro_pareto f;
-  ro_pareto_spec s = {RO_PARETO_EPSILON, "dh", 0.88 * M, 1.04 * M, 0.08 * M, 0};
+  ro_pareto_spec s = {RO_PARETO_EPSILON, "dh", 0.88 * M, 1.04 * M, 0.08 * M, 0, 0};
   CU_ASSERT_EQUAL_FATAL(ro_pareto_run(&base, &s, NULL, NULL, &f, &err), RO_OK);
   CU_ASSERT_EQUAL_FATAL(f.npoints, 3);
   for (int k = 0; k < 3; k++) {
@@ -148,7 +148,7 @@ static void test_param_front(void)
 {
   ro_error err;
   static ro_pareto f;
-  ro_pareto_spec s = {RO_PARETO_PARAM, "vehicle.speed", 24.0, 25.0, 1.0, 0};
+  ro_pareto_spec s = {RO_PARETO_PARAM, "vehicle.speed", 24.0, 25.0, 1.0, 0, 0};
   CU_ASSERT_EQUAL_FATAL(ro_pareto_run(&base, &s, NULL, NULL, &f, &err), RO_OK);
   CU_ASSERT_EQUAL_FATAL(f.npoints, 2);
   CU_ASSERT(f.pt[0].outcome.converged && f.pt[1].outcome.converged);
@@ -156,6 +156,35 @@ static void test_param_front(void)
   CU_ASSERT(isnan(f.pt[1].max_abs));
   int cold = check_cold(&s, &f.pt[1], f.ncoef, &cold25);
   CU_ASSERT(4 * f.pt[1].outcome.iterations <= 5 * cold);
+}
+
+/* The secant predictor (docs/collocation.md section 17.4): the speed front 23, 24, 25 with
+ * and without it.  Point 3 starts from the line through points 1 and 2's curves and
+ * converges in fewer iterations than from point 2's curve, to the same optimum (the same
+ * NLP: mesh_tol 0, the problem's own mesh). */
+static void test_predictor(void)
+{
+  ro_error err;
+  static ro_pareto f[2];
+  for (int k = 0; k < 2; k++) {
+    ro_pareto_spec s = {RO_PARETO_PARAM, "vehicle.speed", 23.0, 25.0, 1.0, 0, !k};
+    CU_ASSERT_EQUAL_FATAL(ro_pareto_run(&base, &s, NULL, NULL, &f[k], &err), RO_OK);
+    CU_ASSERT_EQUAL_FATAL(f[k].npoints, 3);
+    CU_ASSERT_FATAL(f[k].pt[1].outcome.converged && f[k].pt[2].outcome.converged);
+  }
+  const ro_pareto_point *pa = &f[0].pt[2], *pb = &f[1].pt[2];
+  const ro_solve_outcome *a = &pa->outcome, *b = &pb->outcome;
+  CU_ASSERT(!f[0].pt[1].predicted && pa->predicted && !pb->predicted);
+  double dA = 0.0, size = 1.0;
+  for (ro_int i = 0; i < f[0].ncoef; i++)
+    dA = fmax(dA, fabs(a->A[i] - b->A[i])), size = fmax(size, fabs(b->A[i]));
+  printf("\n    25 m/s: %d iterations from the predictor, %d from 24 m/s's curve; objective "
+         "rel. diff %.2e, coefficients %.2e", a->iterations, b->iterations,
+         fabs(a->objective - b->objective) / b->objective, dA / size);
+  CU_ASSERT(a->iterations < b->iterations);
+  CU_ASSERT(fabs(a->objective - b->objective) <= 1e-6 * b->objective);
+  CU_ASSERT(fabs(a->objective_sim - b->objective_sim) <= 1e-6 * b->objective_sim);
+  CU_ASSERT(dA <= 1e-4 * size);
 }
 
 /* RO_WARM_MESH_MAPPED (the warm points of a front that refines): the neighbour's final
@@ -206,12 +235,12 @@ static void test_parse(void)
       {"vehicle.speed=a:40:10", "three numbers"}, {"=1:2:1", "empty"},
       {"vehicle.speed=0:100:1", "too many"}, {"vehicle.speed=1:2:1x", "three numbers"}};
   for (int k = 0; k < 8; k++) {
-    ro_pareto_spec s = {RO_PARETO_PARAM, "", 0, 0, 0, 0};
+    ro_pareto_spec s = {RO_PARETO_PARAM, "", 0, 0, 0, 0, 0};
     ro_error err;
     CU_ASSERT_EQUAL(ro_pareto_spec_parse(bad[k][0], &s, &err), RO_ERR_INPUT);
     CU_ASSERT(strstr(err.msg, bad[k][1]) && strstr(err.msg, "allowed"));
   }
-  ro_pareto_spec s = {RO_PARETO_EPSILON, "", 0, 0, 0, 0};
+  ro_pareto_spec s = {RO_PARETO_EPSILON, "", 0, 0, 0, 0, 0};
   ro_error err;
   CU_ASSERT_EQUAL(ro_pareto_spec_parse("dh=0:0.002:0.001", &s, &err), RO_ERR_INPUT);
   CU_ASSERT(strstr(err.msg, "eps > 0") != NULL);
@@ -251,13 +280,14 @@ static void test_cli_bad(void)
   free(so), free(se);
 }
 
-/* Without gnuplot: exit 4, the message says so, the table and the script are written. */
+/* Without gnuplot: exit 4, the message says so, the table and the script are written
+ * (--predictor accepted; one point, so none predicted). */
 static void test_cli_no_gnuplot(void)
 {
   char out[700], path[800];
   snprintf(out, sizeof out, "%s/front", dir);
   const char *args[] = {"pareto", file, "--param", "vehicle.speed=24.26:24.26:1", "-o", out,
-                        "--gnuplot", "/nonexistent/gnuplot", "--quiet", NULL};
+                        "--gnuplot", "/nonexistent/gnuplot", "--quiet", "--predictor", NULL};
   char *so = NULL, *se = NULL;
   CU_ASSERT_EQUAL(pk_run(args, &so, &se), 4);
   CU_ASSERT(se && strstr(se, "gnuplot"));
@@ -273,6 +303,7 @@ static void test_cli_no_gnuplot(void)
   cJSON *j = js ? cJSON_Parse(js) : NULL;
   const cJSON *pt = cJSON_GetArrayItem(cJSON_GetObjectItem(j, "points"), 0);
   CU_ASSERT(cJSON_IsTrue(cJSON_GetObjectItem(pt, "converged")));
+  CU_ASSERT(cJSON_IsFalse(cJSON_GetObjectItem(pt, "predicted"))); /* point 1: no secant */
   CU_ASSERT(cJSON_IsNumber(cJSON_GetObjectItem(pt, "qf1")) &&
             cJSON_IsNumber(cJSON_GetObjectItem(pt, "qf1_simulated")) &&
             cJSON_IsNumber(cJSON_GetObjectItem(pt, "iterations")));
@@ -289,6 +320,7 @@ int main(void)
                          {"epsilon front on max |dh|: monotone, each point = cold", test_epsilon_front},
                          {"speed front: the warm point = cold", test_param_front},
                          {"warm start on the neighbour's mesh, mapped", test_mapped_mesh},
+                         {"secant predictor: fewer iterations, the same optimum", test_predictor},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"pareto", setup, cleanup, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

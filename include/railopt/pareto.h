@@ -50,6 +50,9 @@ typedef struct ro_pareto_spec {
   int cold;                 /**< 1: every point from the problem's own starting curve
                                  (for comparison); 0: each from the previous converged
                                  point's optimum */
+  int predictor;            /**< 1: a warm point's starting curve the secant through the
+                                 last two converged points' curves; 0: its neighbour's
+                                 (docs/collocation.md section 17.4) */
 } ro_pareto_spec;
 
 /** Parse `NAME=FROM:TO:STEP` (`--param`, `--epsilon` of `railopt pareto`) into s (mode
@@ -70,6 +73,7 @@ typedef struct ro_pareto_point {
   ro_solve_outcome outcome;  /**< what its solve gave (status RO_SOLVE_NOT_RUN after an
                                   error) */
   int warm;                  /**< 1: warm-started from the previous converged point */
+  int predicted;             /**< 1: its starting curve the secant predictor's (section 17.4) */
   double max_abs;            /**< epsilon: max |q| over the collocation solution's points
                                   (NaN: param mode, or q not among its outputs and states) */
   double l0;                 /**< transition length of the point, m */
