@@ -27,8 +27,6 @@ static const bad_problem bad_problems[] = {
     {OK "colour = red\n", "colour", "colour", "unknown key in [route]"},
     {VEH ROUTE "cant = 0.1\n", "cant = 0.1\n", "cant", "duplicate key"},
     /* [scenario NAME] sections (docs/problem-file.md, "[scenario NAME]") */
-    {ROUTE "[scenario a]\nspeed = 20\n[scenario b]\nspeed = 30\n[objective]\nkind = max_abs\n",
-     "[scenario a]", "role", "weighted sum of 2 objective scenarios of kind max_abs"},
     {ROUTE "[scenario a]\nspeed = 20\nrole = constraint\n", "[scenario a]", "role",
      "no scenario has role = objective"},
     {ROUTE "[scenario a]\nspeed = 20\nrole = both\n", "role = both", "role", "allowed"},
@@ -120,6 +118,8 @@ static const bad_problem bad_problems[] = {
     /* [objective], [constraints] */
     {OK "[objective]\nkind = median\n", "kind", "kind", "is not allowed (allowed: mean_abs"},
     {OK "[objective]\noutput = a-b\n", "output", "output", "is not a name"},
+    {OK "[objective]\nterms = mean_abs(a_b) + 0.1*mean_cube(a_b)\n", "terms", "terms",
+     "'0.1*mean_cube(a_b)' is not a term (allowed: at most 8 terms W*KIND(NAME)"},
     {OK "[constraints]\nu_1 = 0.006\n", "u_1", "u_1", "is not a bound"},
     {OK "[constraints]\nu_1 = 0.006, -0.006\n", "u_1", "u_1", "empty bound"},
     {OK "[constraints]\nu_1 = -inf, inf\n", "u_1", "u_1", "bounds nothing"},

@@ -111,6 +111,73 @@ static void test_terms_derivatives(void)
   CU_ASSERT(checked >= 3);
 }
 
+/* The four kinds as four terms on the objective output of validation problem name. */
+static const ro_objective_kind mix_kind[4] = {RO_OBJ_MEAN_ABS, RO_OBJ_MEAN_SQUARE, RO_OBJ_MAX_ABS,
+                                              RO_OBJ_INTEGRAL};
+static const double mix_w[4] = {0.7, 1.3, 0.4, 0.9};
+
+static ro_colloc *mixed_colloc(const char *name, ro_scheme sc, ro_ocp **o)
+{
+  ro_benchmark b;
+  ro_error err;
+  ro_colloc *c = NULL;
+  if (ro_benchmark_create(name, o, &b, &err) != RO_OK) return NULL;
+  if (b.obj_output < 0 || (*o)->linear_p[b.obj_output]) return NULL;
+  (*o)->obj_nterm = 4;
+  for (int t = 0; t < 4; t++)
+    (*o)->obj_out[t] = b.obj_output, (*o)->obj_weight[t] = mix_w[t],
+    (*o)->obj_kind[t] = (int)mix_kind[t] + 1;
+  ro_mesh_settings ms = ro_mesh_settings_default();
+  ms.scheme = sc, ms.h_max = ms.h_min = ((*o)->s1 - (*o)->s0) / 8;
+  if (ro_colloc_create(*o, &ms, RO_OBJ_MEAN_ABS, b.obj_output, &c, &err) != RO_OK) printf("%s\n", err.msg);
+  else ro_colloc_set_abs_band(c, 0.05);
+  return c;
+}
+
+/* Mixed kinds (section 5.6): on every validation problem with a state-dependent
+ * objective output, 0.7 mean_abs + 1.3 mean_square + 0.4 max_abs + 0.9 integral of it
+ * (slacks with the trapezoidal rule, the interpolant with Hermite-Simpson) equals the
+ * same sum of the four plain objectives at a random point (1e-12), and the derivative
+ * checker passes on its Jacobian and exact Hessian. */
+static void test_mixed_derivatives(void)
+{
+  const char *const *names = ro_benchmark_names();
+  const ro_scheme schemes[2] = {RO_SCHEME_TRAPEZOIDAL, RO_SCHEME_HERMITE_SIMPSON};
+  int checked = 0;
+  tk_seed(1);
+  for (int k = 0; names[k]; k++)
+    for (int i = 0; i < 2; i++) {
+      ro_ocp *o = NULL;
+      ro_colloc *c = mixed_colloc(names[k], schemes[i], &o);
+      if (!c) {
+        ro_ocp_free(o);
+        continue;
+      }
+      const ro_nlp *nlp = ro_colloc_nlp(c);
+      double *v = calloc((size_t)nlp->n, sizeof(double)), f, sum = 0.0;
+      for (ro_int j = 0; j < nlp->n; j++) v[j] = tk_rand(-0.5, 0.5);
+      ro_colloc_eval_points(c, v, 0);
+      ro_colloc_set_slacks(c, v, 0.0);
+      nlp->eval_f(nlp->data, v, 1, &f);
+      ro_int prefix = o->np + c->nslot * o->nx + c->npt * o->nu; /* p, states, controls */
+      for (int t = 0; t < 4; t++) sum += mix_w[t] * objective_at(names[k], schemes[i], mix_kind[t], 0, v, prefix);
+      ro_deriv_check chk;
+      ro_error err;
+      CU_ASSERT_EQUAL(ro_nlp_check_derivatives_tol(nlp, v, NULL, 0.0, 1e-9, &chk, &err), RO_OK);
+      printf("\n    %s %s: J %.6g = sum %.6g; jac worst %.1e, hess worst %.1e (%d), %d+%d outside ",
+             names[k], ro_scheme_name(schemes[i]), f, sum, chk.jac_worst, chk.hess_worst,
+             (int)chk.hess_checked, (int)chk.jac_missing, (int)chk.hess_missing);
+      if (!o->terminal) CU_ASSERT(fabs(f - sum) <= 1e-12 * fmax(1.0, fabs(f)));
+      CU_ASSERT(chk.jac_worst <= 1e-6 && chk.hess_worst <= 1e-6);
+      CU_ASSERT(chk.jac_missing == 0 && chk.hess_missing == 0);
+      checked++;
+      free(v);
+      ro_colloc_free(c);
+      ro_ocp_free(o);
+    }
+  CU_ASSERT(checked >= 3);
+}
+
 /* case02-short coarse: h 4 m, no refinement, scheme sc. */
 static void coarse(ro_problem *p, ro_scheme sc)
 {
@@ -142,7 +209,7 @@ static void test_weight_two(void)
     two = one;
     two.objective.nterm = 1;
     snprintf(two.objective.term[0].output, RO_NAME_LEN, "a_b");
-    two.objective.term[0].weight = 2.0;
+    two.objective.term[0].weight = 2.0, two.objective.term[0].kind = RO_OBJ_MEAN_ABS;
     coarse(&one, sc[k]), coarse(&two, sc[k]);
     TK_ASSERT_OR(ro_design_solve(&one, NULL, NULL, NULL, &r1, &err) == RO_OK, done);
     TK_ASSERT_OR(ro_design_solve(&two, NULL, NULL, NULL, &r2, &err) == RO_OK, done);
@@ -154,6 +221,54 @@ static void test_weight_two(void)
     CU_ASSERT(fabs(r2.objective - 2.0 * r1.objective) <= 1e-8 * r2.objective);
     CU_ASSERT(fabs(r2.objective_sim - 2.0 * r1.objective_sim) <= 1e-6 * r2.objective_sim);
   done:
+    ro_design_result_clear(&r1);
+    ro_design_result_clear(&r2);
+  }
+}
+
+/* terms = a*mean_abs(a_b) + b*mean_square(a_b) into p's objective. */
+static void abs_square(ro_problem *p, double a, double b)
+{
+  p->objective.nterm = 2;
+  for (int t = 0; t < 2; t++) snprintf(p->objective.term[t].output, RO_NAME_LEN, "a_b");
+  p->objective.term[0].kind = RO_OBJ_MEAN_ABS, p->objective.term[0].weight = a;
+  p->objective.term[1].kind = RO_OBJ_MEAN_SQUARE, p->objective.term[1].weight = b;
+}
+
+/* case02-short, mean_abs(a_b) + 10 mean_square(a_b) (the second about a fifth of the
+ * first) against twice it, slacks (trapezoidal) and the interpolant (Radau IIA), h 4 m:
+ * the same curve (1e-6) and twice the objective (NLP 1e-8, CVODES 1e-6); the collocation
+ * objective agrees with the CVODES sum of the same terms as QF1 alone does (its
+ * relative difference at most 2 x QF1's + 1e-6). */
+static void test_mixed_case(void)
+{
+  const ro_scheme sc[2] = {RO_SCHEME_TRAPEZOIDAL, RO_SCHEME_RADAU3};
+  for (int k = 0; k < 2; k++) {
+    ro_problem qf1, one, two;
+    ro_error err;
+    ro_design_result r0, r1, r2;
+    memset(&r0, 0, sizeof r0), memset(&r1, 0, sizeof r1), memset(&r2, 0, sizeof r2);
+    CU_ASSERT_EQUAL_FATAL(ro_problem_load(tk_path("tests/data/case02-short.ini"), &qf1, &err), RO_OK);
+    one = two = qf1;
+    abs_square(&one, 1.0, 10.0), abs_square(&two, 2.0, 20.0);
+    coarse(&qf1, sc[k]), coarse(&one, sc[k]), coarse(&two, sc[k]);
+    TK_ASSERT_OR(ro_design_solve(&qf1, NULL, NULL, NULL, &r0, &err) == RO_OK, done);
+    TK_ASSERT_OR(ro_design_solve(&one, NULL, NULL, NULL, &r1, &err) == RO_OK, done);
+    TK_ASSERT_OR(ro_design_solve(&two, NULL, NULL, NULL, &r2, &err) == RO_OK, done);
+    double d0 = fabs(r0.objective - r0.objective_sim) / r0.objective_sim;
+    double d1 = fabs(r1.objective - r1.objective_sim) / r1.objective_sim;
+    printf("\n    %s: QF1 %.10g (CVODES %.10g, %.1e); sum %.10g (%d it, CVODES %.10g, %.1e), "
+           "2 x: %.10g (%d it, CVODES %.10g); max |dA| %.1e ", ro_scheme_name(sc[k]),
+           r0.objective, r0.objective_sim, d0, r1.objective, r1.info.iterations,
+           r1.objective_sim, d1, r2.objective, r2.info.iterations, r2.objective_sim, max_dA(&r1, &r2));
+    CU_ASSERT(r0.converged && r1.converged && r2.converged);
+    CU_ASSERT(max_dA(&r1, &r2) <= 1e-6);
+    CU_ASSERT(fabs(r2.objective - 2.0 * r1.objective) <= 1e-8 * r2.objective);
+    CU_ASSERT(fabs(r2.objective_sim - 2.0 * r1.objective_sim) <= 1e-6 * r2.objective_sim);
+    CU_ASSERT(r1.objective > 1.1 * r0.objective); /* the square term counts */
+    CU_ASSERT(d1 <= 2.0 * d0 + 1e-6);
+  done:
+    ro_design_result_clear(&r0);
     ro_design_result_clear(&r1);
     ro_design_result_clear(&r2);
   }
@@ -260,9 +375,9 @@ static void test_reader(void)
   ro_error err;
   ro_problem q;
   const char *half = "tests/data/scenarios-half.ini", *one = "tests/data/case02-short.ini";
-  CU_ASSERT_EQUAL(load_text(half, "[objective]\nkind = max_abs\n", &q, &err), RO_ERR_INPUT);
-  printf("\n    %s", err.msg);
-  CU_ASSERT(strstr(err.msg, ":26: role: [scenario coach] starts a weighted sum of 2 objective scenarios of kind max_abs") != NULL);
+  CU_ASSERT_EQUAL_FATAL(load_text(half, "[objective]\nkind = max_abs\n", &q, &err), RO_OK);
+  CU_ASSERT(q.objective.nterm == 2 && q.objective.term[0].kind == RO_OBJ_MAX_ABS &&
+            q.objective.term[1].kind == RO_OBJ_MAX_ABS); /* any kind across scenarios */
   ro_problem p; /* one objective scenario of weight 1: the plain objective, as before */
   CU_ASSERT_EQUAL(ro_problem_load(tk_path("tests/data/scenarios-twin.ini"), &p, &err), RO_OK);
   CU_ASSERT_EQUAL(p.objective.nterm, 0);
@@ -274,10 +389,21 @@ static void test_reader(void)
   CU_ASSERT_STRING_EQUAL(q.objective.term[1].output, "a_t");
   CU_ASSERT(q.objective.term[0].weight == 2.0 && q.objective.term[1].weight == 0.5 &&
             q.objective.term[2].weight == 1.0);
-  const char *bad[3][2] = {{"terms = 2*a_b + -1*a_t\n", ":33: terms: '-1*a_t' is not a term"},
+  CU_ASSERT_EQUAL_FATAL(load_text(one, "kind = integral\nterms = mean_abs(a_b) + 0.1*mean_square"
+                                  "( a_b ) + 0.01 * max_abs(a_t) + 3*a_t\n", &q, &err), RO_OK);
+  CU_ASSERT_EQUAL(q.objective.nterm, 4); /* kinds of their own; W*NAME: the section's */
+  const ro_objective_kind want[4] = {RO_OBJ_MEAN_ABS, RO_OBJ_MEAN_SQUARE, RO_OBJ_MAX_ABS, RO_OBJ_INTEGRAL};
+  const double ww[4] = {1.0, 0.1, 0.01, 3.0};
+  for (int t = 0; t < 4; t++)
+    CU_ASSERT(q.objective.term[t].kind == want[t] && q.objective.term[t].weight == ww[t]);
+  CU_ASSERT_STRING_EQUAL(q.objective.term[1].output, "a_b");
+  CU_ASSERT_STRING_EQUAL(q.objective.term[2].output, "a_t");
+  const char *bad[5][2] = {{"terms = 2*a_b + -1*a_t\n", ":33: terms: '-1*a_t' is not a term"},
                            {"terms = 2*a_b +\n", ":33: terms: '' is not a term"},
-                           {"kind = max_abs\nterms = a_b\n", ":34: terms: kind max_abs (allowed"}};
-  for (int i = 0; i < 3; i++) {
+                           {"terms = mean_abs(a_b\n", ":33: terms: 'mean_abs(a_b' is not a term"},
+                           {"terms = median(a_b)\n", ":33: terms: 'median(a_b)' is not a term"},
+                           {"terms = max_abs(a_b)x\n", ":33: terms: 'max_abs(a_b)x' is not a term"}};
+  for (int i = 0; i < 5; i++) {
     CU_ASSERT_EQUAL(load_text(one, bad[i][0], &q, &err), RO_ERR_INPUT);
     printf("\n    %s", err.msg);
     CU_ASSERT(strstr(err.msg, bad[i][1]) != NULL);
@@ -289,6 +415,8 @@ int main(int argc, char **argv)
   CU_TestInfo tests[] = {
       {"two terms: 2 x the plain objective, derivatives checked", test_terms_derivatives},
       {"one term of weight 2: the same curve, twice the objective", test_weight_two},
+      {"mixed kinds: values and derivatives", test_mixed_derivatives},
+      {"mixed kinds on case02-short: twice the sum, CVODES agreement", test_mixed_case},
       {"two objective scenarios of weight 0.5: the single optimum", test_scenarios_half},
       {"reader: weighted sums it refuses", test_reader},
       {"--json of two objective scenarios: the combined qf1", test_json},

@@ -142,11 +142,13 @@ typedef struct ro_ocp {
   void *terminal_data;            /**< data passed to terminal (not freed by the OCP) */
   ro_int obj_nterm;               /**< weighted terms of the objective (0: one, the output
                                        given to the transcription, weight 1): the running
-                                       objective is sum_t obj_weight[t] kind(y_obj_out[t]),
-                                       kind mean_abs or integral when obj_nterm > 1 or a
-                                       weight is not 1 (docs/collocation.md section 5.6) */
+                                       objective is sum_t obj_weight[t] kind_t(y_obj_out[t])
+                                       (docs/collocation.md section 5.6) */
   ro_int obj_out[RO_OCP_MAX_OBJ_TERMS];    /**< [obj_nterm] the terms' outputs */
   double obj_weight[RO_OCP_MAX_OBJ_TERMS]; /**< [obj_nterm] their weights (> 0) */
+  int obj_kind[RO_OCP_MAX_OBJ_TERMS];      /**< [obj_nterm] each term's kind as its
+                                                ro_objective_kind (transcription.h) + 1;
+                                                0: the kind given to the transcription */
   void (*destroy)(void *data);    /**< frees data and the arrays (NULL allowed) */
   void *data;                     /**< problem data */
 } ro_ocp;

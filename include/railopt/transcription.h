@@ -120,17 +120,24 @@ int ro_objective_from_name(const char *name);
 typedef struct ro_objective_term {
   char output[RO_NAME_LEN];  /**< output name */
   double weight;             /**< weight (> 0) */
+  ro_objective_kind kind;    /**< its kind */
 } ro_objective_term;
 
 /** The objective: a kind applied to one named output, or the weighted sum
- *  sum_t weight_t kind(output_t) of nterm terms of one kind (docs/collocation.md
- *  section 5.6; several objective scenarios, docs/problem-file.md "[scenario NAME]"). */
+ *  sum_t weight_t kind_t(output_t) of nterm terms, each of its own kind
+ *  (docs/collocation.md section 5.6; several objective scenarios, docs/problem-file.md
+ *  "[scenario NAME]"). */
 typedef struct ro_objective_spec {
-  ro_objective_kind kind;    /**< kind */
+  ro_objective_kind kind;    /**< kind (with terms: of the terms written W*NAME) */
   char output[RO_NAME_LEN];  /**< output name (default "a_b"); with terms the first's */
   int nterm;                 /**< weighted terms (0: the one output, weight 1) */
   ro_objective_term term[RO_OCP_MAX_OBJ_TERMS]; /**< [nterm] the terms */
 } ro_objective_spec;
+
+/** 1 if the objective has a term of kind k (without terms: its kind is k), else 0. */
+int ro_objective_uses(const ro_objective_spec *o, ro_objective_kind k);
+/** The kind of its first term (without terms: its kind): the kind to transcribe with. */
+ro_objective_kind ro_objective_first_kind(const ro_objective_spec *o);
 
 /** A bound lo <= q(s) <= hi on a named quantity at every collocation point. */
 typedef struct ro_bound_spec {

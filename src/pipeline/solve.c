@@ -211,7 +211,8 @@ static ro_status objective_terms(solve_ctx *c, ro_error *err)
   c->ocp->obj_nterm = o->nterm;
   for (int t = 0; t < o->nterm; t++)
     c->ocp->obj_out[t] = ro_ocp_output_index(c->ocp, o->term[t].output),
-    c->ocp->obj_weight[t] = o->term[t].weight;
+    c->ocp->obj_weight[t] = o->term[t].weight,
+    c->ocp->obj_kind[t] = (int)o->term[t].kind + 1;
   return RO_OK;
 }
 
@@ -331,7 +332,7 @@ ro_status ro_design_solve(const ro_problem *p, const ro_design_options *opt,
   solve_ctx c;
   memset(&c, 0, sizeof c);
   c.p = p;
-  c.mesh = &p->mesh, c.solver = &p->solver, c.kind = p->objective.kind;
+  c.mesh = &p->mesh, c.solver = &p->solver, c.kind = ro_objective_first_kind(&p->objective);
   c.warm = opt ? opt->warm : NULL, c.warm_mesh = opt ? opt->warm_mesh : 0;
   double t0 = now(), t = t0;
   ro_status st = p->length_free ? length_free_options(p, opt, err) : RO_OK;

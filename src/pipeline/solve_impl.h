@@ -36,6 +36,12 @@ typedef struct solve_ctx {
 #define RO_SOLVE_ABS_BAND_TIGHT 1e-5
 #define RO_SOLVE_TIGHT_TOL 1e-6
 
+/* 1 if the objective has a mean_abs term (the interpolant of |y| and its bands apply). */
+static inline int ro_solve_has_abs(const solve_ctx *c)
+{
+  return c->p ? ro_objective_uses(&c->p->objective, RO_OBJ_MEAN_ABS) : c->kind == RO_OBJ_MEAN_ABS;
+}
+
 /* The last NLP's band for the settings of c (solve_mesh.c). */
 double ro_solve_band_final(const solve_ctx *c);
 

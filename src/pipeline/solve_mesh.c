@@ -175,7 +175,7 @@ static double next_band(const solve_ctx *c)
 
 static ro_mesh_form form_of(const solve_ctx *c)
 {
-  if (c->kind == RO_OBJ_MEAN_ABS &&
+  if (ro_solve_has_abs(c) &&
       ro_abs_quad_resolve(c->ms.abs_quad, c->ms.scheme) == RO_ABS_SLACKS)
     return RO_FORM_SLACKS;
   return c->band > 0 ? RO_FORM_BAND : RO_FORM_EXACT;
@@ -253,7 +253,7 @@ ro_status ro_solve_mesh(solve_ctx *c, int warm, ro_design_result *res, ro_error 
   c->estimated = 0;
   acc->hist = ro_malloc(sizeof(ro_iter) * RO_SOLVER_HISTORY);
   if (!acc->hist) return ro_error_set(err, RO_ERR_NOMEM, "solve: out of memory");
-  int slacks_first = c->ms.abs_quad == RO_ABS_SLACKS && c->kind == RO_OBJ_MEAN_ABS &&
+  int slacks_first = c->ms.abs_quad == RO_ABS_SLACKS && ro_solve_has_abs(c) &&
                      ro_abs_quad_resolve(c->mesh->abs_quad, c->mesh->scheme) == RO_ABS_INTERPOLANT;
   ro_status st = solve_once(c, form_of(c), warm, res, err);
   if (st == RO_OK && slacks_first && converged(res)) st = to_interpolant(c, res, err);

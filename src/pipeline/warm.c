@@ -146,7 +146,7 @@ ro_status ro_solve_warm_setup(solve_ctx *c, const ro_warm_start *w, int warm_mes
     /* the same problem (a re-solve, another mesh) or a front's neighbour on its mapped
      * mesh: the final band at once; another neighbour: the continuation from the first
      * band (docs/collocation.md sections 14, 17) */
-    int interp = c->kind == RO_OBJ_MEAN_ABS &&
+    int interp = ro_solve_has_abs(c) &&
                  ro_abs_quad_resolve(c->ms.abs_quad, c->ms.scheme) == RO_ABS_INTERPOLANT;
     c->band = !interp ? 0.0 : same || mapped ? ro_solve_band_final(c) : RO_SOLVE_ABS_BAND_FIRST;
     ro_colloc_set_abs_band(c->col, c->band);

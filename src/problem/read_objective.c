@@ -29,16 +29,10 @@ static ro_status scenario_terms(ro_pb_reader *rd, const char *output)
   for (ro_int i = 0; i < p->nscen; i++)
     if (p->scen[i].role == RO_ROLE_OBJECTIVE) n++, plain &= p->scen[i].weight == 1.0;
   if (n == 1 && plain) return RO_OK;
-  if (o->kind != RO_OBJ_MEAN_ABS && o->kind != RO_OBJ_INTEGRAL)
-    return ro_error_set(rd->err, RO_ERR_INPUT, "%s:%d: role: [scenario %s] starts a weighted "
-                        "sum of %d objective scenarios of kind %s (allowed: [objective] kind "
-                        "mean_abs or integral with several objective scenarios or a weight "
-                        "other than 1)", rd->ini->path, p->scen[p->scen_obj].line,
-                        p->scen[p->scen_obj].name, n, ro_objective_name(o->kind));
   for (ro_int i = 0; i < p->nscen; i++) {
     if (p->scen[i].role != RO_ROLE_OBJECTIVE) continue;
     ro_objective_term *t = &o->term[o->nterm++];
-    t->weight = p->scen[i].weight;
+    t->weight = p->scen[i].weight, t->kind = o->kind;
     ro_status st = scenario_name(rd, i, output, t->output);
     if (st != RO_OK) return st;
   }
@@ -57,15 +51,36 @@ static ro_status scenario_output(ro_pb_reader *rd)
   return st;
 }
 
-/* One term "W*NAME" or "NAME" (weight 1) of [objective] terms, text[0, n). */
-static int parse_term(const char *text, size_t n, ro_objective_term *t)
+/* KIND(NAME) in b: the kind into *k and NAME's start returned (b cut at ')'); NULL if b
+ * has no parentheses (a plain NAME), an unknown kind or text after ')'. */
+static const char *kind_call(char *b, int *k, int *bad)
+{
+  char *open = strchr(b, '('), *close = strrchr(b, ')');
+  *bad = 0;
+  if (!open && !close) return b;
+  char *e = open;
+  while (e > b && (e[-1] == ' ' || e[-1] == '\t')) e--;
+  *bad = !open || !close || close < open || close[1] != '\0';
+  if (*bad) return NULL;
+  *e = '\0', *close = '\0';
+  *k = ro_objective_from_name(b);
+  *bad = *k < 0;
+  char *name = open + 1;
+  while (*name == ' ' || *name == '\t') name++;
+  for (e = close; e > name && (e[-1] == ' ' || e[-1] == '\t');) *--e = '\0';
+  return name;
+}
+
+/* One term "W*KIND(NAME)", "KIND(NAME)", "W*NAME" or "NAME" (weight 1, the section's
+ * kind) of [objective] terms, text[0, n). */
+static int parse_term(const char *text, size_t n, ro_objective_kind kind, ro_objective_term *t)
 {
   char b[96], *star;
   while (n && (*text == ' ' || *text == '\t')) text++, n--;
   while (n && (text[n - 1] == ' ' || text[n - 1] == '\t')) n--;
   if (n == 0 || n >= sizeof b) return -1;
   memcpy(b, text, n), b[n] = '\0';
-  const char *name = b;
+  char *name = b;
   t->weight = 1.0;
   if ((star = strchr(b, '*'))) {
     char *w = b, *e = star;
@@ -74,13 +89,17 @@ static int parse_term(const char *text, size_t n, ro_objective_term *t)
     while (*name == ' ' || *name == '\t') name++;
     if (ro_parse_double(w, &t->weight) || !(t->weight > 0 && t->weight <= 1e6)) return -1;
   }
-  if (!ro_pb_is_name(name) || strlen(name) >= RO_NAME_LEN) return -1;
-  snprintf(t->output, sizeof t->output, "%s", name);
+  int k = (int)kind, bad;
+  const char *out = kind_call(name, &k, &bad);
+  if (bad || !ro_pb_is_name(out) || strlen(out) >= RO_NAME_LEN) return -1;
+  t->kind = (ro_objective_kind)k;
+  snprintf(t->output, sizeof t->output, "%s", out);
   return 0;
 }
 
-/* [objective] terms = W*NAME + W*NAME ...: a weighted sum of the kind over several
- * outputs of the one vehicle (docs/problem-file.md, "[objective]"). */
+/* [objective] terms = W*KIND(NAME) + W*NAME ...: a weighted sum over outputs of the one
+ * vehicle, each term of its own kind or of the section's (docs/problem-file.md,
+ * "[objective]"). */
 static ro_status read_terms(ro_pb_reader *rd, const ro_ini_entry *e)
 {
   ro_objective_spec *o = &rd->p->objective;
@@ -88,17 +107,16 @@ static ro_status read_terms(ro_pb_reader *rd, const ro_ini_entry *e)
     return ro_ini_error(rd->ini, e, rd->err, "not with %s (allowed: terms or output; with "
                         "scenarios their weight)", rd->p->nscen ? "[scenario NAME] sections"
                                                                  : "output");
-  if (o->kind != RO_OBJ_MEAN_ABS && o->kind != RO_OBJ_INTEGRAL)
-    return ro_ini_error(rd->ini, e, rd->err, "kind %s (allowed: with kind mean_abs or "
-                        "integral)", ro_objective_name(o->kind));
   for (const char *s = e->value; ; ) {
     while (*s == ' ' || *s == '\t') s++;
     const char *plus = strchr(s, '+');
     size_t n = plus ? (size_t)(plus - s) : strlen(s);
-    if (o->nterm >= RO_OCP_MAX_OBJ_TERMS || parse_term(s, n, &o->term[o->nterm]))
+    if (o->nterm >= RO_OCP_MAX_OBJ_TERMS || parse_term(s, n, o->kind, &o->term[o->nterm]))
       return ro_ini_error(rd->ini, e, rd->err, "'%.*s' is not a term (allowed: at most %d "
-                          "terms W*NAME or NAME joined by +, W in (0, 1e6], NAME a model "
-                          "output)", (int)n, s, RO_OCP_MAX_OBJ_TERMS);
+                          "terms W*KIND(NAME), KIND(NAME), W*NAME or NAME joined by +, W in "
+                          "(0, 1e6], KIND mean_abs, mean_square, max_abs or integral (default "
+                          "the section's kind), NAME a model output)", (int)n, s,
+                          RO_OCP_MAX_OBJ_TERMS);
     o->nterm++;
     if (!plus) break;
     s = plus + 1;

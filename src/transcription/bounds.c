@@ -37,16 +37,19 @@ int ro_colloc_bounds_cb(void *d, double *xl, double *xu, double *gl, double *gu)
    * straight before the transition), breaking LICQ (docs/collocation.md).  The eta of
    * the interpolant are free too. */
   for (ro_int q = 0; q < c->npt; q++)
-    for (int t = 0; c->pt[q].sv >= 0 && t < c->nterm; t++)
+    for (int t = 0; c->pt[q].sv >= 0 && t < c->nsv; t++)
       xl[c->pt[q].sv + t] = -HUGE_VAL, xu[c->pt[q].sv + t] = HUGE_VAL;
-  if (c->tau >= 0) xl[c->tau] = -HUGE_VAL, xu[c->tau] = HUGE_VAL;
+  for (int t = 0; t < c->nterm; t++)
+    if (c->ttau[t] >= 0) xl[c->ttau[t]] = -HUGE_VAL, xu[c->ttau[t]] = HUGE_VAL;
   for (ro_int r = 0; r < c->n_def_rows; r++) gl[r] = gu[r] = 0.0;
   for (ro_int r = 0; r < c->n_path_rows; r++) {
     gl[c->row_path + r] = o->y_lo[c->path_out[r]];
     gu[c->row_path + r] = o->y_hi[c->path_out[r]];
   }
-  for (ro_int r = 0; r < c->n_slack_rows; r++) /* sigma -+ y >= 0, or eta - y = 0 */
-    gl[c->row_slack + r] = 0.0, gu[c->row_slack + r] = c->interp ? 0.0 : HUGE_VAL;
+  for (ro_int r = 0; r < c->n_slack_rows; r++) { /* sigma -+ y >= 0, or eta - y = 0 */
+    int k, t = ro_colloc_obj_row_term(c, c->row_slack + r, &k);
+    gl[c->row_slack + r] = 0.0, gu[c->row_slack + r] = ro_colloc_term_interp(c, t) ? 0.0 : HUGE_VAL;
+  }
   for (ro_int r = 0; r < o->nlinend; r++) gl[c->row_end + r] = o->e_lo[r], gu[c->row_end + r] = o->e_hi[r];
   return 0;
 }
@@ -56,28 +59,32 @@ int ro_colloc_scaling_cb(void *d, double *obj, double *xs, double *gs)
   ro_colloc *c = d;
   const ro_ocp *o = c->ocp;
   double ys = c->obj >= 0 ? 0.0 : 1.0; /* the objective's typical size: sum_t w_t y_scale_t */
-  for (int t = 0; t < c->nterm; t++) ys += c->tw[t] * o->y_scale[c->tout[t]];
+  for (int t = 0; t < c->nterm; t++) /* (its square for mean_square) */
+    ys += c->tw[t] * o->y_scale[c->tout[t]] * (c->tkind[t] == RO_OBJ_MEAN_SQUARE ? o->y_scale[c->tout[t]] : 1.0);
   /* The objective is an average over the route, but Ipopt's inertia regularisation
    * delta |dx|^2 acts on every scaled state of the mesh: scaling the objective by the
    * number of quadrature points keeps their ratio independent of the mesh
    * (docs/collocation.md, "Scaling"). */
   double nq = c->nq > 0 ? (double)c->nq : 1.0;
-  *obj = nq / (c->kind == RO_OBJ_MEAN_SQUARE ? ys * ys : ys);
+  *obj = nq / ys;
   for (ro_int k = 0; k < o->np; k++) xs[k] = 1.0 / o->p_scale[k];
   for (ro_int s = 0; s < c->nslot; s++)
     for (ro_int i = 0; i < o->nx; i++) xs[o->np + s * o->nx + i] = 1.0 / o->x_scale[i];
   for (ro_int q = 0; q < c->npt; q++) {
     for (ro_int k = 0; k < o->nu; k++) xs[c->pt[q].uv + k] = 1.0 / o->u_scale[k];
     for (int t = 0; c->pt[q].sv >= 0 && t < c->nterm; t++)
-      xs[c->pt[q].sv + t] = 1.0 / o->y_scale[c->tout[t]];
+      if (c->tsv[t] >= 0) xs[c->pt[q].sv + c->tsv[t]] = 1.0 / o->y_scale[c->tout[t]];
   }
-  if (c->tau >= 0) xs[c->tau] = 1.0 / o->y_scale[c->obj];
+  for (int t = 0; t < c->nterm; t++)
+    if (c->ttau[t] >= 0) xs[c->ttau[t]] = 1.0 / o->y_scale[c->tout[t]];
   for (ro_int k = 0; k < c->nint; k++)
     for (ro_int r = 0; r < c->sch->ndef; r++)
       for (ro_int i = 0; i < o->nx; i++) gs[c->iv[k].row + r * o->nx + i] = 1.0 / o->x_scale[i];
   for (ro_int r = 0; r < c->n_path_rows; r++) gs[c->row_path + r] = 1.0 / o->y_scale[c->path_out[r]];
-  for (ro_int r = 0; r < c->n_slack_rows; r++) /* rows by point, then term */
-    gs[c->row_slack + r] = 1.0 / o->y_scale[c->tout[(r / c->obj_rows) % c->nterm]];
+  for (ro_int r = 0; r < c->n_slack_rows; r++) { /* rows by point, then term */
+    int k, t = ro_colloc_obj_row_term(c, c->row_slack + r, &k);
+    gs[c->row_slack + r] = 1.0 / o->y_scale[c->tout[t]];
+  }
   for (ro_int r = 0; r < o->nlinend; r++) gs[c->row_end + r] = 1.0;
   return 0;
 }

@@ -82,8 +82,14 @@ static ro_status check_args(const ro_ocp *ocp, const ro_mesh_settings *ms,
   return st == RO_OK ? ro_colloc_term_check(ocp, err) : st;
 }
 
-/* The weighted terms (ocp.h obj_nterm): outputs of the OCP, first = obj, weights > 0;
- * several terms or a weight other than 1 only for mean_abs and integral. */
+/* Term t's kind: its own (ocp.h obj_kind) or the transcription's. */
+static int term_kind(const ro_ocp *o, ro_objective_kind kind, ro_int t)
+{
+  return o->obj_kind[t] > 0 ? o->obj_kind[t] - 1 : (int)kind;
+}
+
+/* The weighted terms (ocp.h obj_nterm): outputs of the OCP, first = obj, weights > 0,
+ * known kinds; every kind but integral on an output that depends on the states. */
 static ro_status check_terms(const ro_ocp *o, ro_objective_kind kind, ro_int obj, ro_error *err)
 {
   if (o->obj_nterm == 0) return RO_OK;
@@ -91,27 +97,32 @@ static ro_status check_terms(const ro_ocp *o, ro_objective_kind kind, ro_int obj
     return ro_error_set(err, RO_ERR_INPUT, "collocation: %d objective terms, the first on output "
                         "%d (allowed: 1 to %d, the first the objective output %d)",
                         (int)o->obj_nterm, (int)o->obj_out[0], RO_OCP_MAX_OBJ_TERMS, (int)obj);
-  int plain = o->obj_nterm == 1 && o->obj_weight[0] == 1.0;
-  if (!plain && kind != RO_OBJ_MEAN_ABS && kind != RO_OBJ_INTEGRAL)
-    return ro_error_set(err, RO_ERR_UNSUPPORTED, "collocation: weighted objective terms of kind "
-                        "%s (allowed: mean_abs, integral)", ro_objective_name(kind));
-  for (ro_int t = 0; t < o->obj_nterm; t++)
-    if (o->obj_out[t] < 0 || o->obj_out[t] >= o->ny || !(o->obj_weight[t] > 0) ||
-        (o->linear_p[o->obj_out[t]] && kind != RO_OBJ_INTEGRAL))
+  for (ro_int t = 0; t < o->obj_nterm; t++) {
+    int k = term_kind(o, kind, t);
+    if (o->obj_out[t] < 0 || o->obj_out[t] >= o->ny || !(o->obj_weight[t] > 0) || k < 0 ||
+        k >= RO_OBJ_COUNT || (o->linear_p[o->obj_out[t]] && k != RO_OBJ_INTEGRAL))
       return ro_error_set(err, RO_ERR_INPUT, "collocation: objective term %d: output %d, weight "
-                          "%g (allowed: a state-dependent output in [0, %d), weight > 0)",
-                          (int)t, (int)o->obj_out[t], o->obj_weight[t], (int)o->ny);
+                          "%g, kind %d (allowed: a state-dependent output in [0, %d), weight > "
+                          "0, a kind in [0, %d))", (int)t, (int)o->obj_out[t],
+                          o->obj_weight[t], k, (int)o->ny, RO_OBJ_COUNT);
+  }
   return RO_OK;
 }
 
-/* c->nterm, tout, tw from the OCP's terms or the one output obj. */
-static void set_terms(ro_colloc *c, ro_int obj)
+/* c->nterm, tout, tkind, tw, tl from the OCP's terms or the one output obj. */
+static void set_terms(ro_colloc *c, ro_objective_kind kind, ro_int obj)
 {
   const ro_ocp *o = c->ocp;
   c->nterm = obj < 0 ? 0 : o->obj_nterm > 0 ? (int)o->obj_nterm : 1;
-  c->tout[0] = obj, c->tw[0] = 1.0;
+  c->tout[0] = obj, c->tw[0] = 1.0, c->tkind[0] = kind;
   for (int t = 0; o->obj_nterm > 0 && t < c->nterm; t++)
-    c->tout[t] = o->obj_out[t], c->tw[t] = o->obj_weight[t];
+    c->tout[t] = o->obj_out[t], c->tw[t] = o->obj_weight[t],
+    c->tkind[t] = (ro_objective_kind)term_kind(o, kind, t);
+  for (int t = 0; t < c->nterm; t++) {
+    int mean = c->tkind[t] == RO_OBJ_MEAN_ABS || c->tkind[t] == RO_OBJ_MEAN_SQUARE;
+    c->tl[t] = c->tw[t] / (mean ? o->s1 - o->s0 : 1.0);
+    c->interp |= c->tkind[t] == RO_OBJ_MEAN_ABS;
+  }
 }
 
 ro_status ro_colloc_create(const ro_ocp *ocp, const ro_mesh_settings *ms,
@@ -135,16 +146,14 @@ ro_status ro_colloc_create_on_nodes(const ro_ocp *ocp, const ro_mesh_settings *m
   c->ms = *ms;
   c->scheme = ms->scheme;
   c->sch = ro_scheme_table(ms->scheme);
-  c->kind = kind;
   c->obj = obj;
-  set_terms(c, obj);
+  set_terms(c, kind, obj);
   c->L = ocp->s1 - ocp->s0;
   c->given = nodes, c->ngiven = nnodes;
   c->hess_central = 1;
   c->hess_how = RO_COLLOC_HESS_EXACT;
   c->hess_ocp = ocp->hess && ocp->pat_hess && !ocp->hess_by_differences;
-  c->interp = kind == RO_OBJ_MEAN_ABS && obj >= 0 &&
-              ro_abs_quad_resolve(ms->abs_quad, ms->scheme) == RO_ABS_INTERPOLANT;
+  c->interp &= ro_abs_quad_resolve(ms->abs_quad, ms->scheme) == RO_ABS_INTERPOLANT;
   ro_poly_lagrange(c->sch->c, c->sch->npts, c->lagM);
   ro_colloc_interp_setup(c);
   st = ro_colloc_layout(c, err);

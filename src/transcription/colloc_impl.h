@@ -69,7 +69,7 @@ typedef struct cpoint {
   ro_int xv;       /* first variable of its states */
   ro_int uv;       /* first variable of its controls (-1 if nu = 0) */
   ro_int sv;       /* its first objective slack variable, one per term (-1 if none) */
-  double w;        /* objective quadrature weight (h w_j, divided by L for mean kinds) */
+  double w;        /* objective quadrature weight h w_j (times tl[t] for term t) */
   int pact;        /* f, y depend on p here */
   int need_f;      /* f appears in some defect */
 } cpoint;
@@ -93,14 +93,15 @@ typedef struct cbuf {
  * lower triangle over its V = (x, u, p), grouped by block: (x, u) x (x, u) first
  * (entries [0, n_xu)), then p x (x, u) ([n_xu, n_xu + n_xp)), then p x p (the rest,
  * summed over the points into one shared block).  Differences: every entry; exact: the
- * OCP's pat_hess and the Gauss-Newton pairs of a mean-square objective. */
+ * OCP's pat_hess and the Gauss-Newton pairs of the mean-square terms. */
 typedef struct hpat {
   ro_int nv;                   /* nx + nu + np */
   ro_int n, n_xu, n_xp;        /* entries, of which (x,u) x (x,u), p x (x,u) */
   ro_int *row, *col;           /* [n] row >= col in V */
   ro_int *ocp_pos;             /* [nnz pat_hess] local position of each OCP entry */
-  ro_int ngn;                  /* Gauss-Newton pairs (i >= j) of the objective output */
+  ro_int ngn;                  /* Gauss-Newton pairs (i >= j) of the mean-square terms */
   ro_int *gn_row, *gn_col, *gn_pos;
+  ro_int gn_start[RO_OCP_MAX_OBJ_TERMS + 1]; /* term t's pairs: [gn_start[t], gn_start[t+1]) */
 } hpat;
 
 struct ro_colloc {
@@ -108,11 +109,21 @@ struct ro_colloc {
   const scheme_table *sch;
   ro_scheme scheme;
   ro_mesh_settings ms;            /* mesh settings (copy) */
-  ro_objective_kind kind;
   ro_int obj;                     /* objective output (the first term's) or -1 */
   int nterm;                      /* weighted terms (1 with an objective; 0 without) */
   ro_int tout[RO_OCP_MAX_OBJ_TERMS]; /* their outputs */
+  ro_objective_kind tkind[RO_OCP_MAX_OBJ_TERMS]; /* their kinds (section 5.6) */
   double tw[RO_OCP_MAX_OBJ_TERMS];   /* their weights */
+  double tl[RO_OCP_MAX_OBJ_TERMS];   /* weight / L for the mean kinds, weight otherwise: the
+                                        factor of the points' quadrature weights W_q */
+  int tsv[RO_OCP_MAX_OBJ_TERMS];     /* slack (or eta) of a mean_abs term in a point's block
+                                        of nsv, -1 for the other kinds */
+  ro_int ttau[RO_OCP_MAX_OBJ_TERMS]; /* bound variable tau of a max_abs term, -1 otherwise */
+  int trow[RO_OCP_MAX_OBJ_TERMS];    /* first of its rows among a point's prow objective rows */
+  int trows[RO_OCP_MAX_OBJ_TERMS];   /* its rows per point: 2 (sigma or tau -+ y >= 0), 1
+                                        (eta - y = 0), 0 (mean_square, integral) */
+  int nsv;                        /* slack (eta) variables per objective point */
+  int prow;                       /* objective rows per objective point */
   double tband[RO_OCP_MAX_OBJ_TERMS]; /* Huber band of each term (units of its output) */
   double L;                       /* horizon length */
 
@@ -134,10 +145,8 @@ struct ro_colloc {
   ro_int nq;                      /* objective points (w > 0, or every point for the
                                      interpolant of |y|) */
   ro_int *qpt;                    /* [nq] their point indices */
-  ro_int tau;                     /* max-abs slack variable, -1 if none */
-  int interp;                     /* mean_abs by the exact int |p| (objective.c): one
-                                     variable eta = y per objective point (in sv) */
-  int obj_rows;                   /* objective rows per objective point (2 or 1) */
+  int interp;                     /* mean_abs terms by the exact int |p| (objective.c): one
+                                     variable eta = y per objective point and term (in sv) */
   double lagM[RO_SCHEME_MAXPTS * RO_SCHEME_MAXPTS]; /* Lagrange basis on the scheme's c */
   int nf;                         /* scheme points where f is evaluated (interp.c) */
   int fj[RO_SCHEME_MAXPTS];       /* their indices */
@@ -226,10 +235,22 @@ void ro_colloc_set_slacks(ro_colloc *c, double *v, double rel_margin);
 /* Objective row r of term t at objective point m (rows grouped by point, then term). */
 static inline ro_int ro_colloc_obj_row(const ro_colloc *c, ro_int m, int t, int r)
 {
-  return c->row_slack + c->obj_rows * (m * c->nterm + t) + r;
+  return c->row_slack + c->prow * m + c->trow[t] + r;
 }
-/* Objective rows' sign of y in row r of an objective point: sigma - y, sigma + y, eta - y. */
-double ro_colloc_obj_row_sign(const ro_colloc *c, int r);
+/* The variable of term t's rows at point q: its slack or eta, or its tau. */
+static inline ro_int ro_colloc_obj_var(const ro_colloc *c, ro_int q, int t)
+{
+  return c->ttau[t] >= 0 ? c->ttau[t] : c->pt[q].sv + c->tsv[t];
+}
+/* 1 if term t is a mean_abs term transcribed by the interpolant. */
+static inline int ro_colloc_term_interp(const ro_colloc *c, int t)
+{
+  return c->interp && c->tkind[t] == RO_OBJ_MEAN_ABS;
+}
+/* Objective rows' sign of y in row r of term t: sigma - y, sigma + y, eta - y. */
+double ro_colloc_obj_row_sign(const ro_colloc *c, int t, int r);
+/* The term and row (in *r) of objective row i - row_slack among a point's rows. */
+int ro_colloc_obj_row_term(const ro_colloc *c, ro_int i, int *r);
 /* The interval's values of term t at its scheme points (interpolant of |y|): eta from
  * v, or the outputs in the point buffers when v is NULL. */
 void ro_colloc_interval_y(const ro_colloc *c, const cinterval *I, int t, const double *v,

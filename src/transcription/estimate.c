@@ -52,13 +52,14 @@ static ro_status est_alloc(const ro_colloc *c, est_work *w, ro_error *err)
 
 /* The scheme's quadrature of the objective on [0, 1] from values y[npts] at its points
  * (the NLP's form: the exact int |p| for the interpolant). */
-static double quadrature(const ro_colloc *c, const double *y)
+static double quadrature(const ro_colloc *c, int term, const double *y)
 {
   const scheme_table *t = c->sch;
-  if (c->interp) return ro_poly_abs_integral(c->lagM, t->npts, y, NULL, NULL);
+  ro_objective_kind k = c->tkind[term];
+  if (ro_colloc_term_interp(c, term)) return ro_poly_abs_integral(c->lagM, t->npts, y, NULL, NULL);
   double s = 0.0;
   for (int j = 0; j < t->npts; j++)
-    s += t->w[j] * (c->kind == RO_OBJ_MEAN_ABS ? fabs(y[j]) : c->kind == RO_OBJ_MEAN_SQUARE ? y[j] * y[j] : y[j]);
+    s += t->w[j] * (k == RO_OBJ_MEAN_ABS ? fabs(y[j]) : k == RO_OBJ_MEAN_SQUARE ? y[j] * y[j] : y[j]);
   return s;
 }
 
@@ -113,17 +114,17 @@ static int quad_term(ro_colloc *c, const double *v, ro_int k, est_work *w, const
   const int np = c->sch->npts;
   double yh[2][RO_OCP_MAX_OBJ_TERMS * RO_SCHEME_MAXPTS], d = 0.0;
   *q = 0.0;
-  if (c->obj < 0 || c->kind == RO_OBJ_MAX_ABS) return 0;
+  if (c->obj < 0) return 0;
   for (int half = 0; half < 2; half++)
     for (int j = 0; j < np; j++)
       if (local_at(c, v, k, w, 0.5 * (half + c->sch->c[j]), w->x, w->f, &yh[half][j])) return 1;
-  for (int t = 0; t < c->nterm; t++) { /* sum_t w_t (section 5.6) */
+  for (int t = 0; t < c->nterm; t++) { /* sum_t w_t (section 5.6); max_abs: none */
     const double *a = yh[0] + t * RO_SCHEME_MAXPTS, *b = yh[1] + t * RO_SCHEME_MAXPTS;
-    d += c->tw[t] * (0.5 * (quadrature(c, a) + quadrature(c, b)) -
-                     quadrature(c, yc + t * RO_SCHEME_MAXPTS));
+    if (c->tkind[t] == RO_OBJ_MAX_ABS) continue;
+    d += c->tl[t] * (0.5 * (quadrature(c, t, a) + quadrature(c, t, b)) -
+                     quadrature(c, t, yc + t * RO_SCHEME_MAXPTS));
   }
-  double scale = I->h / (c->kind == RO_OBJ_INTEGRAL ? 1.0 : c->L);
-  *q = scale * d / (1.0 - ldexp(1.0, -c->sch->order));
+  *q = I->h * d / (1.0 - ldexp(1.0, -c->sch->order));
   return 0;
 }
 

@@ -83,9 +83,9 @@ int ro_colloc_g_cb(void *d, const double *v, int new_x, double *g)
   for (ro_int m = 0; c->n_slack_rows && m < c->nq; m++) { /* objective rows */
     ro_int q = c->qpt[m];
     for (int t = 0; t < c->nterm; t++) {
-      double sl = v[c->tau >= 0 ? c->tau : c->pt[q].sv + t], y = c->buf[q].y[c->tout[t]];
-      for (int r = 0; r < c->obj_rows; r++)
-        g[ro_colloc_obj_row(c, m, t, r)] = sl + ro_colloc_obj_row_sign(c, r) * y;
+      double sl = c->trows[t] ? v[ro_colloc_obj_var(c, q, t)] : 0.0, y = c->buf[q].y[c->tout[t]];
+      for (int r = 0; r < c->trows[t]; r++)
+        g[ro_colloc_obj_row(c, m, t, r)] = sl + ro_colloc_obj_row_sign(c, t, r) * y;
     }
   }
   const double *x0 = v + c->node_slot[0], *x1 = v + c->node_slot[c->nnode - 1];
@@ -169,9 +169,9 @@ int ro_colloc_jac_cb(void *d, const double *v, int new_x, double *val)
     jv_output_row(c, val, &n, c->path_pt[r], c->path_out[r], 1.0);
   for (ro_int m = 0; c->n_slack_rows && m < c->nq; m++)
     for (int t = 0; t < c->nterm; t++)
-      for (int r = 0; r < c->obj_rows; r++) {
+      for (int r = 0; r < c->trows[t]; r++) {
         val[n++] = 1.0;
-        jv_output_row(c, val, &n, c->qpt[m], c->tout[t], ro_colloc_obj_row_sign(c, r));
+        jv_output_row(c, val, &n, c->qpt[m], c->tout[t], ro_colloc_obj_row_sign(c, t, r));
       }
   for (ro_int r = 0; r < o->nlinend; r++)
     for (ro_int i = 0; i < o->nx; i++) {

@@ -38,17 +38,16 @@ static void interp(const double *s, ro_int n, const double *x, ro_int w, double 
 void ro_colloc_set_slacks(ro_colloc *c, double *v, double rel_margin)
 {
   const ro_ocp *o = c->ocp;
-  if (c->obj < 0) return;
-  double margin = rel_margin * o->y_scale[c->obj], ymax = 0.0;
-  for (ro_int m = 0; m < c->nq; m++) {
-    ro_int q = c->qpt[m];
-    ymax = fmax(ymax, fabs(c->buf[q].y[c->obj])); /* max_abs: one term */
-    for (int t = 0; c->pt[q].sv >= 0 && t < c->nterm; t++) {
-      double y = c->buf[q].y[c->tout[t]], mt = rel_margin * o->y_scale[c->tout[t]];
-      v[c->pt[q].sv + t] = c->interp ? y : fabs(y) + mt;
+  for (int t = 0; t < c->nterm; t++) {
+    double mt = rel_margin * o->y_scale[c->tout[t]], ymax = 0.0;
+    for (ro_int m = 0; m < c->nq; m++) {
+      ro_int q = c->qpt[m];
+      double y = c->buf[q].y[c->tout[t]];
+      ymax = fmax(ymax, fabs(y));
+      if (c->tsv[t] >= 0) v[c->pt[q].sv + c->tsv[t]] = c->interp ? y : fabs(y) + mt;
     }
+    if (c->ttau[t] >= 0) v[c->ttau[t]] = ymax + mt;
   }
-  if (c->tau >= 0) v[c->tau] = ymax + margin;
 }
 
 ro_status ro_colloc_guess(ro_colloc *c, const double *p, ro_int n, const double *s,

@@ -187,15 +187,18 @@ static double out_grad(const ro_ocp *o, const cbuf *B, ro_int k, ro_int i)
   return i < nxu ? B->yu[k + o->ny * (i - o->nx)] : B->yp[k + o->ny * (i - nxu)];
 }
 
-/* Gauss-Newton part 2 w y_V y_V^T of the mean-square objective at point q (a = 2 w times
- * the objective factor) into the point's entries L. */
+/* Gauss-Newton part 2 w_t W y_V y_V^T of the mean-square terms at point q (a = 2 W
+ * times the objective factor) into the point's entries L. */
 static void add_gauss_newton(const ro_colloc *c, ro_int q, double a, double *L)
 {
   const hpat *hp = &c->hp;
   const cbuf *B = &c->buf[q];
-  for (ro_int t = 0; t < hp->ngn; t++)
-    L[hp->gn_pos[t]] += a * out_grad(c->ocp, B, c->obj, hp->gn_row[t]) *
-                        out_grad(c->ocp, B, c->obj, hp->gn_col[t]);
+  for (int term = 0; term < c->nterm; term++) {
+    ro_int k = c->tout[term];
+    for (ro_int t = hp->gn_start[term]; t < hp->gn_start[term + 1]; t++)
+      L[hp->gn_pos[t]] += a * c->tl[term] * out_grad(c->ocp, B, k, hp->gn_row[t]) *
+                          out_grad(c->ocp, B, k, hp->gn_col[t]);
+  }
 }
 
 static int has_weight(const ro_colloc *c, ro_int q)
@@ -240,8 +243,7 @@ static int point_values(const ro_colloc *c, const double *v, ro_int q, double ob
     int r = c->hess_ocp ? ocp_values(c, v, q, S) : diff_values(c, v, q, S);
     if (r) return r;
   }
-  if (c->kind == RO_OBJ_MEAN_SQUARE && P->w > 0 && c->obj >= 0)
-    add_gauss_newton(c, q, obj_factor * 2.0 * P->w, S->L);
+  if (c->hp.ngn && P->w > 0) add_gauss_newton(c, q, obj_factor * 2.0 * P->w, S->L);
   return 0;
 }
 

@@ -67,7 +67,6 @@ static ro_status layout_points(ro_colloc *c, ro_error *err)
     left[k] = right[k] = -1;
   }
   ro_int slot = c->nnode;
-  int mean = c->kind == RO_OBJ_MEAN_ABS || c->kind == RO_OBJ_MEAN_SQUARE;
   for (ro_int k = 0; k < c->nint; k++) {
     cinterval *I = &c->iv[k];
     I->s = c->nodes[k];
@@ -86,7 +85,7 @@ static ro_status layout_points(ro_colloc *c, ro_error *err)
       else q = interior_point(c, I->s + t->c[j] * I->h, I->xv[j]);
       I->pt[j] = q;
       c->pt[q].need_f |= nf;
-      c->pt[q].w += I->h * t->w[j] / (mean ? c->L : 1.0);
+      c->pt[q].w += I->h * t->w[j];
     }
   }
   c->nslot = slot;
@@ -109,7 +108,20 @@ static void layout_pact(ro_colloc *c)
   }
 }
 
-/* Controls and slacks after the state slots. */
+/* Per term: its slack in a point's block, its rows among a point's, its tau. */
+static void layout_terms(ro_colloc *c)
+{
+  c->nsv = c->prow = 0;
+  for (int t = 0; t < c->nterm; t++) {
+    ro_objective_kind k = c->tkind[t];
+    c->tsv[t] = k == RO_OBJ_MEAN_ABS ? c->nsv++ : -1;
+    c->trow[t] = c->prow;
+    c->trows[t] = ro_colloc_term_interp(c, t) ? 1 : k == RO_OBJ_MEAN_ABS || k == RO_OBJ_MAX_ABS ? 2 : 0;
+    c->prow += c->trows[t];
+  }
+}
+
+/* Controls and slacks after the state slots, then one tau per max_abs term. */
 static void layout_vars(ro_colloc *c)
 {
   const ro_ocp *o = c->ocp;
@@ -119,14 +131,14 @@ static void layout_vars(ro_colloc *c)
     c->pt[q].uv = o->nu > 0 ? v : -1;
     v += o->nu;
   }
+  layout_terms(c);
   for (ro_int q = 0; q < c->npt; q++) {
     c->pt[q].sv = -1;
     if ((c->pt[q].w <= 0.0 && !c->interp) || c->obj < 0) continue;
     c->qpt[c->nq++] = q;
-    if (c->kind == RO_OBJ_MEAN_ABS) c->pt[q].sv = v, v += c->nterm; /* one per term */
+    if (c->nsv) c->pt[q].sv = v, v += c->nsv; /* one per mean_abs term */
   }
-  c->tau = -1;
-  if (c->kind == RO_OBJ_MAX_ABS && c->obj >= 0) c->tau = v++;
+  for (int t = 0; t < c->nterm; t++) c->ttau[t] = c->tkind[t] == RO_OBJ_MAX_ABS ? v++ : -1;
   c->nvar = v;
 }
 
@@ -162,9 +174,7 @@ static ro_status layout_rows(ro_colloc *c, ro_error *err)
       }
   c->n_path_rows = npath;
   c->row_slack = c->row_path + npath;
-  int slacked = c->kind == RO_OBJ_MEAN_ABS || c->kind == RO_OBJ_MAX_ABS;
-  c->obj_rows = c->interp ? 1 : 2;
-  c->n_slack_rows = (slacked && c->obj >= 0) ? c->obj_rows * c->nq * c->nterm : 0;
+  c->n_slack_rows = c->prow * c->nq;
   c->row_end = c->row_slack + c->n_slack_rows;
   c->n_end_rows = o->nlinend;
   c->ncon = c->row_end + c->n_end_rows;

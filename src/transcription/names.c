@@ -30,9 +30,20 @@ static ro_int point_of(const ro_colloc *c, ro_int j, int slack)
 {
   for (ro_int q = 0; q < c->npt; q++) {
     const cpoint *p = &c->pt[q];
-    if (slack ? p->sv >= 0 && j >= p->sv && j < p->sv + c->nterm : (p->uv >= 0 && j >= p->uv && j < p->uv + c->ocp->nu)) return q;
+    if (slack ? p->sv >= 0 && j >= p->sv && j < p->sv + c->nsv : (p->uv >= 0 && j >= p->uv && j < p->uv + c->ocp->nu)) return q;
   }
   return -1;
+}
+
+/* A max_abs term's bound tau, or a variable of no kind. */
+static void max_abs_name(const ro_colloc *c, ro_int j, char *buf, size_t len)
+{
+  for (int t = 0; t < c->nterm; t++)
+    if (c->ttau[t] == j) {
+      snprintf(buf, len, "max-abs bound tau of term %d", t + 1);
+      return;
+    }
+  snprintf(buf, len, "variable %d", (int)j);
 }
 
 void ro_colloc_var_name(const ro_colloc *c, ro_int j, char *buf, size_t len)
@@ -50,7 +61,7 @@ void ro_colloc_var_name(const ro_colloc *c, ro_int j, char *buf, size_t len)
     snprintf(buf, len, "control %s at s = %.6g m",
              nm(o->u_names, j - c->pt[q].uv, "u", t, sizeof t), c->pt[q].s);
   else if (qs >= 0) snprintf(buf, len, "objective slack at s = %.6g m", c->pt[qs].s);
-  else if (j == c->tau) snprintf(buf, len, "max-abs bound tau");
+  else if (j >= nst) max_abs_name(c, j, buf, len);
   else snprintf(buf, len, "variable %d", (int)j);
 }
 
@@ -70,9 +81,9 @@ void ro_colloc_con_name(const ro_colloc *c, ro_int i, char *buf, size_t len)
     snprintf(buf, len, "path bound on %s at s = %.6g m",
              nm(o->y_names, c->path_out[r], "y", t, sizeof t), c->pt[c->path_pt[r]].s);
   } else if (i >= c->row_slack && i < c->row_end) {
-    ro_int r = i - c->row_slack;
-    snprintf(buf, len, "objective row %d of term %d at s = %.6g m", (int)(r % c->obj_rows) + 1,
-             (int)(r / c->obj_rows % c->nterm) + 1, c->pt[c->qpt[r / c->obj_rows / c->nterm]].s);
+    int r, t = ro_colloc_obj_row_term(c, i, &r);
+    snprintf(buf, len, "objective row %d of term %d at s = %.6g m", r + 1, t + 1,
+             c->pt[c->qpt[(i - c->row_slack) / c->prow]].s);
   } else if (i >= c->row_end && i < c->ncon)
     snprintf(buf, len, "endpoint condition %d", (int)(i - c->row_end) + 1);
   else snprintf(buf, len, "row %d (none)", (int)i);

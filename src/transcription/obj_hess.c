@@ -1,7 +1,7 @@
 /* The objective's part of the Hessian of the Lagrangian (docs/collocation.md sections 5.2
  * and 7), kept apart from hess.c, which calls it through three hooks:
- *   - weights on the objective output: the multipliers of the objective rows, and the
- *     first-order weights of mean_square (2 W y) and integral (W);
+ *   - weights on each term's output: the multipliers of its objective rows, and the
+ *     first-order weights of mean_square (2 w_t W y) and integral (w_t W);
  *   - for the interpolant of |y|, the objective's own block in the variables eta: per
  *     interval sum over the sign changes r of p of (h/L) 2 l(r) l(r)^T / |p'(r)|.
  * Triplets (lower triangle): the diagonal (eta_q, eta_q) of every objective point in
@@ -19,10 +19,10 @@ void ro_colloc_obj_weights(ro_colloc *c, double obj_factor, const double *lam)
     for (int t = 0; t < c->nterm; t++) {
       ro_int q = c->qpt[m];
       double *w = &c->wy[q * ny + c->tout[t]], y = c->buf[q].y[c->tout[t]];
-      for (int r = 0; c->n_slack_rows && r < c->obj_rows; r++)
-        *w += ro_colloc_obj_row_sign(c, r) * lam[ro_colloc_obj_row(c, m, t, r)];
-      if (c->kind == RO_OBJ_MEAN_SQUARE) *w += obj_factor * 2.0 * c->pt[q].w * y;
-      if (c->kind == RO_OBJ_INTEGRAL) *w += obj_factor * c->tw[t] * c->pt[q].w;
+      for (int r = 0; r < c->trows[t]; r++)
+        *w += ro_colloc_obj_row_sign(c, t, r) * lam[ro_colloc_obj_row(c, m, t, r)];
+      if (c->tkind[t] == RO_OBJ_MEAN_SQUARE) *w += obj_factor * 2.0 * c->tl[t] * c->pt[q].w * y;
+      if (c->tkind[t] == RO_OBJ_INTEGRAL) *w += obj_factor * c->tl[t] * c->pt[q].w;
     }
 }
 
@@ -38,13 +38,13 @@ ro_int ro_colloc_obj_hess_walk(ro_colloc *c, ro_int n)
   const int np = c->sch->npts;
   c->hess_obj = n;
   if (!c->interp) return n;
-  for (ro_int m = 0; m < c->nq; m++)
-    for (int t = 0; t < c->nterm; t++, n++) put(c, n, c->pt[c->qpt[m]].sv + t, c->pt[c->qpt[m]].sv + t);
+  for (ro_int m = 0; m < c->nq; m++) /* with the interpolant every slack is an eta */
+    for (int t = 0; t < c->nsv; t++, n++) put(c, n, c->pt[c->qpt[m]].sv + t, c->pt[c->qpt[m]].sv + t);
   for (int t = 0; t < c->nterm; t++)
-    for (ro_int k = 0; k < c->nint; k++)
+    for (ro_int k = 0; ro_colloc_term_interp(c, t) && k < c->nint; k++)
       for (int j = 1; j < np; j++)
         for (int i = 0; i < j; i++, n++)
-          put(c, n, c->pt[c->iv[k].pt[j]].sv + t, c->pt[c->iv[k].pt[i]].sv + t);
+          put(c, n, c->pt[c->iv[k].pt[j]].sv + c->tsv[t], c->pt[c->iv[k].pt[i]].sv + c->tsv[t]);
   return n;
 }
 
@@ -52,18 +52,18 @@ void ro_colloc_obj_hess(ro_colloc *c, const double *v, double obj_factor, double
 {
   const int np = c->sch->npts;
   if (!c->interp) return;
-  ro_int nd = c->nq * c->nterm;
+  ro_int nd = c->nq * c->nsv;
   double *diag = val + c->hess_obj, *off = diag + nd;
   double y[RO_SCHEME_MAXPTS], H[RO_SCHEME_MAXPTS * RO_SCHEME_MAXPTS];
   ro_int sv0 = c->pt[c->qpt[0]].sv; /* the eta variables are consecutive: by point, term */
   memset(diag, 0, sizeof(double) * (size_t)nd);
   for (int t = 0; t < c->nterm; t++)
-    for (ro_int k = 0; k < c->nint; k++) {
+    for (ro_int k = 0; ro_colloc_term_interp(c, t) && k < c->nint; k++) {
       const cinterval *I = &c->iv[k];
-      double w = k == c->rest_iv ? 0.0 : obj_factor * c->tw[t] * I->h / c->L; /* constant */
+      double w = k == c->rest_iv ? 0.0 : obj_factor * c->tl[t] * I->h; /* constant */
       ro_colloc_interval_y(c, I, t, v, y);
       ro_poly_huber_integral(c->lagM, np, y, c->tband[t], NULL, H);
-      for (int j = 0; j < np; j++) diag[c->pt[I->pt[j]].sv + t - sv0] += w * H[j * np + j];
+      for (int j = 0; j < np; j++) diag[c->pt[I->pt[j]].sv + c->tsv[t] - sv0] += w * H[j * np + j];
       for (int j = 1; j < np; j++)
         for (int i = 0; i < j; i++) *off++ = w * H[j * np + i];
     }

@@ -1,11 +1,12 @@
 /* The objective of a transcription over one output y, or the weighted sum
- * sum_t w_t J_t(y_t) of several terms of one kind (docs/collocation.md sections 5, 5.6):
+ * sum_t w_t J_t(y_t) of several terms, each of its own kind (docs/collocation.md
+ * sections 5, 5.6):
  * names of the kinds, its value and gradient, and the value recomputed from the outputs.
  *
  *   mean_abs, interpolant: (1/L) sum_k h_k int_0^1 |p_k(t)| dt, p_k interpolating the
  *                          variables eta_q = y(x_q) at the interval's scheme points;
  *   mean_abs, slacks:      sum_q W_q sigma_q with sigma_q >= +-y_q;
- *   max_abs:               tau >= +-y_q;
+ *   max_abs:               tau_t >= +-y_q, one tau per term;
  *   mean_square, integral: sum_q W_q y_q^2, sum_q W_q y_q;
  * plus the terminal cost phi(x(s1), p) when the OCP has one (terminal.c, section 5.5). */
 #include "colloc_impl.h"
@@ -31,6 +32,19 @@ int ro_objective_from_name(const char *name)
   return -1;
 }
 
+int ro_objective_uses(const ro_objective_spec *o, ro_objective_kind k)
+{
+  if (o->nterm == 0) return o->kind == k;
+  for (int t = 0; t < o->nterm; t++)
+    if (o->term[t].kind == k) return 1;
+  return 0;
+}
+
+ro_objective_kind ro_objective_first_kind(const ro_objective_spec *o)
+{
+  return o->nterm > 0 ? o->term[0].kind : o->kind;
+}
+
 const char *ro_abs_quad_name(ro_abs_quad q)
 {
   return (q >= 0 && q < RO_ABS_COUNT) ? abs_names[q] : NULL;
@@ -54,9 +68,17 @@ ro_abs_quad ro_abs_quad_resolve(ro_abs_quad q, ro_scheme s)
   return s == RO_SCHEME_TRAPEZOIDAL ? RO_ABS_SLACKS : RO_ABS_INTERPOLANT;
 }
 
-double ro_colloc_obj_row_sign(const ro_colloc *c, int r)
+double ro_colloc_obj_row_sign(const ro_colloc *c, int t, int r)
 {
-  return (c->interp || r == 0) ? -1.0 : 1.0;
+  return (ro_colloc_term_interp(c, t) || r == 0) ? -1.0 : 1.0;
+}
+
+int ro_colloc_obj_row_term(const ro_colloc *c, ro_int i, int *r)
+{
+  int rr = (int)((i - c->row_slack) % c->prow), t = 0;
+  while (rr >= c->trow[t] + c->trows[t]) t++;
+  *r = rr - c->trow[t];
+  return t;
 }
 
 void ro_colloc_interval_y(const ro_colloc *c, const cinterval *I, int t, const double *v,
@@ -64,7 +86,7 @@ void ro_colloc_interval_y(const ro_colloc *c, const cinterval *I, int t, const d
 {
   for (int j = 0; j < c->sch->npts; j++) {
     const cpoint *P = &c->pt[I->pt[j]];
-    y[j] = v ? v[P->sv + t] : c->buf[I->pt[j]].y[c->tout[t]];
+    y[j] = v ? v[P->sv + c->tsv[t]] : c->buf[I->pt[j]].y[c->tout[t]];
   }
 }
 
@@ -103,70 +125,79 @@ ro_status ro_colloc_obj_setup(ro_colloc *c, ro_error *err)
   if (bad) return RO_OK; /* not evaluable: it stays in the sum */
   c->rest_iv = 0;
   for (int t = 0; t < c->nterm; t++) {
+    if (!ro_colloc_term_interp(c, t)) continue;
     ro_colloc_interval_y(c, I, t, NULL, y);
-    c->obj_const += c->tw[t] * I->h / c->L * ro_poly_abs_integral(c->lagM, c->sch->npts, y, NULL, NULL);
+    c->obj_const += c->tl[t] * I->h * ro_poly_abs_integral(c->lagM, c->sch->npts, y, NULL, NULL);
   }
   return RO_OK;
 }
 
-/* (1/L) sum_k h_k int |p_k| (section 5.2), from eta (v) with the Huber band of the NLP
- * (section 5.3), or exactly from the outputs (v NULL); gradient into g[eta] when g is not
- * NULL. */
+/* The mean_abs terms by the interpolant: w_t (1/L) sum_k h_k int |p_k| (section 5.2),
+ * from eta (v) with the Huber band of the NLP (section 5.3), or exactly from the outputs
+ * (v NULL); gradient into g[eta] when g is not NULL. */
 static double interp_objective(const ro_colloc *c, const double *v, double *g)
 {
   const int n = c->sch->npts;
   double f = c->obj_const, y[RO_SCHEME_MAXPTS], gr[RO_SCHEME_MAXPTS];
   for (int t = 0; t < c->nterm; t++)
-    for (ro_int k = c->rest_iv + 1; k < c->nint; k++) {
+    for (ro_int k = c->rest_iv + 1; ro_colloc_term_interp(c, t) && k < c->nint; k++) {
       const cinterval *I = &c->iv[k];
-      double w = c->tw[t] * I->h / c->L;
+      double w = c->tl[t] * I->h;
       ro_colloc_interval_y(c, I, t, v, y);
       f += w * ro_poly_huber_integral(c->lagM, n, y, v ? c->tband[t] : 0.0, g ? gr : NULL, NULL);
-      for (int j = 0; g && j < n; j++) g[c->pt[I->pt[j]].sv + t] += w * gr[j];
+      for (int j = 0; g && j < n; j++) g[c->pt[I->pt[j]].sv + c->tsv[t]] += w * gr[j];
     }
+  return f;
+}
+
+/* w_t J_t of a term not by the interpolant, from the outputs in the point buffers. */
+static double term_from_outputs(const ro_colloc *c, int t)
+{
+  double f = 0.0;
+  for (ro_int m = 0; m < c->nq; m++) {
+    ro_int q = c->qpt[m];
+    double y = c->buf[q].y[c->tout[t]], w = c->tl[t] * c->pt[q].w;
+    switch (c->tkind[t]) {
+    case RO_OBJ_MEAN_ABS: f += w * fabs(y); break;
+    case RO_OBJ_MEAN_SQUARE: f += w * y * y; break;
+    case RO_OBJ_MAX_ABS: f = fmax(f, c->tw[t] * fabs(y)); break;
+    default: f += w * y; break;
+    }
+  }
   return f;
 }
 
 double ro_colloc_obj_from_outputs(const ro_colloc *c)
 {
   if (c->obj < 0) return 0.0;
-  if (c->interp) return interp_objective(c, NULL, NULL);
-  double f = 0.0;
-  for (ro_int m = 0; m < c->nq; m++)
-    for (int t = 0; t < c->nterm; t++) { /* several terms: mean_abs, integral (colloc.c) */
-      ro_int q = c->qpt[m];
-      double y = c->buf[q].y[c->tout[t]], w = c->tw[t] * c->pt[q].w;
-      switch (c->kind) {
-      case RO_OBJ_MEAN_ABS: f += w * fabs(y); break;
-      case RO_OBJ_MEAN_SQUARE: f += w * y * y; break;
-      case RO_OBJ_MAX_ABS: f = fmax(f, fabs(y)); break;
-      default: f += w * y; break;
-      }
-    }
+  double f = c->interp ? interp_objective(c, NULL, NULL) : 0.0;
+  for (int t = 0; t < c->nterm; t++)
+    if (!ro_colloc_term_interp(c, t)) f += term_from_outputs(c, t);
   return f;
 }
 
-/* The running part of the objective (the kind over the output). */
+/* 1 if some term needs the outputs themselves (mean_square, integral). */
+static int needs_outputs(const ro_colloc *c)
+{
+  for (int t = 0; t < c->nterm; t++)
+    if (c->tkind[t] == RO_OBJ_MEAN_SQUARE || c->tkind[t] == RO_OBJ_INTEGRAL) return 1;
+  return 0;
+}
+
+/* The running part of the objective, sum_t w_t J_t: taus, slacks and eta from v, the
+ * other kinds from the outputs. */
 static int running_value(ro_colloc *c, const double *v, double *f)
 {
-  *f = 0.0;
-  if (c->obj < 0) return 0;
-  if (c->kind == RO_OBJ_MAX_ABS) {
-    *f = v[c->tau];
-    return 0;
+  *f = c->interp ? interp_objective(c, v, NULL) : 0.0;
+  if (needs_outputs(c) && ro_colloc_eval_points(c, v, 0)) return 1;
+  for (int t = 0; t < c->nterm; t++) {
+    if (ro_colloc_term_interp(c, t)) continue;
+    if (c->ttau[t] >= 0) *f += c->tw[t] * v[c->ttau[t]];
+    else if (c->tsv[t] >= 0)
+      for (ro_int m = 0; m < c->nq; m++)
+        *f += c->tl[t] * c->pt[c->qpt[m]].w * v[c->pt[c->qpt[m]].sv + c->tsv[t]];
+    else *f += term_from_outputs(c, t);
   }
-  if (c->interp) {
-    *f = interp_objective(c, v, NULL);
-    return 0;
-  }
-  if (c->kind == RO_OBJ_MEAN_ABS) {
-    for (ro_int m = 0; m < c->nq; m++)
-      for (int t = 0; t < c->nterm; t++)
-        *f += c->tw[t] * c->pt[c->qpt[m]].w * v[c->pt[c->qpt[m]].sv + t];
-    return 0;
-  }
-  if (ro_colloc_eval_points(c, v, 0)) return 1;
-  *f = ro_colloc_obj_from_outputs(c);
   return 0;
 }
 
@@ -194,28 +225,18 @@ static void add_output_grad(const ro_colloc *c, ro_int q, ro_int k, double a, do
 static int running_grad(ro_colloc *c, const double *v, double *g)
 {
   memset(g, 0, sizeof(double) * (size_t)c->nvar);
-  if (c->obj < 0) return 0;
-  if (c->kind == RO_OBJ_MAX_ABS) {
-    g[c->tau] = 1.0;
-    return 0;
-  }
-  if (c->interp) {
-    interp_objective(c, v, g);
-    return 0;
-  }
-  if (c->kind == RO_OBJ_MEAN_ABS) {
-    for (ro_int m = 0; m < c->nq; m++)
-      for (int t = 0; t < c->nterm; t++)
-        g[c->pt[c->qpt[m]].sv + t] = c->tw[t] * c->pt[c->qpt[m]].w;
-    return 0;
-  }
-  if (ro_colloc_eval_points(c, v, 1)) return 1;
-  for (ro_int m = 0; m < c->nq; m++)
-    for (int t = 0; t < c->nterm; t++) {
+  if (c->interp) interp_objective(c, v, g);
+  if (needs_outputs(c) && ro_colloc_eval_points(c, v, 1)) return 1;
+  for (int t = 0; t < c->nterm; t++) {
+    if (ro_colloc_term_interp(c, t)) continue;
+    if (c->ttau[t] >= 0) g[c->ttau[t]] = c->tw[t];
+    for (ro_int m = 0; c->ttau[t] < 0 && m < c->nq; m++) {
       ro_int q = c->qpt[m];
-      double y = c->buf[q].y[c->tout[t]], a = c->kind == RO_OBJ_MEAN_SQUARE ? 2.0 * y : 1.0;
-      add_output_grad(c, q, c->tout[t], c->tw[t] * c->pt[q].w * a, g);
+      double w = c->tl[t] * c->pt[q].w, y = c->buf[q].y[c->tout[t]];
+      if (c->tsv[t] >= 0) g[c->pt[q].sv + c->tsv[t]] = w;
+      else add_output_grad(c, q, c->tout[t], w * (c->tkind[t] == RO_OBJ_MEAN_SQUARE ? 2.0 * y : 1.0), g);
     }
+  }
   return 0;
 }
 

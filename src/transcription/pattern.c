@@ -108,9 +108,9 @@ static void jac_rest(ro_colloc *c, ro_int *n)
   for (ro_int m = 0; c->n_slack_rows && m < c->nq; m++) {
     ro_int q = c->qpt[m];
     for (int t = 0; t < c->nterm; t++)
-      for (int r = 0; r < c->obj_rows; r++) {
+      for (int r = 0; r < c->trows[t]; r++) {
         ro_int row = ro_colloc_obj_row(c, m, t, r);
-        put(c, n, row, c->tau >= 0 ? c->tau : c->pt[q].sv + t);
+        put(c, n, row, ro_colloc_obj_var(c, q, t));
         jac_output_row(c, n, row, q, c->tout[t]);
       }
   }
@@ -192,26 +192,31 @@ static void hess_number(ro_colloc *c, ro_int *idx)
   hp->n = n;
 }
 
-/* Gauss-Newton pairs of the mean-square objective: the objective output's Jacobian
- * pattern over V, every pair i >= j (only counted when gn_row is NULL). */
+/* Gauss-Newton pairs of the mean-square terms: per term its output's Jacobian pattern
+ * over V, every pair i >= j (only counted when gn_row is NULL). */
 static void gn_pairs(ro_colloc *c)
 {
   const ro_ocp *o = c->ocp;
   hpat *hp = &c->hp;
-  ro_int k = c->obj, nx = o->nx, nxu = nx + o->nu, nz = 0, t = 0;
+  ro_int nx = o->nx, nxu = nx + o->nu, t = 0;
   ro_int *vars = hp->gn_pos; /* borrowed as scratch until the positions are known */
-  if (c->kind != RO_OBJ_MEAN_SQUARE || k < 0) return;
   const csr *rows[3] = {&c->yx_rows, &c->yu_rows, &c->yp_rows};
   ro_int off[3] = {0, nx, nxu};
-  for (int b = 0; b < 3; b++)
-    for (ro_int e = rows[b]->ptr[k]; (b != 1 || o->nu) && e < rows[b]->ptr[k + 1]; e++, nz++)
-      if (hp->gn_row) vars[nz] = off[b] + rows[b]->col[e];
-  for (ro_int a = 0; a < nz; a++)
-    for (ro_int b = 0; b <= a; b++, t++)
-      if (hp->gn_row) {
-        ro_int i = vars[a], j = vars[b];
-        hp->gn_row[t] = i > j ? i : j, hp->gn_col[t] = i > j ? j : i;
-      }
+  for (int term = 0; term < c->nterm; term++) {
+    ro_int k = c->tout[term], nz = 0;
+    hp->gn_start[term] = t;
+    if (c->tkind[term] != RO_OBJ_MEAN_SQUARE) continue;
+    for (int b = 0; b < 3; b++)
+      for (ro_int e = rows[b]->ptr[k]; (b != 1 || o->nu) && e < rows[b]->ptr[k + 1]; e++, nz++)
+        if (hp->gn_row) vars[nz] = off[b] + rows[b]->col[e];
+    for (ro_int a = 0; a < nz; a++)
+      for (ro_int b = 0; b <= a; b++, t++)
+        if (hp->gn_row) {
+          ro_int i = vars[a], j = vars[b];
+          hp->gn_row[t] = i > j ? i : j, hp->gn_col[t] = i > j ? j : i;
+        }
+  }
+  hp->gn_start[c->nterm] = t;
   hp->ngn = t;
 }
 

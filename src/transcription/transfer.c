@@ -156,8 +156,8 @@ static int obj_mults(ro_colloc *c1, const double *v1, double *mg1, double *g)
     for (int t = 0; t < c1->nterm; t++) {
       ro_int q = c1->qpt[m], row = ro_colloc_obj_row(c1, m, t, 0);
       double y = c1->buf[q].y[c1->tout[t]];
-      if (c1->interp) mg1[row] = -g[c1->pt[q].sv + t];
-      else if (c1->tau < 0) mg1[row + (y < 0)] = -c1->tw[t] * c1->pt[q].w;
+      if (ro_colloc_term_interp(c1, t)) mg1[row] = -g[c1->pt[q].sv + c1->tsv[t]];
+      else if (c1->tsv[t] >= 0) mg1[row + (y < 0)] = -c1->tl[t] * c1->pt[q].w;
     }
   return 0;
 }

@@ -23,6 +23,6 @@ double ro_sim_objective(const ro_sim_result *r, const ro_objective_spec *obj)
   if (obj->nterm == 0) return term_value(r, obj->kind, obj->output);
   double f = 0.0; /* the weighted sum, as the transcription's (docs/collocation.md 5.6) */
   for (int t = 0; t < obj->nterm; t++)
-    f += obj->term[t].weight * term_value(r, obj->kind, obj->term[t].output);
+    f += obj->term[t].weight * term_value(r, obj->term[t].kind, obj->term[t].output);
   return f;
 }
