@@ -116,7 +116,7 @@ static const ro_objective_kind mix_kind[4] = {RO_OBJ_MEAN_ABS, RO_OBJ_MEAN_SQUAR
                                               RO_OBJ_INTEGRAL};
 static const double mix_w[4] = {0.7, 1.3, 0.4, 0.9};
 
-static ro_colloc *mixed_colloc(const char *name, ro_scheme sc, ro_ocp **o)
+static ro_colloc *mixed_colloc(const char *name, ro_scheme sc, int worst, ro_ocp **o)
 {
   ro_benchmark b;
   ro_error err;
@@ -127,6 +127,7 @@ static ro_colloc *mixed_colloc(const char *name, ro_scheme sc, ro_ocp **o)
   for (int t = 0; t < 4; t++)
     (*o)->obj_out[t] = b.obj_output, (*o)->obj_weight[t] = mix_w[t],
     (*o)->obj_kind[t] = (int)mix_kind[t] + 1;
+  (*o)->obj_worst = worst;
   ro_mesh_settings ms = ro_mesh_settings_default();
   ms.scheme = sc, ms.h_max = ms.h_min = ((*o)->s1 - (*o)->s0) / 8;
   if (ro_colloc_create(*o, &ms, RO_OBJ_MEAN_ABS, b.obj_output, &c, &err) != RO_OK) printf("%s\n", err.msg);
@@ -138,7 +139,9 @@ static ro_colloc *mixed_colloc(const char *name, ro_scheme sc, ro_ocp **o)
  * objective output, 0.7 mean_abs + 1.3 mean_square + 0.4 max_abs + 0.9 integral of it
  * (slacks with the trapezoidal rule, the interpolant with Hermite-Simpson) equals the
  * same sum of the four plain objectives at a random point (1e-12), and the derivative
- * checker passes on its Jacobian and exact Hessian. */
+ * checker passes on its Jacobian and exact Hessian; their worst case (section 5.7, zeta
+ * set from the terms) is the largest of the four, its derivatives checked the same way
+ * (the multipliers of the worst-case rows random, as every row's). */
 static void test_mixed_derivatives(void)
 {
   const char *const *names = ro_benchmark_names();
@@ -146,28 +149,34 @@ static void test_mixed_derivatives(void)
   int checked = 0;
   tk_seed(1);
   for (int k = 0; names[k]; k++)
-    for (int i = 0; i < 2; i++) {
+    for (int i = 0; i < 4; i++) {
       ro_ocp *o = NULL;
-      ro_colloc *c = mixed_colloc(names[k], schemes[i], &o);
+      int worst = i >= 2;
+      ro_colloc *c = mixed_colloc(names[k], schemes[i % 2], worst, &o);
       if (!c) {
         ro_ocp_free(o);
         continue;
       }
       const ro_nlp *nlp = ro_colloc_nlp(c);
-      double *v = calloc((size_t)nlp->n, sizeof(double)), f, sum = 0.0;
+      double *v = calloc((size_t)nlp->n, sizeof(double)), f, sum = 0.0, wmax = -HUGE_VAL;
       for (ro_int j = 0; j < nlp->n; j++) v[j] = tk_rand(-0.5, 0.5);
       ro_colloc_eval_points(c, v, 0);
       ro_colloc_set_slacks(c, v, 0.0);
       nlp->eval_f(nlp->data, v, 1, &f);
       ro_int prefix = o->np + c->nslot * o->nx + c->npt * o->nu; /* p, states, controls */
-      for (int t = 0; t < 4; t++) sum += mix_w[t] * objective_at(names[k], schemes[i], mix_kind[t], 0, v, prefix);
+      for (int t = 0; t < 4; t++) {
+        double j = mix_w[t] * objective_at(names[k], schemes[i % 2], mix_kind[t], 0, v, prefix);
+        sum += j, wmax = fmax(wmax, j);
+      }
+      if (worst) sum = wmax;
       ro_deriv_check chk;
       ro_error err;
       CU_ASSERT_EQUAL(ro_nlp_check_derivatives_tol(nlp, v, NULL, 0.0, 1e-9, &chk, &err), RO_OK);
-      printf("\n    %s %s: J %.6g = sum %.6g; jac worst %.1e, hess worst %.1e (%d), %d+%d outside ",
-             names[k], ro_scheme_name(schemes[i]), f, sum, chk.jac_worst, chk.hess_worst,
+      printf("\n    %s %s %s: J %.6g = %.6g; jac worst %.1e, hess worst %.1e (%d), %d+%d outside ",
+             names[k], ro_scheme_name(schemes[i % 2]), worst ? "worst" : "sum", f, sum, chk.jac_worst, chk.hess_worst,
              (int)chk.hess_checked, (int)chk.jac_missing, (int)chk.hess_missing);
       if (!o->terminal) CU_ASSERT(fabs(f - sum) <= 1e-12 * fmax(1.0, fabs(f)));
+      if (worst) CU_ASSERT(c->zeta >= 0 && c->n_wc_rows == 4);
       CU_ASSERT(chk.jac_worst <= 1e-6 && chk.hess_worst <= 1e-6);
       CU_ASSERT(chk.jac_missing == 0 && chk.hess_missing == 0);
       checked++;
@@ -367,6 +376,111 @@ done:
   pk_rmtree(out);
 }
 
+/* tests/data/scenarios-speeds.ini into a temporary file path[32], its parameters path
+ * made absolute; scenario `single` (0 slow, 1 fast; -1 none) given role = constraint and
+ * the combine line dropped (the other's single optimum); 0 on success. */
+static int speeds_text(int single, char *path)
+{
+  snprintf(path, 32, "/tmp/ro_obj_terms_XXXXXX");
+  int fd = mkstemp(path), role = 0;
+  if (fd < 0) return -1;
+  FILE *in = fopen(tk_path("tests/data/scenarios-speeds.ini"), "r"), *out = fdopen(fd, "w");
+  char line[512], abs[PATH_MAX];
+  while (in && out && fgets(line, sizeof line, in))
+    if (strncmp(line, "parameters", 10) == 0)
+      fprintf(out, "parameters = %s\n", realpath(tk_path("problems/vehicles/wagon2.ini"), abs) ? abs : "?");
+    else if (strncmp(line, "role", 4) == 0)
+      fprintf(out, "role = %s\n", role++ == single ? "constraint" : "objective");
+    else if (single < 0 || strncmp(line, "combine", 7)) fputs(line, out);
+  if (out) fclose(out);
+  if (in) fclose(in);
+  return in && out ? 0 : -1;
+}
+
+/* Solve variant `single` of scenarios-speeds (speeds_text) on the coarse trapezoidal
+ * mesh into r. */
+static ro_status speeds_solve(int single, ro_design_result *r, ro_error *err)
+{
+  char path[32];
+  ro_problem p;
+  memset(r, 0, sizeof *r);
+  if (speeds_text(single, path)) return RO_ERR_IO;
+  ro_status st = ro_problem_load(path, &p, err);
+  unlink(path);
+  if (st != RO_OK) return st;
+  coarse(&p, RO_SCHEME_TRAPEZOIDAL);
+  return ro_design_solve(&p, NULL, NULL, NULL, r, err);
+}
+
+/* The worst case of two speeds (issue 12's test; docs/collocation.md section 5.7),
+ * max(1.29 QF1(slow), QF1(fast)) at 20 and 24.26 m/s (the weight makes them cross): the
+ * single optima of slow and fast; at the worst-case optimum each scenario's QF1 lies
+ * between its value at its own single optimum and at the other's: the collocation QF1
+ * (the NLP's) to 1e-6, the CVODES QF1 to 2e-3 (on this 4 m trapezoidal mesh the
+ * collocation QF1 is 1-2 % off CVODES', and fast's CVODES QF1 at the worst case came
+ * out 1.1e-3 below its CVODES value at its own collocation optimum); both terms are
+ * active (equal to 1e-3), the objective is the larger, and it is below both single
+ * optima's worse weighted QF1. */
+static void test_worst_speeds(void)
+{
+  ro_design_result own[2], w; /* own[i]: scenario i's single optimum */
+  ro_error err;
+  TK_ASSERT_OR(speeds_solve(1, &own[0], &err) == RO_OK, done0);
+  TK_ASSERT_OR(speeds_solve(0, &own[1], &err) == RO_OK, done1);
+  TK_ASSERT_OR(speeds_solve(-1, &w, &err) == RO_OK, done);
+  TK_ASSERT_OR(w.nscen == 2 && own[0].nscen == 2 && own[1].nscen == 2, done);
+  CU_ASSERT(own[0].converged && own[1].converged && w.converged);
+  for (int i = 0; i < 2; i++) {
+    double a = own[i].scen[i].qf1_sim, b = own[1 - i].scen[i].qf1_sim, x = w.scen[i].qf1_sim;
+    printf("\n    %s: QF1 %.10g at its optimum, %.10g at the other's, %.10g at the worst "
+           "case's (collocation %.10g, %.10g, %.10g) ", i ? "fast" : "slow", a, b, x,
+           own[i].scen[i].qf1, own[1 - i].scen[i].qf1, w.scen[i].qf1);
+    double ac = own[i].scen[i].qf1, bc = own[1 - i].scen[i].qf1, xc = w.scen[i].qf1;
+    CU_ASSERT(fmin(ac, bc) * (1 - 1e-6) <= xc && xc <= fmax(ac, bc) * (1 + 1e-6));
+    CU_ASSERT(fmin(a, b) * (1 - 2e-3) <= x && x <= fmax(a, b) * (1 + 2e-3));
+  }
+  double ws = 1.29, worse = fmax(ws * w.scen[0].qf1, w.scen[1].qf1);
+  printf("\n    worst case %.10g (%d it), max of the two %.10g; single optima's worse QF1 "
+         "%.10g, %.10g ", w.objective, w.info.iterations, worse,
+         fmax(ws * own[0].scen[0].qf1, own[0].scen[1].qf1), fmax(ws * own[1].scen[0].qf1, own[1].scen[1].qf1));
+  CU_ASSERT(fabs(w.objective - worse) <= 1e-3 * worse);
+  CU_ASSERT(w.objective <= fmax(ws * own[0].scen[0].qf1, own[0].scen[1].qf1) * (1 + 1e-3));
+  CU_ASSERT(w.objective <= fmax(ws * own[1].scen[0].qf1, own[1].scen[1].qf1) * (1 + 1e-3));
+  CU_ASSERT(fabs(ws * w.scen[0].qf1 - w.scen[1].qf1) <= 1e-3 * worse); /* both active */
+done:
+  ro_design_result_clear(&w);
+done1:
+  ro_design_result_clear(&own[1]);
+done0:
+  ro_design_result_clear(&own[0]);
+}
+
+/* Two identical objective scenarios of weight 0.5 under combine = worst
+ * (scenarios-half.ini): max(0.5 J, 0.5 J), so the single optimum's curve (1e-6) and half
+ * its objective (1e-6 relative). */
+static void test_worst_identical(void)
+{
+  ro_problem one, two;
+  ro_error err;
+  ro_design_result r1, r2;
+  memset(&r1, 0, sizeof r1), memset(&r2, 0, sizeof r2);
+  CU_ASSERT_EQUAL_FATAL(ro_problem_load(tk_path("tests/data/case02-short.ini"), &one, &err), RO_OK);
+  CU_ASSERT_EQUAL_FATAL(load_text("tests/data/scenarios-half.ini", "[objective]\nkind = mean_abs\n"
+                                  "output = a_b\ncombine = worst\n", &two, &err), RO_OK);
+  CU_ASSERT(two.objective.worst == 1 && two.objective.nterm == 2);
+  coarse(&one, RO_SCHEME_TRAPEZOIDAL), coarse(&two, RO_SCHEME_TRAPEZOIDAL);
+  TK_ASSERT_OR(ro_design_solve(&one, NULL, NULL, NULL, &r1, &err) == RO_OK, done);
+  TK_ASSERT_OR(ro_design_solve(&two, NULL, NULL, NULL, &r2, &err) == RO_OK, done);
+  printf("\n    single J %.10g (%d it), worst of two halves %.10g (%d it), max |dA| %.1e ",
+         r1.objective, r1.info.iterations, r2.objective, r2.info.iterations, max_dA(&r1, &r2));
+  CU_ASSERT(r1.converged && r2.converged);
+  CU_ASSERT(max_dA(&r1, &r2) <= 1e-6);
+  CU_ASSERT(fabs(r2.objective - 0.5 * r1.objective) <= 1e-6 * r1.objective);
+done:
+  ro_design_result_clear(&r1);
+  ro_design_result_clear(&r2);
+}
+
 /* The reader: a weighted sum of kind max_abs is an input error naming the line and what
  * is allowed; one objective scenario of weight 1 keeps the plain objective; [objective]
  * terms of one vehicle, and their errors; shooting refuses a weighted sum. */
@@ -420,6 +534,8 @@ int main(int argc, char **argv)
       {"two objective scenarios of weight 0.5: the single optimum", test_scenarios_half},
       {"reader: weighted sums it refuses", test_reader},
       {"--json of two objective scenarios: the combined qf1", test_json},
+      {"worst case of two speeds: between the single optima", test_worst_speeds},
+      {"worst case of two identical scenarios: the single optimum", test_worst_identical},
       CU_TEST_INFO_NULL};
   CU_SuiteInfo fast_suites[] = {{"obj_terms", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_main(argc, argv, fast_suites, NULL);

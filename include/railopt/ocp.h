@@ -149,6 +149,9 @@ typedef struct ro_ocp {
   int obj_kind[RO_OCP_MAX_OBJ_TERMS];      /**< [obj_nterm] each term's kind as its
                                                 ro_objective_kind (transcription.h) + 1;
                                                 0: the kind given to the transcription */
+  int obj_worst;                  /**< 1: the objective is the worst case max_t w_t J_t of
+                                       the terms, an epigraph variable (docs/collocation.md
+                                       section 5.7); 0: their sum */
   void (*destroy)(void *data);    /**< frees data and the arrays (NULL allowed) */
   void *data;                     /**< problem data */
 } ro_ocp;

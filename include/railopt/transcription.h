@@ -132,6 +132,8 @@ typedef struct ro_objective_spec {
   char output[RO_NAME_LEN];  /**< output name (default "a_b"); with terms the first's */
   int nterm;                 /**< weighted terms (0: the one output, weight 1) */
   ro_objective_term term[RO_OCP_MAX_OBJ_TERMS]; /**< [nterm] the terms */
+  int worst;                 /**< 1: the worst case max_t weight_t kind_t(output_t) of the
+                                  terms (`combine = worst`, section 5.7), 0: their sum */
 } ro_objective_spec;
 
 /** 1 if the objective has a term of kind k (without terms: its kind is k), else 0. */

@@ -158,6 +158,32 @@ static void print_feasibility(const ro_feasibility *F)
 
 /* Shadow prices of the active bounds and, when asked for, the parameter derivatives
  * (docs/sensitivity.md). */
+
+/* "objective   sum|worst of N terms W*KIND(NAME) + ... = J". */
+static void print_terms(const ro_objective_spec *o, const ro_design_result *r)
+{
+  printf("objective   %s of %d terms", o->worst ? "worst case" : "sum", o->nterm);
+  for (int t = 0; t < o->nterm; t++)
+    printf("%s%g*%s(%s)", t ? " + " : " ", o->term[t].weight, ro_objective_name(o->term[t].kind),
+           o->term[t].output);
+  printf(" = %.10g (collocation)\n", r->objective);
+}
+
+/* Each scenario's QF1 (collocation, CVODES); under the worst case the active one, of
+ * largest weight x QF1 (docs/collocation.md section 5.7). */
+static void print_scenarios(const ro_problem *p, const ro_design_result *r)
+{
+  ro_int act = -1;
+  for (ro_int i = 0; p->objective.worst && i < p->nscen && i < r->nscen; i++)
+    if (p->scen[i].role == RO_ROLE_OBJECTIVE &&
+        (act < 0 || p->scen[i].weight * r->scen[i].qf1 > p->scen[act].weight * r->scen[act].qf1))
+      act = i;
+  for (ro_int i = 0; i < p->nscen && i < r->nscen; i++)
+    printf("scenario    %s (%s, weight %g): QF1 %.10g (collocation), %.10g (CVODES)%s\n",
+           p->scen[i].name, p->scen[i].role == RO_ROLE_OBJECTIVE ? "objective" : "constraint",
+           p->scen[i].weight, r->scen[i].qf1, r->scen[i].qf1_sim, i == act ? ", active (worst case)" : "");
+}
+
 static void print_sensitivity(const ro_problem *p, const ro_design_result *r)
 {
   const ro_sens_result *S = &r->sens;
@@ -193,9 +219,8 @@ void cli_solve_print_report(const ro_problem *p, const ro_design_result *r)
   if (r->hint[0]) printf("hint        %s\n", r->hint);
   print_feasibility(&r->feas);
   const ro_objective_spec *o = &p->objective;
-  if (o->nterm > 0) /* the weighted sum (docs/problem-file.md, "[scenario NAME]") */
-    printf("objective   sum of %d weighted terms %s of %s, ... = %.10g (collocation)\n",
-           o->nterm, ro_objective_name(o->kind), o->output, r->objective);
+  if (o->nterm > 0) /* the weighted sum or worst case (docs/problem-file.md, "[objective]") */
+    print_terms(o, r);
   else
     printf("objective   %s of %s = %.10g (collocation)\n", ro_objective_name(o->kind),
            o->output, r->objective);
@@ -206,6 +231,7 @@ void cli_solve_print_report(const ro_problem *p, const ro_design_result *r)
     printf("QF1         %.10g m/s^2 = mean |a_b| (CVODES, rtol %g); starting curve %.10g\n",
            r->sim_opt.ok ? r->sim_opt.qf1 : NAN, p->verify_rtol,
            r->sim_init.ok ? r->sim_init.qf1 : NAN);
+  print_scenarios(p, r);
   print_mesh(p, r);
   if (r->length_free) /* docs/problem-file.md, "Free length" */
     printf("length      l0 = %.9g m (free in [%g, %g] m; arc %.6g m; length cost %g per m: "

@@ -209,6 +209,7 @@ static ro_status objective_terms(solve_ctx *c, ro_error *err)
                         "with a weighted sum of objective terms (allowed: a fixed length)",
                         c->p->path);
   c->ocp->obj_nterm = o->nterm;
+  c->ocp->obj_worst = o->worst;
   for (int t = 0; t < o->nterm; t++)
     c->ocp->obj_out[t] = ro_ocp_output_index(c->ocp, o->term[t].output),
     c->ocp->obj_weight[t] = o->term[t].weight,

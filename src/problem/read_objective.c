@@ -207,10 +207,29 @@ static ro_status read_bound(ro_pb_reader *rd, const ro_ini_entry *e)
   return RO_OK;
 }
 
+/* [objective] combine = sum | worst (docs/problem-file.md "[objective]"): the worst case
+ * needs two terms or objective scenarios at least. */
+static ro_status read_combine(ro_pb_reader *rd)
+{
+  static const char *const names[] = {"sum", "worst", NULL};
+  ro_objective_spec *o = &rd->p->objective;
+  int k = 0;
+  ro_status st = ro_ini_get_choice(rd->ini, "objective", "combine", 0, 0, names, &k, rd->err);
+  if (st != RO_OK || k == 0) return st;
+  o->worst = 1;
+  if (o->nterm < 2)
+    return ro_ini_error(rd->ini, ro_ini_find(rd->ini, "objective", "combine"), rd->err,
+                        "worst of %d term%s (allowed: with at least 2 terms or objective "
+                        "scenarios; sum otherwise)", o->nterm ? o->nterm : 1,
+                        o->nterm > 1 ? "s" : "");
+  return RO_OK;
+}
+
 ro_status ro_pb_read_objective(ro_pb_reader *rd)
 {
   ro_status st = read_objective(rd);
   if (st == RO_OK) st = scenario_output(rd);
+  if (st == RO_OK) st = read_combine(rd);
   for (ro_int i = 0; st == RO_OK && i < rd->ini->n; i++) {
     const ro_ini_entry *e = &rd->ini->e[i];
     if (strcmp(e->section, "constraints") != 0) continue;

@@ -37,12 +37,16 @@ static void json_scenarios(cJSON *root, const ro_problem *p, const ro_design_res
   }
 }
 
-/* sum_i w_i QF1_i of the objective scenarios' own CVODES runs (the weighted sum). */
+/* sum_i w_i QF1_i of the objective scenarios' own CVODES runs (the weighted sum), or
+ * max_i w_i QF1_i (combine = worst). */
 static double scenarios_sum(const ro_problem *p, const ro_design_result *r)
 {
-  double f = 0.0;
-  for (ro_int i = 0; i < p->nscen && i < r->nscen; i++)
-    if (p->scen[i].role == RO_ROLE_OBJECTIVE) f += p->scen[i].weight * r->scen[i].qf1_sim;
+  double f = p->objective.worst ? -HUGE_VAL : 0.0;
+  for (ro_int i = 0; i < p->nscen && i < r->nscen; i++) {
+    if (p->scen[i].role != RO_ROLE_OBJECTIVE) continue;
+    double j = p->scen[i].weight * r->scen[i].qf1_sim;
+    f = p->objective.worst ? fmax(f, j) : f + j;
+  }
   return r->nscen ? f : NAN;
 }
 

@@ -51,6 +51,8 @@ int ro_colloc_bounds_cb(void *d, double *xl, double *xu, double *gl, double *gu)
     gl[c->row_slack + r] = 0.0, gu[c->row_slack + r] = ro_colloc_term_interp(c, t) ? 0.0 : HUGE_VAL;
   }
   for (ro_int r = 0; r < o->nlinend; r++) gl[c->row_end + r] = o->e_lo[r], gu[c->row_end + r] = o->e_hi[r];
+  if (c->zeta >= 0) xl[c->zeta] = -HUGE_VAL, xu[c->zeta] = HUGE_VAL;
+  for (ro_int r = 0; r < c->n_wc_rows; r++) gl[c->row_wc + r] = -HUGE_VAL, gu[c->row_wc + r] = 0.0;
   return 0;
 }
 
@@ -86,5 +88,7 @@ int ro_colloc_scaling_cb(void *d, double *obj, double *xs, double *gs)
     gs[c->row_slack + r] = 1.0 / o->y_scale[c->tout[t]];
   }
   for (ro_int r = 0; r < o->nlinend; r++) gs[c->row_end + r] = 1.0;
+  if (c->zeta >= 0) xs[c->zeta] = 1.0 / ys; /* zeta and its rows: units of the objective */
+  for (ro_int r = 0; r < c->n_wc_rows; r++) gs[c->row_wc + r] = 1.0 / ys;
   return 0;
 }

@@ -148,6 +148,7 @@ ro_status ro_colloc_create_on_nodes(const ro_ocp *ocp, const ro_mesh_settings *m
   c->sch = ro_scheme_table(ms->scheme);
   c->obj = obj;
   set_terms(c, kind, obj);
+  c->worst = obj >= 0 && ocp->obj_worst;
   c->L = ocp->s1 - ocp->s0;
   c->given = nodes, c->ngiven = nnodes;
   c->hess_central = 1;
@@ -182,7 +183,7 @@ void ro_colloc_free(ro_colloc *c)
   ro_colloc_hess_pattern_free(c);
   if (c->buf) ro_free(c->buf[0].f);
   ro_free(c->buf), ro_free(c->vcache), ro_free(c->wf), ro_free(c->wy), ro_free(c->hwork);
-  ro_free(c->twork);
+  ro_free(c->twork), ro_free(c->wc_ptr), ro_free(c->wc_col), ro_free(c->wc_g);
   ro_free(c);
 }
 

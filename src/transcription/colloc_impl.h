@@ -154,7 +154,14 @@ struct ro_colloc {
   ro_int rest_iv;                 /* interval of a rest piece whose objective is a known
                                      constant (fixed x(s0), no controls, no p): left out of
                                      the interpolant objective, -1 if none */
-  double obj_const;               /* that constant part of the objective */
+  double tconst[RO_OCP_MAX_OBJ_TERMS]; /* that constant part of each term */
+  int worst;                      /* the objective is max_t w_t J_t (worst.c, section 5.7) */
+  ro_int zeta;                    /* its bound variable, -1 without */
+  ro_int row_wc, n_wc_rows;       /* its rows w_t J_t - zeta <= 0, one per term */
+  ro_int *wc_ptr, *wc_col;        /* their columns: row t's in [wc_ptr[t], wc_ptr[t+1]) */
+  double *wc_g;                   /* [nvar] scratch of their gradients */
+  double tfac[RO_OCP_MAX_OBJ_TERMS]; /* Hessian factor of each term: obj_factor, or the
+                                        multiplier of its worst-case row */
 
   /* sparsity helpers */
   mpat dpat[4];                   /* merged alpha*I + beta*fx patterns, by PAT_* type */
@@ -257,6 +264,19 @@ void ro_colloc_interval_y(const ro_colloc *c, const cinterval *I, int t, const d
                           double *y);
 /* Objective recomputed from the outputs in the point buffers (no slacks). */
 double ro_colloc_obj_from_outputs(const ro_colloc *c);
+/* The term of largest w_t J_t from the outputs in the point buffers (the worst case's
+ * active one). */
+int ro_colloc_obj_active(const ro_colloc *c);
+/* w_t J_t of term t at v as the NLP has it (slacks, tau, eta from v; mean_square and
+ * integral from the point buffers, evaluated at v). */
+double ro_colloc_oterm_at(const ro_colloc *c, const double *v, int t);
+/* Add its gradient to g[nvar] (point buffers with Jacobians at v). */
+void ro_colloc_oterm_grad(const ro_colloc *c, const double *v, int t, double *g);
+/* The worst case (worst.c, section 5.7): its rows' columns (setup), their values into
+ * g[ncon] and their Jacobian values from val[*n] on. */
+ro_status ro_colloc_wc_pattern(ro_colloc *c, ro_error *err);
+void ro_colloc_wc_values(ro_colloc *c, const double *v, double *g);
+void ro_colloc_wc_jac(ro_colloc *c, const double *v, double *val, ro_int *n);
 /* Constant part of the interpolant objective: a rest piece with a known state. */
 ro_status ro_colloc_obj_setup(ro_colloc *c, ro_error *err);
 /* Objective and its gradient at v (the points evaluated as needed). */

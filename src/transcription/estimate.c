@@ -106,9 +106,10 @@ static double dwr_term(const ro_colloc *c, const cinterval *I, const est_work *w
 }
 
 /* q_k: the scheme's quadrature on both halves against the interval's, on the local
- * solution (its values at the half-steps' scheme points evaluated there). */
-static int quad_term(ro_colloc *c, const double *v, ro_int k, est_work *w, const double *yc,
-                     double *q)
+ * solution (its values at the half-steps' scheme points evaluated there); in the worst
+ * case each term's weighted by the multiplier of its row (section 5.7). */
+static int quad_term(ro_colloc *c, const double *v, const double *mg, ro_int k, est_work *w,
+                     const double *yc, double *q)
 {
   const cinterval *I = &c->iv[k];
   const int np = c->sch->npts;
@@ -121,7 +122,7 @@ static int quad_term(ro_colloc *c, const double *v, ro_int k, est_work *w, const
   for (int t = 0; t < c->nterm; t++) { /* sum_t w_t (section 5.6); max_abs: none */
     const double *a = yh[0] + t * RO_SCHEME_MAXPTS, *b = yh[1] + t * RO_SCHEME_MAXPTS;
     if (c->tkind[t] == RO_OBJ_MAX_ABS) continue;
-    d += c->tl[t] * (0.5 * (quadrature(c, t, a) + quadrature(c, t, b)) -
+    d += (c->worst ? mg[c->row_wc + t] : 1.0) * c->tl[t] * (0.5 * (quadrature(c, t, a) + quadrature(c, t, b)) -
                      quadrature(c, t, yc + t * RO_SCHEME_MAXPTS));
   }
   *q = I->h * d / (1.0 - ldexp(1.0, -c->sch->order));
@@ -153,7 +154,7 @@ ro_status ro_colloc_estimate(ro_colloc *c, const double *v, const double *mg, do
     const cinterval *I = &c->iv[k];
     double q = 0.0, d = 0.0, e = HUGE_VAL;
     if (k == c->rest_iv || ro_local_solve(c, v, k, &w.L) < 0 || at_coarse(c, v, k, &w, yc) ||
-        quad_term(c, v, k, &w, yc, &q)) {
+        quad_term(c, v, mg, k, &w, yc, &q)) {
       est->nfail += k != c->rest_iv; /* no estimate: the interval is split */
       e = k == c->rest_iv ? 0.0 : HUGE_VAL, q = 0.0;
     } else {

@@ -94,6 +94,7 @@ int ro_colloc_g_cb(void *d, const double *v, int new_x, double *g)
     for (ro_int i = 0; i < o->nx; i++) s += o->E0[r * o->nx + i] * x0[i] + o->E1[r * o->nx + i] * x1[i];
     g[c->row_end + r] = s;
   }
+  ro_colloc_wc_values(c, v, g);
   return 0;
 }
 
@@ -178,5 +179,6 @@ int ro_colloc_jac_cb(void *d, const double *v, int new_x, double *val)
       if (o->E0[r * o->nx + i] != 0.0) val[n++] = o->E0[r * o->nx + i];
       if (o->E1[r * o->nx + i] != 0.0) val[n++] = o->E1[r * o->nx + i];
     }
+  ro_colloc_wc_jac(c, v, val, &n);
   return n == c->nnz_jac ? 0 : -1;
 }

@@ -48,6 +48,10 @@ void ro_colloc_set_slacks(ro_colloc *c, double *v, double rel_margin)
     }
     if (c->ttau[t] >= 0) v[c->ttau[t]] = ymax + mt;
   }
+  double zmax = 0.0; /* the worst case's bound above every term (section 5.7) */
+  for (int t = 0; c->zeta >= 0 && t < c->nterm; t++)
+    zmax = fmax(zmax, ro_colloc_oterm_at(c, v, t) * (1.0 + rel_margin));
+  if (c->zeta >= 0) v[c->zeta] = zmax;
 }
 
 ro_status ro_colloc_guess(ro_colloc *c, const double *p, ro_int n, const double *s,

@@ -196,7 +196,7 @@ static void add_gauss_newton(const ro_colloc *c, ro_int q, double a, double *L)
   for (int term = 0; term < c->nterm; term++) {
     ro_int k = c->tout[term];
     for (ro_int t = hp->gn_start[term]; t < hp->gn_start[term + 1]; t++)
-      L[hp->gn_pos[t]] += a * c->tl[term] * out_grad(c->ocp, B, k, hp->gn_row[t]) *
+      L[hp->gn_pos[t]] += a * c->tfac[term] * c->tl[term] * out_grad(c->ocp, B, k, hp->gn_row[t]) *
                           out_grad(c->ocp, B, k, hp->gn_col[t]);
   }
 }
@@ -238,12 +238,13 @@ static int point_values(const ro_colloc *c, const double *v, ro_int q, double ob
                         hscratch *S)
 {
   const cpoint *P = &c->pt[q];
+  (void)obj_factor; /* in the terms' factors c->tfac (obj_hess.c) */
   memset(S->L, 0, sizeof(double) * (size_t)c->hp.n);
   if (has_weight(c, q)) {
     int r = c->hess_ocp ? ocp_values(c, v, q, S) : diff_values(c, v, q, S);
     if (r) return r;
   }
-  if (c->hp.ngn && P->w > 0) add_gauss_newton(c, q, obj_factor * 2.0 * P->w, S->L);
+  if (c->hp.ngn && P->w > 0) add_gauss_newton(c, q, 2.0 * P->w, S->L);
   return 0;
 }
 

@@ -139,6 +139,7 @@ static void layout_vars(ro_colloc *c)
     if (c->nsv) c->pt[q].sv = v, v += c->nsv; /* one per mean_abs term */
   }
   for (int t = 0; t < c->nterm; t++) c->ttau[t] = c->tkind[t] == RO_OBJ_MAX_ABS ? v++ : -1;
+  c->zeta = c->worst ? v++ : -1; /* the worst case's bound (section 5.7) */
   c->nvar = v;
 }
 
@@ -177,7 +178,9 @@ static ro_status layout_rows(ro_colloc *c, ro_error *err)
   c->n_slack_rows = c->prow * c->nq;
   c->row_end = c->row_slack + c->n_slack_rows;
   c->n_end_rows = o->nlinend;
-  c->ncon = c->row_end + c->n_end_rows;
+  c->row_wc = c->row_end + c->n_end_rows;
+  c->n_wc_rows = c->worst ? c->nterm : 0;
+  c->ncon = c->row_wc + c->n_wc_rows;
   return RO_OK;
 }
 

@@ -17,6 +17,7 @@ ro_sources += files(
   'names.c',
   'obj_hess.c',
   'objective.c',
+  'worst.c',
   'ocp.c',
   'ocp_check.c',
   'pattern.c',

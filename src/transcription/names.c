@@ -43,7 +43,8 @@ static void max_abs_name(const ro_colloc *c, ro_int j, char *buf, size_t len)
       snprintf(buf, len, "max-abs bound tau of term %d", t + 1);
       return;
     }
-  snprintf(buf, len, "variable %d", (int)j);
+  if (j == c->zeta) snprintf(buf, len, "worst-case bound zeta");
+  else snprintf(buf, len, "variable %d", (int)j);
 }
 
 void ro_colloc_var_name(const ro_colloc *c, ro_int j, char *buf, size_t len)
@@ -84,8 +85,10 @@ void ro_colloc_con_name(const ro_colloc *c, ro_int i, char *buf, size_t len)
     int r, t = ro_colloc_obj_row_term(c, i, &r);
     snprintf(buf, len, "objective row %d of term %d at s = %.6g m", r + 1, t + 1,
              c->pt[c->qpt[(i - c->row_slack) / c->prow]].s);
-  } else if (i >= c->row_end && i < c->ncon)
+  } else if (i >= c->row_end && i < c->row_wc)
     snprintf(buf, len, "endpoint condition %d", (int)(i - c->row_end) + 1);
+  else if (i >= c->row_wc && i < c->ncon)
+    snprintf(buf, len, "worst-case row of term %d", (int)(i - c->row_wc) + 1);
   else snprintf(buf, len, "row %d (none)", (int)i);
 }
 

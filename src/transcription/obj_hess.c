@@ -15,14 +15,16 @@
 void ro_colloc_obj_weights(ro_colloc *c, double obj_factor, const double *lam)
 {
   const ro_int ny = c->ocp->ny;
+  for (int t = 0; t < c->nterm; t++) /* the worst case: its rows' multipliers (5.7) */
+    c->tfac[t] = c->worst ? lam[c->row_wc + t] : obj_factor;
   for (ro_int m = 0; m < c->nq; m++)
     for (int t = 0; t < c->nterm; t++) {
       ro_int q = c->qpt[m];
       double *w = &c->wy[q * ny + c->tout[t]], y = c->buf[q].y[c->tout[t]];
       for (int r = 0; r < c->trows[t]; r++)
         *w += ro_colloc_obj_row_sign(c, t, r) * lam[ro_colloc_obj_row(c, m, t, r)];
-      if (c->tkind[t] == RO_OBJ_MEAN_SQUARE) *w += obj_factor * 2.0 * c->tl[t] * c->pt[q].w * y;
-      if (c->tkind[t] == RO_OBJ_INTEGRAL) *w += obj_factor * c->tl[t] * c->pt[q].w;
+      if (c->tkind[t] == RO_OBJ_MEAN_SQUARE) *w += c->tfac[t] * 2.0 * c->tl[t] * c->pt[q].w * y;
+      if (c->tkind[t] == RO_OBJ_INTEGRAL) *w += c->tfac[t] * c->tl[t] * c->pt[q].w;
     }
 }
 
@@ -51,6 +53,7 @@ ro_int ro_colloc_obj_hess_walk(ro_colloc *c, ro_int n)
 void ro_colloc_obj_hess(ro_colloc *c, const double *v, double obj_factor, double *val)
 {
   const int np = c->sch->npts;
+  (void)obj_factor; /* in the terms' factors c->tfac (ro_colloc_obj_weights) */
   if (!c->interp) return;
   ro_int nd = c->nq * c->nsv;
   double *diag = val + c->hess_obj, *off = diag + nd;
@@ -60,7 +63,7 @@ void ro_colloc_obj_hess(ro_colloc *c, const double *v, double obj_factor, double
   for (int t = 0; t < c->nterm; t++)
     for (ro_int k = 0; ro_colloc_term_interp(c, t) && k < c->nint; k++) {
       const cinterval *I = &c->iv[k];
-      double w = k == c->rest_iv ? 0.0 : obj_factor * c->tl[t] * I->h; /* constant */
+      double w = k == c->rest_iv ? 0.0 : c->tfac[t] * c->tl[t] * I->h; /* constant */
       ro_colloc_interval_y(c, I, t, v, y);
       ro_poly_huber_integral(c->lagM, np, y, c->tband[t], NULL, H);
       for (int j = 0; j < np; j++) diag[c->pt[I->pt[j]].sv + c->tsv[t] - sv0] += w * H[j * np + j];

@@ -110,7 +110,8 @@ static int rest_constant(const ro_colloc *c)
 ro_status ro_colloc_obj_setup(ro_colloc *c, ro_error *err)
 {
   const ro_ocp *o = c->ocp;
-  c->rest_iv = -1, c->obj_const = 0.0;
+  c->rest_iv = -1;
+  memset(c->tconst, 0, sizeof c->tconst);
   if (!rest_constant(c)) return RO_OK;
   const cinterval *I = &c->iv[0];
   double y[RO_SCHEME_MAXPTS], *p = ro_calloc((size_t)o->np + 1, sizeof(double));
@@ -127,32 +128,32 @@ ro_status ro_colloc_obj_setup(ro_colloc *c, ro_error *err)
   for (int t = 0; t < c->nterm; t++) {
     if (!ro_colloc_term_interp(c, t)) continue;
     ro_colloc_interval_y(c, I, t, NULL, y);
-    c->obj_const += c->tl[t] * I->h * ro_poly_abs_integral(c->lagM, c->sch->npts, y, NULL, NULL);
+    c->tconst[t] = c->tl[t] * I->h * ro_poly_abs_integral(c->lagM, c->sch->npts, y, NULL, NULL);
   }
   return RO_OK;
 }
 
-/* The mean_abs terms by the interpolant: w_t (1/L) sum_k h_k int |p_k| (section 5.2),
- * from eta (v) with the Huber band of the NLP (section 5.3), or exactly from the outputs
- * (v NULL); gradient into g[eta] when g is not NULL. */
-static double interp_objective(const ro_colloc *c, const double *v, double *g)
+/* A mean_abs term by the interpolant: w_t (1/L) sum_k h_k int |p_k| (section 5.2), from
+ * eta (v) with the Huber band of the NLP (section 5.3), or exactly from the outputs (v
+ * NULL); gradient added to g[eta] when g is not NULL. */
+static double interp_term(const ro_colloc *c, int t, const double *v, double *g)
 {
   const int n = c->sch->npts;
-  double f = c->obj_const, y[RO_SCHEME_MAXPTS], gr[RO_SCHEME_MAXPTS];
-  for (int t = 0; t < c->nterm; t++)
-    for (ro_int k = c->rest_iv + 1; ro_colloc_term_interp(c, t) && k < c->nint; k++) {
-      const cinterval *I = &c->iv[k];
-      double w = c->tl[t] * I->h;
-      ro_colloc_interval_y(c, I, t, v, y);
-      f += w * ro_poly_huber_integral(c->lagM, n, y, v ? c->tband[t] : 0.0, g ? gr : NULL, NULL);
-      for (int j = 0; g && j < n; j++) g[c->pt[I->pt[j]].sv + c->tsv[t]] += w * gr[j];
-    }
+  double f = c->tconst[t], y[RO_SCHEME_MAXPTS], gr[RO_SCHEME_MAXPTS];
+  for (ro_int k = c->rest_iv + 1; k < c->nint; k++) {
+    const cinterval *I = &c->iv[k];
+    double w = c->tl[t] * I->h;
+    ro_colloc_interval_y(c, I, t, v, y);
+    f += w * ro_poly_huber_integral(c->lagM, n, y, v ? c->tband[t] : 0.0, g ? gr : NULL, NULL);
+    for (int j = 0; g && j < n; j++) g[c->pt[I->pt[j]].sv + c->tsv[t]] += w * gr[j];
+  }
   return f;
 }
 
-/* w_t J_t of a term not by the interpolant, from the outputs in the point buffers. */
+/* w_t J_t of term t from the outputs in the point buffers (no slacks). */
 static double term_from_outputs(const ro_colloc *c, int t)
 {
+  if (ro_colloc_term_interp(c, t)) return interp_term(c, t, NULL, NULL);
   double f = 0.0;
   for (ro_int m = 0; m < c->nq; m++) {
     ro_int q = c->qpt[m];
@@ -167,12 +168,20 @@ static double term_from_outputs(const ro_colloc *c, int t)
   return f;
 }
 
+int ro_colloc_obj_active(const ro_colloc *c)
+{
+  int a = 0;
+  for (int t = 1; t < c->nterm; t++)
+    if (term_from_outputs(c, t) > term_from_outputs(c, a)) a = t;
+  return a;
+}
+
 double ro_colloc_obj_from_outputs(const ro_colloc *c)
 {
   if (c->obj < 0) return 0.0;
-  double f = c->interp ? interp_objective(c, NULL, NULL) : 0.0;
-  for (int t = 0; t < c->nterm; t++)
-    if (!ro_colloc_term_interp(c, t)) f += term_from_outputs(c, t);
+  if (c->worst) return term_from_outputs(c, ro_colloc_obj_active(c)); /* section 5.7 */
+  double f = 0.0;
+  for (int t = 0; t < c->nterm; t++) f += term_from_outputs(c, t);
   return f;
 }
 
@@ -184,20 +193,28 @@ static int needs_outputs(const ro_colloc *c)
   return 0;
 }
 
-/* The running part of the objective, sum_t w_t J_t: taus, slacks and eta from v, the
- * other kinds from the outputs. */
+double ro_colloc_oterm_at(const ro_colloc *c, const double *v, int t)
+{
+  double f = 0.0;
+  if (ro_colloc_term_interp(c, t)) return interp_term(c, t, v, NULL);
+  if (c->ttau[t] >= 0) return c->tw[t] * v[c->ttau[t]];
+  if (c->tsv[t] < 0) return term_from_outputs(c, t);
+  for (ro_int m = 0; m < c->nq; m++)
+    f += c->tl[t] * c->pt[c->qpt[m]].w * v[c->pt[c->qpt[m]].sv + c->tsv[t]];
+  return f;
+}
+
+/* The running part of the objective: sum_t w_t J_t (taus, slacks and eta from v, the
+ * other kinds from the outputs), or the worst case's bound zeta. */
 static int running_value(ro_colloc *c, const double *v, double *f)
 {
-  *f = c->interp ? interp_objective(c, v, NULL) : 0.0;
-  if (needs_outputs(c) && ro_colloc_eval_points(c, v, 0)) return 1;
-  for (int t = 0; t < c->nterm; t++) {
-    if (ro_colloc_term_interp(c, t)) continue;
-    if (c->ttau[t] >= 0) *f += c->tw[t] * v[c->ttau[t]];
-    else if (c->tsv[t] >= 0)
-      for (ro_int m = 0; m < c->nq; m++)
-        *f += c->tl[t] * c->pt[c->qpt[m]].w * v[c->pt[c->qpt[m]].sv + c->tsv[t]];
-    else *f += term_from_outputs(c, t);
+  *f = 0.0;
+  if (c->worst) {
+    *f = v[c->zeta];
+    return 0;
   }
+  if (needs_outputs(c) && ro_colloc_eval_points(c, v, 0)) return 1;
+  for (int t = 0; t < c->nterm; t++) *f += ro_colloc_oterm_at(c, v, t);
   return 0;
 }
 
@@ -221,22 +238,31 @@ static void add_output_grad(const ro_colloc *c, ro_int q, ro_int k, double a, do
   }
 }
 
+void ro_colloc_oterm_grad(const ro_colloc *c, const double *v, int t, double *g)
+{
+  if (ro_colloc_term_interp(c, t)) {
+    interp_term(c, t, v, g);
+    return;
+  }
+  if (c->ttau[t] >= 0) g[c->ttau[t]] += c->tw[t];
+  for (ro_int m = 0; c->ttau[t] < 0 && m < c->nq; m++) {
+    ro_int q = c->qpt[m];
+    double w = c->tl[t] * c->pt[q].w, y = c->buf[q].y[c->tout[t]];
+    if (c->tsv[t] >= 0) g[c->pt[q].sv + c->tsv[t]] += w;
+    else add_output_grad(c, q, c->tout[t], w * (c->tkind[t] == RO_OBJ_MEAN_SQUARE ? 2.0 * y : 1.0), g);
+  }
+}
+
 /* Its gradient into g[nvar] (zeroed first). */
 static int running_grad(ro_colloc *c, const double *v, double *g)
 {
   memset(g, 0, sizeof(double) * (size_t)c->nvar);
-  if (c->interp) interp_objective(c, v, g);
-  if (needs_outputs(c) && ro_colloc_eval_points(c, v, 1)) return 1;
-  for (int t = 0; t < c->nterm; t++) {
-    if (ro_colloc_term_interp(c, t)) continue;
-    if (c->ttau[t] >= 0) g[c->ttau[t]] = c->tw[t];
-    for (ro_int m = 0; c->ttau[t] < 0 && m < c->nq; m++) {
-      ro_int q = c->qpt[m];
-      double w = c->tl[t] * c->pt[q].w, y = c->buf[q].y[c->tout[t]];
-      if (c->tsv[t] >= 0) g[c->pt[q].sv + c->tsv[t]] = w;
-      else add_output_grad(c, q, c->tout[t], w * (c->tkind[t] == RO_OBJ_MEAN_SQUARE ? 2.0 * y : 1.0), g);
-    }
+  if (c->worst) {
+    g[c->zeta] = 1.0;
+    return 0;
   }
+  if (needs_outputs(c) && ro_colloc_eval_points(c, v, 1)) return 1;
+  for (int t = 0; t < c->nterm; t++) ro_colloc_oterm_grad(c, v, t, g);
   return 0;
 }
 

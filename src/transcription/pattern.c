@@ -119,6 +119,8 @@ static void jac_rest(ro_colloc *c, ro_int *n)
       if (o->E0[r * o->nx + i] != 0.0) put(c, n, c->row_end + r, c->node_slot[0] + i);
       if (o->E1[r * o->nx + i] != 0.0) put(c, n, c->row_end + r, c->node_slot[c->nnode - 1] + i);
     }
+  for (int t = 0; t < c->n_wc_rows; t++) /* the worst case's rows (worst.c) */
+    for (ro_int e = c->wc_ptr[t]; e < c->wc_ptr[t + 1]; e++) put(c, n, c->row_wc + t, c->wc_col[e]);
 }
 
 /* NLP variable of entry a of a point's V = (x, u, p); parameters come first in v. */
@@ -286,6 +288,8 @@ ro_status ro_colloc_patterns(ro_colloc *c, ro_error *err)
   ok = ok && build_csr(&c->yx_rows, o->pat_yx) && build_csr(&c->yu_rows, o->pat_yu) &&
        build_csr(&c->yp_rows, o->pat_yp);
   if (!ok) return ro_error_set(err, RO_ERR_NOMEM, "collocation: out of memory (patterns)");
+  ro_status st = ro_colloc_wc_pattern(c, err); /* the worst case's rows (worst.c) */
+  if (st != RO_OK) return st;
   ro_int n = 0;
   jac_defects(c, &n);
   jac_rest(c, &n);

@@ -148,18 +148,26 @@ static void path_mults(const ro_colloc *c0, const double *mg0, ro_colloc *c1, do
   }
 }
 
-/* Objective rows: eta rows exactly, slack rows on the active side. */
-static int obj_mults(ro_colloc *c1, const double *v1, double *mg1, double *g)
+/* Objective rows: eta rows exactly, slack rows on the active side, each term's scaled
+ * by its worst-case row's multiplier (from's, or an equal share; section 5.7). */
+static void obj_mults(const ro_colloc *c0, const double *mg0, ro_colloc *c1, const double *v1,
+                      double *mg1, double *g)
 {
-  if (c1->interp && ro_colloc_obj_grad(c1, v1, g)) return 1;
-  for (ro_int m = 0; c1->n_slack_rows && m < c1->nq; m++)
-    for (int t = 0; t < c1->nterm; t++) {
+  for (int t = 0; t < c1->nterm; t++) {
+    double lam = 1.0;
+    if (c1->worst) {
+      lam = c0->worst && c0->nterm == c1->nterm ? mg0[c0->row_wc + t] : 1.0 / c1->nterm;
+      mg1[c1->row_wc + t] = lam;
+    }
+    int interp = ro_colloc_term_interp(c1, t);
+    if (interp) memset(g, 0, sizeof(double) * (size_t)c1->nvar), ro_colloc_oterm_grad(c1, v1, t, g);
+    for (ro_int m = 0; c1->trows[t] && m < c1->nq; m++) {
       ro_int q = c1->qpt[m], row = ro_colloc_obj_row(c1, m, t, 0);
       double y = c1->buf[q].y[c1->tout[t]];
-      if (ro_colloc_term_interp(c1, t)) mg1[row] = -g[c1->pt[q].sv + c1->tsv[t]];
-      else if (c1->tsv[t] >= 0) mg1[row + (y < 0)] = -c1->tl[t] * c1->pt[q].w;
+      if (interp) mg1[row] = -lam * g[c1->pt[q].sv + c1->tsv[t]];
+      else if (c1->tsv[t] >= 0) mg1[row + (y < 0)] = -lam * c1->tl[t] * c1->pt[q].w;
     }
-  return 0;
+  }
 }
 
 /* Multiplier on the central path mu / gap for a quantity x in [lo, hi] (Ipopt's sign:
@@ -210,7 +218,7 @@ ro_status ro_colloc_warm_start(ro_colloc *from, const double *v0, const double *
     path_mults(from, mg0, to, mg);
     for (ro_int r = 0; r < to->n_end_rows && r < from->n_end_rows; r++)
       mg[to->row_end + r] = mg0[from->row_end + r];
-    bad = obj_mults(to, v, mg, w);
+    obj_mults(from, mg0, to, v, mg, w);
   }
   if (!bad) central_path(to, v, mu, mg, ml, mu1, w);
   ro_free(w);

@@ -21,8 +21,11 @@ static double term_value(const ro_sim_result *r, ro_objective_kind kind, const c
 double ro_sim_objective(const ro_sim_result *r, const ro_objective_spec *obj)
 {
   if (obj->nterm == 0) return term_value(r, obj->kind, obj->output);
-  double f = 0.0; /* the weighted sum, as the transcription's (docs/collocation.md 5.6) */
-  for (int t = 0; t < obj->nterm; t++)
-    f += obj->term[t].weight * term_value(r, obj->term[t].kind, obj->term[t].output);
+  double f = 0.0; /* the weighted sum or the worst case, as the transcription's
+                   * (docs/collocation.md 5.6, 5.7) */
+  for (int t = 0; t < obj->nterm; t++) {
+    double j = obj->term[t].weight * term_value(r, obj->term[t].kind, obj->term[t].output);
+    f = obj->worst ? (t == 0 || j > f || isnan(j) ? j : f) : f + j;
+  }
   return f;
 }
