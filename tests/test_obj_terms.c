@@ -381,7 +381,7 @@ done:
 /* tests/data/scenarios-speeds.ini into a temporary file path[32], its parameters path
  * made absolute; scenario `single` (0 slow, 1 fast; -1 none) given role = constraint and
  * the combine line dropped (the other's single optimum); 0 on success. */
-static int speeds_text(int single, char *path)
+static int speeds_text(int single, const char *extra, char *path)
 {
   snprintf(path, 32, "/tmp/ro_obj_terms_XXXXXX");
   int fd = mkstemp(path), role = 0;
@@ -394,7 +394,7 @@ static int speeds_text(int single, char *path)
     else if (strncmp(line, "role", 4) == 0)
       fprintf(out, "role = %s\n", role++ == single ? "constraint" : "objective");
     else if (single < 0 || strncmp(line, "combine", 7)) fputs(line, out);
-  if (out) fclose(out);
+  if (out) fputs(extra, out), fclose(out);
   if (in) fclose(in);
   return in && out ? 0 : -1;
 }
@@ -406,7 +406,7 @@ static ro_status speeds_solve(int single, ro_design_result *r, ro_error *err)
   char path[32];
   ro_problem p;
   memset(r, 0, sizeof *r);
-  if (speeds_text(single, path)) return RO_ERR_IO;
+  if (speeds_text(single, "", path)) return RO_ERR_IO;
   ro_status st = ro_problem_load(path, &p, err);
   unlink(path);
   if (st != RO_OK) return st;
@@ -455,6 +455,42 @@ done1:
   ro_design_result_clear(&own[1]);
 done0:
   ro_design_result_clear(&own[0]);
+}
+
+/* `railopt solve` of scenarios-speeds (trapezoidal, h 4 m, mesh_tol 0): the text report
+ * marks one scenario active, the one of largest w_i QF1_i; --json "qf1" is the worst
+ * case's objective = max_i w_i qf1_i (1e-3: both active) and "qf1_simulated" max_i w_i
+ * qf1_simulated_i. */
+static void test_worst_report(void)
+{
+  char path[32], out[64], *so = NULL, *se = NULL, *to = NULL, *te = NULL;
+  CU_ASSERT_EQUAL_FATAL(speeds_text(-1, "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\n"
+                                    "h_max = 4\nh_min = 4\n", path), 0);
+  snprintf(out, sizeof out, "%s_out", path);
+  const char *args[] = {"solve", path, "--json", "--quiet", "-o", out, NULL};
+  const char *text[] = {"solve", path, "--quiet", "-o", out, NULL};
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 0);
+  CU_ASSERT_EQUAL(pk_run(text, &to, &te), 0);
+  cJSON *j = so ? cJSON_Parse(so) : NULL, *a = j ? cJSON_GetObjectItem(j, "scenarios") : NULL;
+  TK_ASSERT_OR(a && cJSON_GetArraySize(a) == 2 && to, done);
+  double q = cJSON_GetObjectItem(j, "qf1")->valuedouble, w[2] = {1.36, 1.0}, m = 0.0, ms = 0.0;
+  for (int i = 0; i < 2; i++) {
+    const cJSON *c = cJSON_GetArrayItem(a, i);
+    m = fmax(m, w[i] * cJSON_GetObjectItem(c, "qf1")->valuedouble);
+    ms = fmax(ms, w[i] * cJSON_GetObjectItem(c, "qf1_simulated")->valuedouble);
+  }
+  const char *act = strstr(to, "active (worst case)");
+  printf("\n    qf1 %.10g, max_i w_i qf1_i %.10g; qf1_simulated %.10g = %.10g; %.19s ", q, m,
+         cJSON_GetObjectItem(j, "qf1_simulated")->valuedouble, ms, act ? act : "no active");
+  CU_ASSERT(act && !strstr(act + 1, "active (worst case)")); /* exactly one */
+  CU_ASSERT(strstr(to, "objective   worst case of 2 terms 1.36*mean_abs(slow.a_b) + 1*mean_abs(fast.a_b)") != NULL);
+  CU_ASSERT(fabs(q - m) <= 1e-3 * m);
+  CU_ASSERT_EQUAL(cJSON_GetObjectItem(j, "qf1_simulated")->valuedouble, ms);
+done:
+  cJSON_Delete(j);
+  free(so), free(se), free(to), free(te);
+  unlink(path);
+  pk_rmtree(out);
 }
 
 /* Two identical objective scenarios of weight 0.5 under combine = worst
@@ -538,6 +574,7 @@ int main(int argc, char **argv)
       {"--json of two objective scenarios: the combined qf1", test_json},
       {"worst case of two speeds: between the single optima", test_worst_speeds},
       {"worst case of two identical scenarios: the single optimum", test_worst_identical},
+      {"worst case: text report and --json", test_worst_report},
       CU_TEST_INFO_NULL};
   CU_SuiteInfo fast_suites[] = {{"obj_terms", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_main(argc, argv, fast_suites, NULL);
