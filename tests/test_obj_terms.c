@@ -62,6 +62,26 @@ static double objective_at(const char *name, ro_scheme sc, ro_objective_kind kin
   return f;
 }
 
+/* The derivative checker on c's NLP at v (Jacobian and exact Hessian: worst <= 1e-6,
+ * nothing outside the patterns) and its objective f = want to 1e-12 (not with a terminal
+ * cost: phi(x(s1), p) is no term, added once); frees v, c and o. */
+static void check_point(ro_colloc *c, ro_ocp *o, double *v, const char *label, double f,
+                        double want)
+{
+  ro_deriv_check chk;
+  ro_error err;
+  CU_ASSERT_EQUAL(ro_nlp_check_derivatives_tol(ro_colloc_nlp(c), v, NULL, 0.0, 1e-9, &chk, &err), RO_OK);
+  printf("\n    %s: J %.6g = %.6g; jac worst %.1e, hess worst %.1e (%d), %d+%d outside ", label,
+         f, want, chk.jac_worst, chk.hess_worst, (int)chk.hess_checked, (int)chk.jac_missing,
+         (int)chk.hess_missing);
+  if (!o->terminal) CU_ASSERT(fabs(f - want) <= 1e-12 * fmax(1.0, fabs(f)));
+  CU_ASSERT(chk.jac_worst <= 1e-6 && chk.hess_worst <= 1e-6);
+  CU_ASSERT(chk.jac_missing == 0 && chk.hess_missing == 0);
+  free(v);
+  ro_colloc_free(c);
+  ro_ocp_free(o);
+}
+
 /* Every validation problem with a state-dependent objective output, kinds integral and
  * mean_abs (slacks with the trapezoidal rule, the interpolant with Hermite-Simpson): two
  * terms of weights 0.7 and 1.3 on the same output give 2 x the plain objective at a
@@ -92,21 +112,79 @@ static void test_terms_derivatives(void)
       /* parameters, states and controls come first, then one slack per point and term */
       double f1 = objective_at(names[k], schemes[i], kinds[i], 0, v, 
                               c->pt[c->qpt[0]].sv >= 0 ? c->pt[c->qpt[0]].sv : c->nvar);
-      ro_deriv_check chk;
-      ro_error err;
-      CU_ASSERT_EQUAL(ro_nlp_check_derivatives_tol(nlp, v, NULL, 0.0, 1e-9, &chk, &err), RO_OK);
-      printf("\n    %s %s %s: J %.6g = 2 x %.6g; jac worst %.1e, hess worst %.1e (%d), %d+%d outside ",
-             names[k], ro_objective_name(kinds[i]), ro_scheme_name(schemes[i]), f2, f1,
-             chk.jac_worst, chk.hess_worst, (int)chk.hess_checked, (int)chk.jac_missing,
-             (int)chk.hess_missing);
-      if (!o->terminal) /* phi(x(s1), p) is no term: added once */
-        CU_ASSERT(fabs(f2 - 2.0 * f1) <= 1e-12 * fmax(1.0, fabs(f2)));
-      CU_ASSERT(chk.jac_worst <= 1e-6 && chk.hess_worst <= 1e-6);
-      CU_ASSERT(chk.jac_missing == 0 && chk.hess_missing == 0);
+      char label[96];
+      snprintf(label, sizeof label, "%s %s %s", names[k], ro_objective_name(kinds[i]),
+               ro_scheme_name(schemes[i]));
+      check_point(c, o, v, label, f2, 2.0 * f1);
       checked++;
-      free(v);
-      ro_colloc_free(c);
-      ro_ocp_free(o);
+    }
+  CU_ASSERT(checked >= 3);
+}
+
+/* The four kinds as four terms on the objective output of validation problem name. */
+static const ro_objective_kind mix_kind[4] = {RO_OBJ_MEAN_ABS, RO_OBJ_MEAN_SQUARE, RO_OBJ_MAX_ABS,
+                                              RO_OBJ_INTEGRAL};
+static const double mix_w[4] = {0.7, 1.3, 0.4, 0.9};
+
+static ro_colloc *mixed_colloc(const char *name, ro_scheme sc, int worst, ro_ocp **o)
+{
+  ro_benchmark b;
+  ro_error err;
+  ro_colloc *c = NULL;
+  if (ro_benchmark_create(name, o, &b, &err) != RO_OK) return NULL;
+  if (b.obj_output < 0 || (*o)->linear_p[b.obj_output]) return NULL;
+  (*o)->obj_nterm = 4;
+  for (int t = 0; t < 4; t++)
+    (*o)->obj_out[t] = b.obj_output, (*o)->obj_weight[t] = mix_w[t],
+    (*o)->obj_kind[t] = (int)mix_kind[t] + 1;
+  (*o)->obj_worst = worst;
+  ro_mesh_settings ms = ro_mesh_settings_default();
+  ms.scheme = sc, ms.h_max = ms.h_min = ((*o)->s1 - (*o)->s0) / 8;
+  if (ro_colloc_create(*o, &ms, RO_OBJ_MEAN_ABS, b.obj_output, &c, &err) != RO_OK) printf("%s\n", err.msg);
+  else ro_colloc_set_abs_band(c, 0.05);
+  return c;
+}
+
+/* Mixed kinds (section 5.6): on every validation problem with a state-dependent
+ * objective output, 0.7 mean_abs + 1.3 mean_square + 0.4 max_abs + 0.9 integral of it
+ * (slacks with the trapezoidal rule, the interpolant with Hermite-Simpson) equals the
+ * same sum of the four plain objectives at a random point (1e-12), and the derivative
+ * checker passes on its Jacobian and exact Hessian; their worst case (section 5.7, zeta
+ * set from the terms) is the largest of the four, its derivatives checked the same way
+ * (the multipliers of the worst-case rows random, as every row's). */
+static void test_mixed_derivatives(void)
+{
+  const char *const *names = ro_benchmark_names();
+  const ro_scheme schemes[2] = {RO_SCHEME_TRAPEZOIDAL, RO_SCHEME_HERMITE_SIMPSON};
+  int checked = 0;
+  tk_seed(1);
+  for (int k = 0; names[k]; k++)
+    for (int i = 0; i < 4; i++) {
+      ro_ocp *o = NULL;
+      int worst = i >= 2;
+      ro_colloc *c = mixed_colloc(names[k], schemes[i % 2], worst, &o);
+      if (!c) {
+        ro_ocp_free(o);
+        continue;
+      }
+      const ro_nlp *nlp = ro_colloc_nlp(c);
+      double *v = calloc((size_t)nlp->n, sizeof(double)), f, sum = 0.0, wmax = -HUGE_VAL;
+      for (ro_int j = 0; j < nlp->n; j++) v[j] = tk_rand(-0.5, 0.5);
+      ro_colloc_eval_points(c, v, 0);
+      ro_colloc_set_slacks(c, v, 0.0);
+      nlp->eval_f(nlp->data, v, 1, &f);
+      ro_int prefix = o->np + c->nslot * o->nx + c->npt * o->nu; /* p, states, controls */
+      for (int t = 0; t < 4; t++) {
+        double j = mix_w[t] * objective_at(names[k], schemes[i % 2], mix_kind[t], 0, v, prefix);
+        sum += j, wmax = fmax(wmax, j);
+      }
+      if (worst) sum = wmax;
+      char label[96];
+      snprintf(label, sizeof label, "%s %s %s", names[k], ro_scheme_name(schemes[i % 2]),
+               worst ? "worst" : "sum");
+      if (worst) CU_ASSERT(c->zeta >= 0 && c->n_wc_rows == 4);
+      check_point(c, o, v, label, f, sum);
+      checked++;
     }
   CU_ASSERT(checked >= 3);
 }
@@ -142,7 +220,7 @@ static void test_weight_two(void)
     two = one;
     two.objective.nterm = 1;
     snprintf(two.objective.term[0].output, RO_NAME_LEN, "a_b");
-    two.objective.term[0].weight = 2.0;
+    two.objective.term[0].weight = 2.0, two.objective.term[0].kind = RO_OBJ_MEAN_ABS;
     coarse(&one, sc[k]), coarse(&two, sc[k]);
     TK_ASSERT_OR(ro_design_solve(&one, NULL, NULL, NULL, &r1, &err) == RO_OK, done);
     TK_ASSERT_OR(ro_design_solve(&two, NULL, NULL, NULL, &r2, &err) == RO_OK, done);
@@ -154,6 +232,54 @@ static void test_weight_two(void)
     CU_ASSERT(fabs(r2.objective - 2.0 * r1.objective) <= 1e-8 * r2.objective);
     CU_ASSERT(fabs(r2.objective_sim - 2.0 * r1.objective_sim) <= 1e-6 * r2.objective_sim);
   done:
+    ro_design_result_clear(&r1);
+    ro_design_result_clear(&r2);
+  }
+}
+
+/* terms = a*mean_abs(a_b) + b*mean_square(a_b) into p's objective. */
+static void abs_square(ro_problem *p, double a, double b)
+{
+  p->objective.nterm = 2;
+  for (int t = 0; t < 2; t++) snprintf(p->objective.term[t].output, RO_NAME_LEN, "a_b");
+  p->objective.term[0].kind = RO_OBJ_MEAN_ABS, p->objective.term[0].weight = a;
+  p->objective.term[1].kind = RO_OBJ_MEAN_SQUARE, p->objective.term[1].weight = b;
+}
+
+/* case02-short, mean_abs(a_b) + 10 mean_square(a_b) (the second about a fifth of the
+ * first) against twice it, slacks (trapezoidal) and the interpolant (Radau IIA), h 4 m:
+ * the same curve (1e-6) and twice the objective (NLP 1e-8, CVODES 1e-6); the collocation
+ * objective agrees with the CVODES sum of the same terms as QF1 alone does (its
+ * relative difference at most 2 x QF1's + 1e-6). */
+static void test_mixed_case(void)
+{
+  const ro_scheme sc[2] = {RO_SCHEME_TRAPEZOIDAL, RO_SCHEME_RADAU3};
+  for (int k = 0; k < 2; k++) {
+    ro_problem qf1, one, two;
+    ro_error err;
+    ro_design_result r0, r1, r2;
+    memset(&r0, 0, sizeof r0), memset(&r1, 0, sizeof r1), memset(&r2, 0, sizeof r2);
+    CU_ASSERT_EQUAL_FATAL(ro_problem_load(tk_path("tests/data/case02-short.ini"), &qf1, &err), RO_OK);
+    one = two = qf1;
+    abs_square(&one, 1.0, 10.0), abs_square(&two, 2.0, 20.0);
+    coarse(&qf1, sc[k]), coarse(&one, sc[k]), coarse(&two, sc[k]);
+    TK_ASSERT_OR(ro_design_solve(&qf1, NULL, NULL, NULL, &r0, &err) == RO_OK, done);
+    TK_ASSERT_OR(ro_design_solve(&one, NULL, NULL, NULL, &r1, &err) == RO_OK, done);
+    TK_ASSERT_OR(ro_design_solve(&two, NULL, NULL, NULL, &r2, &err) == RO_OK, done);
+    double d0 = fabs(r0.objective - r0.objective_sim) / r0.objective_sim;
+    double d1 = fabs(r1.objective - r1.objective_sim) / r1.objective_sim;
+    printf("\n    %s: QF1 %.10g (CVODES %.10g, %.1e); sum %.10g (%d it, CVODES %.10g, %.1e), "
+           "2 x: %.10g (%d it, CVODES %.10g); max |dA| %.1e ", ro_scheme_name(sc[k]),
+           r0.objective, r0.objective_sim, d0, r1.objective, r1.info.iterations,
+           r1.objective_sim, d1, r2.objective, r2.info.iterations, r2.objective_sim, max_dA(&r1, &r2));
+    CU_ASSERT(r0.converged && r1.converged && r2.converged);
+    CU_ASSERT(max_dA(&r1, &r2) <= 1e-6);
+    CU_ASSERT(fabs(r2.objective - 2.0 * r1.objective) <= 1e-8 * r2.objective);
+    CU_ASSERT(fabs(r2.objective_sim - 2.0 * r1.objective_sim) <= 1e-6 * r2.objective_sim);
+    CU_ASSERT(r1.objective > 1.1 * r0.objective); /* the square term counts */
+    CU_ASSERT(d1 <= 2.0 * d0 + 1e-6);
+  done:
+    ro_design_result_clear(&r0);
     ro_design_result_clear(&r1);
     ro_design_result_clear(&r2);
   }
@@ -252,6 +378,147 @@ done:
   pk_rmtree(out);
 }
 
+/* tests/data/scenarios-worst.ini into a temporary file path[32], its parameters path
+ * made absolute; scenario `single` (0 slow, 1 fast; -1 none) given role = constraint and
+ * the combine line dropped (the other's single optimum); 0 on success. */
+static int speeds_text(int single, const char *extra, char *path)
+{
+  snprintf(path, 32, "/tmp/ro_obj_terms_XXXXXX");
+  int fd = mkstemp(path), role = 0;
+  if (fd < 0) return -1;
+  FILE *in = fopen(tk_path("tests/data/scenarios-worst.ini"), "r"), *out = fdopen(fd, "w");
+  char line[512], abs[PATH_MAX];
+  while (in && out && fgets(line, sizeof line, in))
+    if (strncmp(line, "parameters", 10) == 0)
+      fprintf(out, "parameters = %s\n", realpath(tk_path("problems/vehicles/wagon2.ini"), abs) ? abs : "?");
+    else if (strncmp(line, "role", 4) == 0)
+      fprintf(out, "role = %s\n", role++ == single ? "constraint" : "objective");
+    else if (single < 0 || strncmp(line, "combine", 7)) fputs(line, out);
+  if (out) fputs(extra, out), fclose(out);
+  if (in) fclose(in);
+  return in && out ? 0 : -1;
+}
+
+/* Solve variant `single` of scenarios-worst (speeds_text) on the coarse trapezoidal
+ * mesh into r. */
+static ro_status speeds_solve(int single, ro_design_result *r, ro_error *err)
+{
+  char path[32];
+  ro_problem p;
+  memset(r, 0, sizeof *r);
+  if (speeds_text(single, "", path)) return RO_ERR_IO;
+  ro_status st = ro_problem_load(path, &p, err);
+  unlink(path);
+  if (st != RO_OK) return st;
+  coarse(&p, RO_SCHEME_TRAPEZOIDAL);
+  return ro_design_solve(&p, NULL, NULL, NULL, r, err);
+}
+
+/* The worst case of two speeds (issue 12's test; docs/collocation.md section 5.7),
+ * max(1.36 QF1(slow), QF1(fast)) at 20 and 24.26 m/s (the weight makes them cross): the
+ * single optima of slow and fast; at the worst-case optimum each scenario's QF1 lies
+ * between its value at its own single optimum and at the other's, checked on the
+ * collocation QF1 (the NLP's, to 1e-6); the CVODES QF1 are printed only: on this 4 m
+ * trapezoidal mesh the collocation QF1 is 1-2 % off CVODES', more than the differences
+ * between the curves (slow's CVODES QF1 at the worst case came out 3.8e-3 below its
+ * CVODES value at its own collocation optimum); both terms are active (equal to 1e-3),
+ * the objective is the larger, and it is below both single optima's worse weighted
+ * QF1. */
+static void test_worst_speeds(void)
+{
+  ro_design_result own[2], w; /* own[i]: scenario i's single optimum */
+  ro_error err;
+  TK_ASSERT_OR(speeds_solve(1, &own[0], &err) == RO_OK, done0);
+  TK_ASSERT_OR(speeds_solve(0, &own[1], &err) == RO_OK, done1);
+  TK_ASSERT_OR(speeds_solve(-1, &w, &err) == RO_OK, done);
+  TK_ASSERT_OR(w.nscen == 2 && own[0].nscen == 2 && own[1].nscen == 2, done);
+  CU_ASSERT(own[0].converged && own[1].converged && w.converged);
+  for (int i = 0; i < 2; i++) {
+    double a = own[i].scen[i].qf1_sim, b = own[1 - i].scen[i].qf1_sim, x = w.scen[i].qf1_sim;
+    printf("\n    %s: QF1 %.10g at its optimum, %.10g at the other's, %.10g at the worst "
+           "case's (collocation %.10g, %.10g, %.10g) ", i ? "fast" : "slow", a, b, x,
+           own[i].scen[i].qf1, own[1 - i].scen[i].qf1, w.scen[i].qf1);
+    double ac = own[i].scen[i].qf1, bc = own[1 - i].scen[i].qf1, xc = w.scen[i].qf1;
+    CU_ASSERT(fmin(ac, bc) * (1 - 1e-6) <= xc && xc <= fmax(ac, bc) * (1 + 1e-6));
+  }
+  double ws = 1.36, worse = fmax(ws * w.scen[0].qf1, w.scen[1].qf1);
+  printf("\n    worst case %.10g (%d it), max of the two %.10g; single optima's worse QF1 "
+         "%.10g, %.10g ", w.objective, w.info.iterations, worse,
+         fmax(ws * own[0].scen[0].qf1, own[0].scen[1].qf1), fmax(ws * own[1].scen[0].qf1, own[1].scen[1].qf1));
+  CU_ASSERT(fabs(w.objective - worse) <= 1e-3 * worse);
+  CU_ASSERT(w.objective <= fmax(ws * own[0].scen[0].qf1, own[0].scen[1].qf1) * (1 + 1e-3));
+  CU_ASSERT(w.objective <= fmax(ws * own[1].scen[0].qf1, own[1].scen[1].qf1) * (1 + 1e-3));
+  CU_ASSERT(fabs(ws * w.scen[0].qf1 - w.scen[1].qf1) <= 1e-3 * worse); /* both active */
+done:
+  ro_design_result_clear(&w);
+done1:
+  ro_design_result_clear(&own[1]);
+done0:
+  ro_design_result_clear(&own[0]);
+}
+
+/* `railopt solve` of scenarios-worst (trapezoidal, h 4 m, mesh_tol 0): the text report
+ * marks one scenario active, the one of largest w_i QF1_i; --json "qf1" is the worst
+ * case's objective = max_i w_i qf1_i (1e-3: both active) and "qf1_simulated" max_i w_i
+ * qf1_simulated_i. */
+static void test_worst_report(void)
+{
+  char path[32], out[64], *so = NULL, *se = NULL, *to = NULL, *te = NULL;
+  CU_ASSERT_EQUAL_FATAL(speeds_text(-1, "[collocation]\nscheme = trapezoidal\nmesh_tol = 0\n"
+                                    "h_max = 4\nh_min = 4\n", path), 0);
+  snprintf(out, sizeof out, "%s_out", path);
+  const char *args[] = {"solve", path, "--json", "--quiet", "-o", out, NULL};
+  const char *text[] = {"solve", path, "--quiet", "-o", out, NULL};
+  CU_ASSERT_EQUAL(pk_run(args, &so, &se), 0);
+  CU_ASSERT_EQUAL(pk_run(text, &to, &te), 0);
+  cJSON *j = so ? cJSON_Parse(so) : NULL, *a = j ? cJSON_GetObjectItem(j, "scenarios") : NULL;
+  TK_ASSERT_OR(a && cJSON_GetArraySize(a) == 2 && to, done);
+  double q = cJSON_GetObjectItem(j, "qf1")->valuedouble, w[2] = {1.36, 1.0}, m = 0.0, ms = 0.0;
+  for (int i = 0; i < 2; i++) {
+    const cJSON *c = cJSON_GetArrayItem(a, i);
+    m = fmax(m, w[i] * cJSON_GetObjectItem(c, "qf1")->valuedouble);
+    ms = fmax(ms, w[i] * cJSON_GetObjectItem(c, "qf1_simulated")->valuedouble);
+  }
+  const char *act = strstr(to, "active (worst case)");
+  printf("\n    qf1 %.10g, max_i w_i qf1_i %.10g; qf1_simulated %.10g = %.10g; %.19s ", q, m,
+         cJSON_GetObjectItem(j, "qf1_simulated")->valuedouble, ms, act ? act : "no active");
+  CU_ASSERT(act && !strstr(act + 1, "active (worst case)")); /* exactly one */
+  CU_ASSERT(strstr(to, "objective   worst case of 2 terms 1.36*mean_abs(slow.a_b) + 1*mean_abs(fast.a_b)") != NULL);
+  CU_ASSERT(fabs(q - m) <= 1e-3 * m);
+  CU_ASSERT_EQUAL(cJSON_GetObjectItem(j, "qf1_simulated")->valuedouble, ms);
+done:
+  cJSON_Delete(j);
+  free(so), free(se), free(to), free(te);
+  unlink(path);
+  pk_rmtree(out);
+}
+
+/* Two identical objective scenarios of weight 0.5 under combine = worst
+ * (scenarios-half.ini): max(0.5 J, 0.5 J), so the single optimum's curve (1e-6) and half
+ * its objective (1e-6 relative). */
+static void test_worst_identical(void)
+{
+  ro_problem one, two;
+  ro_error err;
+  ro_design_result r1, r2;
+  memset(&r1, 0, sizeof r1), memset(&r2, 0, sizeof r2);
+  CU_ASSERT_EQUAL_FATAL(ro_problem_load(tk_path("tests/data/case02-short.ini"), &one, &err), RO_OK);
+  CU_ASSERT_EQUAL_FATAL(load_text("tests/data/scenarios-half.ini", "[objective]\nkind = mean_abs\n"
+                                  "output = a_b\ncombine = worst\n", &two, &err), RO_OK);
+  CU_ASSERT(two.objective.worst == 1 && two.objective.nterm == 2);
+  coarse(&one, RO_SCHEME_TRAPEZOIDAL), coarse(&two, RO_SCHEME_TRAPEZOIDAL);
+  TK_ASSERT_OR(ro_design_solve(&one, NULL, NULL, NULL, &r1, &err) == RO_OK, done);
+  TK_ASSERT_OR(ro_design_solve(&two, NULL, NULL, NULL, &r2, &err) == RO_OK, done);
+  printf("\n    single J %.10g (%d it), worst of two halves %.10g (%d it), max |dA| %.1e ",
+         r1.objective, r1.info.iterations, r2.objective, r2.info.iterations, max_dA(&r1, &r2));
+  CU_ASSERT(r1.converged && r2.converged);
+  CU_ASSERT(max_dA(&r1, &r2) <= 1e-6);
+  CU_ASSERT(fabs(r2.objective - 0.5 * r1.objective) <= 1e-6 * r1.objective);
+done:
+  ro_design_result_clear(&r1);
+  ro_design_result_clear(&r2);
+}
+
 /* The reader: a weighted sum of kind max_abs is an input error naming the line and what
  * is allowed; one objective scenario of weight 1 keeps the plain objective; [objective]
  * terms of one vehicle, and their errors; shooting refuses a weighted sum. */
@@ -260,9 +527,9 @@ static void test_reader(void)
   ro_error err;
   ro_problem q;
   const char *half = "tests/data/scenarios-half.ini", *one = "tests/data/case02-short.ini";
-  CU_ASSERT_EQUAL(load_text(half, "[objective]\nkind = max_abs\n", &q, &err), RO_ERR_INPUT);
-  printf("\n    %s", err.msg);
-  CU_ASSERT(strstr(err.msg, ":26: role: [scenario coach] starts a weighted sum of 2 objective scenarios of kind max_abs") != NULL);
+  CU_ASSERT_EQUAL_FATAL(load_text(half, "[objective]\nkind = max_abs\n", &q, &err), RO_OK);
+  CU_ASSERT(q.objective.nterm == 2 && q.objective.term[0].kind == RO_OBJ_MAX_ABS &&
+            q.objective.term[1].kind == RO_OBJ_MAX_ABS); /* any kind across scenarios */
   ro_problem p; /* one objective scenario of weight 1: the plain objective, as before */
   CU_ASSERT_EQUAL(ro_problem_load(tk_path("tests/data/scenarios-twin.ini"), &p, &err), RO_OK);
   CU_ASSERT_EQUAL(p.objective.nterm, 0);
@@ -274,10 +541,21 @@ static void test_reader(void)
   CU_ASSERT_STRING_EQUAL(q.objective.term[1].output, "a_t");
   CU_ASSERT(q.objective.term[0].weight == 2.0 && q.objective.term[1].weight == 0.5 &&
             q.objective.term[2].weight == 1.0);
-  const char *bad[3][2] = {{"terms = 2*a_b + -1*a_t\n", ":33: terms: '-1*a_t' is not a term"},
+  CU_ASSERT_EQUAL_FATAL(load_text(one, "kind = integral\nterms = mean_abs(a_b) + 0.1*mean_square"
+                                  "( a_b ) + 0.01 * max_abs(a_t) + 3*a_t\n", &q, &err), RO_OK);
+  CU_ASSERT_EQUAL(q.objective.nterm, 4); /* kinds of their own; W*NAME: the section's */
+  const ro_objective_kind want[4] = {RO_OBJ_MEAN_ABS, RO_OBJ_MEAN_SQUARE, RO_OBJ_MAX_ABS, RO_OBJ_INTEGRAL};
+  const double ww[4] = {1.0, 0.1, 0.01, 3.0};
+  for (int t = 0; t < 4; t++)
+    CU_ASSERT(q.objective.term[t].kind == want[t] && q.objective.term[t].weight == ww[t]);
+  CU_ASSERT_STRING_EQUAL(q.objective.term[1].output, "a_b");
+  CU_ASSERT_STRING_EQUAL(q.objective.term[2].output, "a_t");
+  const char *bad[5][2] = {{"terms = 2*a_b + -1*a_t\n", ":33: terms: '-1*a_t' is not a term"},
                            {"terms = 2*a_b +\n", ":33: terms: '' is not a term"},
-                           {"kind = max_abs\nterms = a_b\n", ":34: terms: kind max_abs (allowed"}};
-  for (int i = 0; i < 3; i++) {
+                           {"terms = mean_abs(a_b\n", ":33: terms: 'mean_abs(a_b' is not a term"},
+                           {"terms = median(a_b)\n", ":33: terms: 'median(a_b)' is not a term"},
+                           {"terms = max_abs(a_b)x\n", ":33: terms: 'max_abs(a_b)x' is not a term"}};
+  for (int i = 0; i < 5; i++) {
     CU_ASSERT_EQUAL(load_text(one, bad[i][0], &q, &err), RO_ERR_INPUT);
     printf("\n    %s", err.msg);
     CU_ASSERT(strstr(err.msg, bad[i][1]) != NULL);
@@ -289,9 +567,14 @@ int main(int argc, char **argv)
   CU_TestInfo tests[] = {
       {"two terms: 2 x the plain objective, derivatives checked", test_terms_derivatives},
       {"one term of weight 2: the same curve, twice the objective", test_weight_two},
+      {"mixed kinds: values and derivatives", test_mixed_derivatives},
+      {"mixed kinds on case02-short: twice the sum, CVODES agreement", test_mixed_case},
       {"two objective scenarios of weight 0.5: the single optimum", test_scenarios_half},
       {"reader: weighted sums it refuses", test_reader},
       {"--json of two objective scenarios: the combined qf1", test_json},
+      {"worst case of two speeds: between the single optima", test_worst_speeds},
+      {"worst case of two identical scenarios: the single optimum", test_worst_identical},
+      {"worst case: text report and --json", test_worst_report},
       CU_TEST_INFO_NULL};
   CU_SuiteInfo fast_suites[] = {{"obj_terms", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_main(argc, argv, fast_suites, NULL);

@@ -100,15 +100,22 @@ static const char *const form_names[] = {"slacks", "band", "exact"}; /* ro_mesh_
 
 /* The estimated errors beside the true one and every NLP of the solve (docs/cli.md). */
 /* With [scenario NAME] sections: each scenario's QF1 on the collocation solution and by
- * its own CVODES run (docs/cli.md, "scenarios"), in place of the one vehicle's QF1. */
+ * its own CVODES run (docs/cli.md, "scenarios"), in place of the one vehicle's QF1; under
+ * the worst case the active one, of largest weight x QF1 (docs/collocation.md 5.7). */
 static void print_scenarios(const ro_problem *p, const ro_design_result *r)
 {
+  ro_int act = -1;
+  for (ro_int i = 0; p->objective.worst && i < p->nscen && i < r->nscen; i++)
+    if (p->scen[i].role == RO_ROLE_OBJECTIVE &&
+        (act < 0 || p->scen[i].weight * r->scen[i].qf1 > p->scen[act].weight * r->scen[act].qf1))
+      act = i;
   for (ro_int i = 0; i < p->nscen && i < r->nscen; i++) {
     const ro_scenario *c = &p->scen[i];
     printf("scenario    %s (%s, weight %g, %g m/s): QF1 %.10g m/s^2 (collocation), %.10g "
-           "(its own CVODES run, rtol %g)\n", c->name,
+           "(its own CVODES run, rtol %g)%s\n", c->name,
            c->role == RO_ROLE_OBJECTIVE ? "objective" : "constraint", c->weight, c->v,
-           r->scen[i].qf1, r->scen[i].qf1_sim, p->verify_rtol);
+           r->scen[i].qf1, r->scen[i].qf1_sim, p->verify_rtol,
+           i == act ? ", active (worst case)" : "");
   }
 }
 
@@ -171,6 +178,17 @@ static void print_feasibility(const ro_feasibility *F)
 
 /* Shadow prices of the active bounds and, when asked for, the parameter derivatives
  * (docs/sensitivity.md). */
+
+/* "objective   sum|worst of N terms W*KIND(NAME) + ... = J". */
+static void print_terms(const ro_objective_spec *o, const ro_design_result *r)
+{
+  printf("objective   %s of %d terms", o->worst ? "worst case" : "sum", o->nterm);
+  for (int t = 0; t < o->nterm; t++)
+    printf("%s%g*%s(%s)", t ? " + " : " ", o->term[t].weight, ro_objective_name(o->term[t].kind),
+           o->term[t].output);
+  printf(" = %.10g (collocation)\n", r->objective);
+}
+
 static void print_sensitivity(const ro_problem *p, const ro_design_result *r)
 {
   const ro_sens_result *S = &r->sens;
@@ -206,9 +224,8 @@ void cli_solve_print_report(const ro_problem *p, const ro_design_result *r)
   if (r->hint[0]) printf("hint        %s\n", r->hint);
   print_feasibility(&r->feas);
   const ro_objective_spec *o = &p->objective;
-  if (o->nterm > 0) /* the weighted sum (docs/problem-file.md, "[scenario NAME]") */
-    printf("objective   sum of %d weighted terms %s of %s, ... = %.10g (collocation)\n",
-           o->nterm, ro_objective_name(o->kind), o->output, r->objective);
+  if (o->nterm > 0) /* the weighted sum or worst case (docs/problem-file.md, "[objective]") */
+    print_terms(o, r);
   else
     printf("objective   %s of %s = %.10g (collocation)\n", ro_objective_name(o->kind),
            o->output, r->objective);

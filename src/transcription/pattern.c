@@ -108,9 +108,9 @@ static void jac_rest(ro_colloc *c, ro_int *n)
   for (ro_int m = 0; c->n_slack_rows && m < c->nq; m++) {
     ro_int q = c->qpt[m];
     for (int t = 0; t < c->nterm; t++)
-      for (int r = 0; r < c->obj_rows; r++) {
+      for (int r = 0; r < c->trows[t]; r++) {
         ro_int row = ro_colloc_obj_row(c, m, t, r);
-        put(c, n, row, c->tau >= 0 ? c->tau : c->pt[q].sv + t);
+        put(c, n, row, ro_colloc_obj_var(c, q, t));
         jac_output_row(c, n, row, q, c->tout[t]);
       }
   }
@@ -119,6 +119,8 @@ static void jac_rest(ro_colloc *c, ro_int *n)
       if (o->E0[r * o->nx + i] != 0.0) put(c, n, c->row_end + r, c->node_slot[0] + i);
       if (o->E1[r * o->nx + i] != 0.0) put(c, n, c->row_end + r, c->node_slot[c->nnode - 1] + i);
     }
+  for (int t = 0; t < c->n_wc_rows; t++) /* the worst case's rows (worst.c) */
+    for (ro_int e = c->wc_ptr[t]; e < c->wc_ptr[t + 1]; e++) put(c, n, c->row_wc + t, c->wc_col[e]);
 }
 
 /* NLP variable of entry a of a point's V = (x, u, p); parameters come first in v. */
@@ -192,26 +194,31 @@ static void hess_number(ro_colloc *c, ro_int *idx)
   hp->n = n;
 }
 
-/* Gauss-Newton pairs of the mean-square objective: the objective output's Jacobian
- * pattern over V, every pair i >= j (only counted when gn_row is NULL). */
+/* Gauss-Newton pairs of the mean-square terms: per term its output's Jacobian pattern
+ * over V, every pair i >= j (only counted when gn_row is NULL). */
 static void gn_pairs(ro_colloc *c)
 {
   const ro_ocp *o = c->ocp;
   hpat *hp = &c->hp;
-  ro_int k = c->obj, nx = o->nx, nxu = nx + o->nu, nz = 0, t = 0;
+  ro_int nx = o->nx, nxu = nx + o->nu, t = 0;
   ro_int *vars = hp->gn_pos; /* borrowed as scratch until the positions are known */
-  if (c->kind != RO_OBJ_MEAN_SQUARE || k < 0) return;
   const csr *rows[3] = {&c->yx_rows, &c->yu_rows, &c->yp_rows};
   ro_int off[3] = {0, nx, nxu};
-  for (int b = 0; b < 3; b++)
-    for (ro_int e = rows[b]->ptr[k]; (b != 1 || o->nu) && e < rows[b]->ptr[k + 1]; e++, nz++)
-      if (hp->gn_row) vars[nz] = off[b] + rows[b]->col[e];
-  for (ro_int a = 0; a < nz; a++)
-    for (ro_int b = 0; b <= a; b++, t++)
-      if (hp->gn_row) {
-        ro_int i = vars[a], j = vars[b];
-        hp->gn_row[t] = i > j ? i : j, hp->gn_col[t] = i > j ? j : i;
-      }
+  for (int term = 0; term < c->nterm; term++) {
+    ro_int k = c->tout[term], nz = 0;
+    hp->gn_start[term] = t;
+    if (c->tkind[term] != RO_OBJ_MEAN_SQUARE) continue;
+    for (int b = 0; b < 3; b++)
+      for (ro_int e = rows[b]->ptr[k]; (b != 1 || o->nu) && e < rows[b]->ptr[k + 1]; e++, nz++)
+        if (hp->gn_row) vars[nz] = off[b] + rows[b]->col[e];
+    for (ro_int a = 0; a < nz; a++)
+      for (ro_int b = 0; b <= a; b++, t++)
+        if (hp->gn_row) {
+          ro_int i = vars[a], j = vars[b];
+          hp->gn_row[t] = i > j ? i : j, hp->gn_col[t] = i > j ? j : i;
+        }
+  }
+  hp->gn_start[c->nterm] = t;
   hp->ngn = t;
 }
 
@@ -281,6 +288,8 @@ ro_status ro_colloc_patterns(ro_colloc *c, ro_error *err)
   ok = ok && build_csr(&c->yx_rows, o->pat_yx) && build_csr(&c->yu_rows, o->pat_yu) &&
        build_csr(&c->yp_rows, o->pat_yp);
   if (!ok) return ro_error_set(err, RO_ERR_NOMEM, "collocation: out of memory (patterns)");
+  ro_status st = ro_colloc_wc_pattern(c, err); /* the worst case's rows (worst.c) */
+  if (st != RO_OK) return st;
   ro_int n = 0;
   jac_defects(c, &n);
   jac_rest(c, &n);
