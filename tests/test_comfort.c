@@ -112,12 +112,197 @@ static void test_case2(void)
   ro_model_free(m);
 }
 
+/* F(v) = (f, y) / rs of a model at v = (x, g), s = 3 m, rows scaled by rs (the row's
+ * value or its change over one scale of the inputs), for tk_check_jacobian. */
+typedef struct wctx {
+  const ro_model *m;
+  const double *rs;
+} wctx;
+
+static int wrap_fy(void *ctx, const double *v, double *out)
+{
+  const wctx *c = ctx;
+  const ro_model *m = c->m;
+  int rc = m->eval(m->data, 3.0, v, v + m->nx, out, out + m->nx, NULL, NULL, NULL, NULL);
+  for (ro_int r = 0; r < m->nx + m->ny; r++) out[r] /= c->rs[r];
+  return rc;
+}
+
+/* Row scales rs[nf] of the dense Jacobian J (nf x nv) at values fy, input scales sc; J's
+ * rows divided by them. */
+static void row_scale(ro_int nf, ro_int nv, const double *fy, const double *sc, double *J,
+                      double *rs)
+{
+  for (ro_int r = 0; r < nf; r++) {
+    rs[r] = fabs(fy[r]);
+    for (ro_int c = 0; c < nv; c++) rs[r] = fmax(rs[r], fabs(J[r + nf * c]) * sc[c]);
+    if (!(rs[r] > 0)) rs[r] = 1.0;
+    for (ro_int c = 0; c < nv; c++) J[r + nf * c] /= rs[r];
+  }
+}
+
+/* A random point of the wrapped wagon2: states within 0.3 of their scales, samples of a
+ * canted curve (k ~ 1/600 1/m, phi ~ 0.1 rad) with random factors in [0.5, 1). */
+static void wrap_point(const ro_model *M, double *v)
+{
+  static const double gs[RO_GS_N] = {1.0 / 600, 1e-4, 1e-5, 1e-3, 0.01, 0.1, 1e-3, 1e-4};
+  for (ro_int k = 0; k < M->nx; k++) v[k] = tk_rand(-0.3, 0.3) * M->state_scale[k];
+  for (ro_int k = 0; k < M->ng; k++) v[M->nx + k] = tk_rand(0.5, 1.0) * gs[k % RO_GS_N];
+}
+
+/* Worst difference of the model's Hessian H from the differenced D (pattern Q), relative
+ * to the largest entry, the same over columns c0.. c1 - 1 relative to each entry, and the
+ * largest difference entry outside the model's pattern. */
+static void hess_compare(const ro_model *M, const ro_csc *Q, const double *H, const double *D,
+                         ro_int c0, ro_int c1, double *rel, double *rel_cols, double *outside)
+{
+  const ro_csc *P = M->pat_hess;
+  double hmax = 0, hdiff = 0, out = 0, cols = 0;
+  for (ro_int c = 0; c < Q->n; c++)
+    for (ro_int e = Q->p[c]; e < Q->p[c + 1]; e++) {
+      ro_int r = Q->i[e], q = P->p[c];
+      while (q < P->p[c + 1] && P->i[q] != r) q++;
+      double h = q < P->p[c + 1] ? H[q] : 0.0;
+      if (q == P->p[c + 1]) out = fmax(out, fabs(D[e]));
+      hmax = fmax(hmax, fabs(h)), hdiff = fmax(hdiff, fabs(h - D[e]));
+      if (c >= c0 && c < c1 && fabs(D[e]) > 0) cols = fmax(cols, fabs(h - D[e]) / fabs(D[e]));
+    }
+  *rel = hdiff / hmax, *rel_cols = cols, *outside = out / hmax;
+}
+
+/* The dense (f; y) x (x, g) Jacobian J of the blocks. */
+static void stack_jac(const ro_model *M, const double *fx, const double *fg, const double *yx,
+                      const double *yg, double *J)
+{
+  ro_int nx = M->nx, ny = M->ny, nf = nx + ny;
+  for (ro_int c = 0; c < nx + M->ng; c++)
+    for (ro_int r = 0; r < nf; r++)
+      J[r + nf * c] = c < nx ? (r < nx ? fx[r + nx * c] : yx[r - nx + ny * c])
+                             : (r < nx ? fg[r + nx * (c - nx)] : yg[r - nx + ny * (c - nx)]);
+}
+
+/* The comfort wrapper (model.h ro_model_comfort, docs/comfort.md section 9) of wagon2
+ * with the p-norm states (p = 8): its Jacobians against central differences of its
+ * values (1e-6 relative, 1e-7 of the row scale absolute), its exact Hessian against ro_model_hess_diff (differences of
+ * its Jacobians, 1e-6 of the largest entry); the inner model's values pass unchanged. */
+static void test_wrap_derivatives(void)
+{
+  ro_model *in = NULL, *M = NULL, *ref = NULL;
+  ro_error err;
+  CU_ASSERT_EQUAL_FATAL(ro_model_create("wagon2", NULL, 24.26, &in, &err), RO_OK);
+  CU_ASSERT_EQUAL_FATAL(ro_model_create("wagon2", NULL, 24.26, &ref, &err), RO_OK);
+  ro_comfort_settings cs = ro_comfort_settings_default();
+  cs.p = 8;
+  CU_ASSERT_EQUAL_FATAL(ro_model_comfort(in, &cs, &M, &err), RO_OK);
+  CU_ASSERT_EQUAL(M->nx, ref->nx + 8);
+  CU_ASSERT_EQUAL(M->ny, ref->ny + 4);
+  CU_ASSERT(ro_model_output_index(M, "jerk_b") == ref->ny + 3);
+  ro_int nx = M->nx, ny = M->ny, ng = M->ng, nv = nx + ng, nf = nx + ny;
+  double *w = ro_calloc((size_t)(3 * nf * nv + 2 * nv * nv + 4 * nv + 4 * nf), sizeof(double));
+  CU_ASSERT_PTR_NOT_NULL_FATAL(w);
+  double *fx = w, *fg = fx + nx * nx, *yx = fg + nx * ng, *yg = yx + ny * nx, *J = yg + ny * ng;
+  double *v = J + nf * nv, *sc = v + nv, *H = sc + nv, *D = H + nv * nv, *wt = D + nv * nv;
+  double *fy = wt + nf, *fyi = fy + nf, *rs = fyi + nf;
+  tk_seed(11);
+  wrap_point(M, v);
+  CU_ASSERT_EQUAL_FATAL(M->eval(M->data, 3.0, v, v + nx, fy, fy + nx, fx, fg, yx, yg), 0);
+  CU_ASSERT_EQUAL(ref->eval(ref->data, 3.0, v, v + nx, fyi, fyi + ref->nx, NULL, NULL, NULL, NULL), 0);
+  double same = 0;
+  for (ro_int k = 0; k < ref->nx; k++) same = fmax(same, fabs(fy[k] - fyi[k]));
+  for (ro_int k = 0; k < ref->ny; k++) same = fmax(same, fabs(fy[nx + k] - fyi[ref->nx + k]));
+  CU_ASSERT_EQUAL(same, 0.0);
+  stack_jac(M, fx, fg, yx, yg, J);
+  for (ro_int k = 0; k < nv; k++) sc[k] = k < nx ? M->state_scale[k] : fabs(v[k]);
+  row_scale(nf, nv, fy, sc, J, rs);
+  wctx wc = {M, rs};
+  double worst = 0, rel = 0, outside = 0;
+  int bad = tk_check_jacobian(wrap_fy, &wc, (int)nf, (int)nv, v, J, sc, 1e-5, 1e-6, 1e-7, &worst,
+                              "wrapper");
+  CU_ASSERT_EQUAL(bad, 0);
+  for (ro_int k = 0; k < nf; k++) wt[k] = tk_rand(-1, 1);
+  ro_model_hdiff *hd = NULL;
+  CU_ASSERT_PTR_NOT_NULL_FATAL(M->hess);
+  CU_ASSERT_EQUAL_FATAL(ro_model_hdiff_create(M, &hd, &err), RO_OK);
+  CU_ASSERT_EQUAL(M->hess(M->data, 3.0, v, v + nx, wt, wt + nx, H), 0);
+  CU_ASSERT_EQUAL(ro_model_hess_diff(hd, 3.0, v, v + nx, wt, wt + nx, D), 0);
+  double rel_aux = 0;
+  hess_compare(M, ro_model_hdiff_pattern(hd), H, D, ref->nx, nx, &rel, &rel_aux, &outside);
+  printf("\n    wrapper: Jacobian worst %.1e relative, Hessian vs differences %.2e relative "
+         "(added states' columns %.2e of each entry), outside pattern %.1e\n", worst, rel,
+         rel_aux, outside);
+  CU_ASSERT(rel <= 1e-6);
+  CU_ASSERT(rel_aux <= 1e-6);
+  CU_ASSERT(outside <= 1e-6);
+  ro_model_hdiff_free(hd);
+  ro_free(w);
+  ro_model_free(M), ro_model_free(ref);
+}
+
+/* Trapezoidal mean of |column k| of the outputs (k < 0: the trajectory's jerk). */
+static double traj_mean_abs(const ro_traj *t, ro_int k)
+{
+  double m = 0;
+  for (ro_int i = 1; i < t->n; i++) {
+    double a = k < 0 ? t->jerk[i - 1] : t->y[(i - 1) * t->ny + k];
+    double b = k < 0 ? t->jerk[i] : t->y[i * t->ny + k];
+    m += 0.5 * (fabs(a) + fabs(b)) * (t->s[i] - t->s[i - 1]);
+  }
+  return m / (t->s[t->n - 1] - t->s[0]);
+}
+
+/* Case 2 (standard 9th) simulated by CVODES with the wrapped model: P_CT from the
+ * wrapper's filter outputs a_pf, roll_f (ro_pct_filtered) equals P_CT of the post-hoc
+ * filters of comfort.c on a_p, roll_rate_b of the same run (1e-3 relative: the post-hoc
+ * trapezoidal filter's error, docs/comfort.md section 2); mean |jerk_b| within 5 % of
+ * the mean of the run's exact |d a_b/dt| (docs/comfort.md section 9). */
+static void test_wrap_cvodes(void)
+{
+  double v = 24.26;
+  ro_curve c;
+  ro_error err;
+  ro_curve_standard(9, &c, &err);
+  ro_route r = ro_route_make(600.0, 0.15, ro_length_rule(9, 0.15, v, 0.056), c);
+  ro_model *in = NULL, *M = NULL;
+  CU_ASSERT_EQUAL_FATAL(ro_model_create("wagon2", NULL, v, &in, &err), RO_OK);
+  CU_ASSERT_EQUAL_FATAL(ro_model_comfort(in, NULL, &M, &err), RO_OK);
+  ro_sim_settings s = ro_sim_settings_default();
+  s.ds_out = 0.05;
+  ro_sim_result a;
+  CU_ASSERT_EQUAL_FATAL(ro_sim_run(M, &r, &s, &a, &err), RO_OK);
+  CU_ASSERT_FATAL(a.ok);
+  const ro_traj *t = &a.traj;
+  ro_int n = t->n, ia = ro_model_output_index(M, "a_pf"), ir = ro_model_output_index(M, "roll_f");
+  double *w = ro_malloc(sizeof(double) * 3 * (size_t)n), *tt = w, *fa = w + n, *fr = w + 2 * n;
+  CU_ASSERT_PTR_NOT_NULL_FATAL(w);
+  for (ro_int k = 0; k < n; k++)
+    tt[k] = t->s[k] / v, fa[k] = t->y[k * t->ny + ia], fr[k] = t->y[k * t->ny + ir];
+  double mj = traj_mean_abs(t, ro_model_output_index(M, "jerk_b")), mx = traj_mean_abs(t, -1);
+  ro_pct_settings ps = ro_pct_settings_default();
+  ro_pct q;
+  CU_ASSERT_EQUAL_FATAL(ro_pct_filtered(tt, fa, fr, n, r.Ls / v, (r.Ls + r.l0) / v + ps.t_after,
+                                        &ps, &q, &err), RO_OK);
+  printf("\n    wrapper filters: y''_m %.6f, y'''_m %.6f, phidot_m %.6f, P_CT %.5f / %.5f %%; "
+         "post-hoc: %.6f, %.6f, %.6f, %.5f / %.5f %%; mean |jerk_b| %.6f, mean |d a_b/dt| "
+         "%.6f\n", q.acc_max, q.jerk_max, q.roll_max, q.standing, q.seated, a.pct.acc_max,
+         a.pct.jerk_max, a.pct.roll_max, a.pct.standing, a.pct.seated, mj, mx);
+  CU_ASSERT(fabs(q.acc_max - a.pct.acc_max) <= 1e-3 * a.pct.acc_max);
+  CU_ASSERT(fabs(q.jerk_max - a.pct.jerk_max) <= 1e-3 * a.pct.jerk_max);
+  CU_ASSERT(fabs(q.roll_max - a.pct.roll_max) <= 1e-3 * a.pct.roll_max);
+  CU_ASSERT(fabs(q.standing - a.pct.standing) <= 1e-3 * a.pct.standing);
+  CU_ASSERT(fabs(mj - mx) <= 0.05 * mx);
+  ro_free(w);
+  ro_sim_result_clear(&a);
+  ro_model_free(M);
+}
+
 int main(int argc, char **argv)
 {
   CU_TestInfo tests[] = {{"formula on hand-computed values", test_formula},
                          {"sinusoids with closed-form maxima", test_sinusoids},
                          {"bad input", test_bad_input},
                          {"case 2 re-simulation, two samplings", test_case2},
+                         {"comfort wrapper: Jacobians and Hessian", test_wrap_derivatives},
+                         {"comfort wrapper: filters in CVODES against post-hoc", test_wrap_cvodes},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"p_ct", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_main(argc, argv, suites, NULL);

@@ -76,6 +76,14 @@ ro_status ro_pct_signals(const double *t, const double *ay, const double *droll,
                          double t0, double t1, const ro_pct_settings *set, ro_pct *out,
                          ro_error *err);
 
+/** P_CT of signals already filtered (e.g. the outputs a_pf and roll_f of the comfort
+ *  wrapper, model.h ro_model_comfort): fa[n] the filtered lateral acceleration (m/s^2),
+ *  fr[n] the filtered roll velocity (rad/s) at times t[n]; the maxima and the 1 s
+ *  difference as ro_pct_signals, without its filters.  Allocates nothing. */
+ro_status ro_pct_filtered(const double *t, const double *fa, const double *fr, ro_int n,
+                          double t0, double t1, const ro_pct_settings *set, ro_pct *out,
+                          ro_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -193,6 +193,34 @@ ro_status ro_model_critical_speed(const char *name, const char *param_file, doub
 ro_status ro_model_stack(ro_model **models, ro_int n, const char *const *names,
                          ro_model **out, ro_error *err);
 
+/** Settings of the comfort wrapper (ro_model_comfort; docs/comfort.md section 9). */
+typedef struct ro_comfort_settings {
+  double fc_acc;   /**< cut-off of the low-pass of a_p, Hz (0.3, as ro_pct_settings) */
+  double fc_roll;  /**< cut-off of the low-pass of roll_rate_b, Hz (1.0) */
+  double tau;      /**< time constant of the differentiator of a_b (jerk_b), s (0.05) */
+  int p;           /**< even exponent of the p-norm quadratures pnorm_a, pnorm_j, pnorm_r
+                        (0: none; 2..32) */
+  double ref[3];   /**< references of the quadratures: a_pf m/s^2, jerk_pf m/s^3, roll_f
+                        deg/s (0.1, 0.1, 1.0): pnorm_a' = (a_pf / ref[0])^p, ... */
+} ro_comfort_settings;
+
+/** Defaults: 0.3 Hz, 1 Hz, tau 0.05 s, no quadratures, references 0.1, 0.1, 1. */
+ro_comfort_settings ro_comfort_settings_default(void);
+
+/** The comfort wrapper of model `inner` (docs/comfort.md section 9): inner's states and
+ *  outputs, then the states a_pf, jerk_pf (2nd-order Butterworth low-pass of a_p at
+ *  fc_acc in time, position and velocity), roll_f, roll_f_dot (the same of roll_rate_b
+ *  at fc_roll), a_b_lag (q' = (a_b - q) / tau) and, with p > 0, pnorm_a, pnorm_j,
+ *  pnorm_r (int (a_pf/ref)^p ds, ...); then the outputs a_pf (m/s^2), jerk_pf
+ *  (d a_pf/dt, m/s^3), roll_f (rad/s) and jerk_b = (a_b - a_b_lag) / tau (m/s^3, the
+ *  lateral jerk d a_b/dt low-passed at 1 / (2 pi tau)).  Time derivatives are v d/ds at
+ *  inner's speed v; every added state is 0 at rest.  Jacobians and (when inner has one)
+ *  the exact Hessian come from inner's; dyds when inner has it.  inner needs outputs
+ *  a_p, roll_rate_b and a_b.  set NULL: the defaults.  Takes ownership of inner (freed
+ *  with the wrapper, also on failure).  *out owned by the caller (ro_model_free). */
+ro_status ro_model_comfort(ro_model *inner, const ro_comfort_settings *set, ro_model **out,
+                           ro_error *err);
+
 /** Create a model by name ("wagon2") from its parameter file (NULL: the model's
  *  defaults) at speed v (m/s).  *out owned by the caller (ro_model_free). */
 ro_status ro_model_create(const char *name, const char *param_file, double v,

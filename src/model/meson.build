@@ -5,6 +5,7 @@ ro_sources += files(
   'stability.c',
   'model_hess_diff.c',
   'stack.c',
+  'comfort_wrap.c',
   'wagon2.c',
   'wagon2_contact.c',
   'wagon2_kin.c',

@@ -109,8 +109,21 @@ ro_status ro_pct_signals(const double *t, const double *ay, const double *droll,
   double *fr = fa + n;
   lowpass(t, ay, n, set->fc_acc, fa);
   lowpass(t, droll, n, set->fc_roll, fr);
-  maxima(t, fa, fr, n, t0, t1, set->window, out);
+  st = ro_pct_filtered(t, fa, fr, n, t0, t1, set, out, err);
   ro_free(fa);
+  return st;
+}
+
+ro_status ro_pct_filtered(const double *t, const double *fa, const double *fr, ro_int n,
+                          double t0, double t1, const ro_pct_settings *set, ro_pct *out,
+                          ro_error *err)
+{
+  ro_pct_settings dflt = ro_pct_settings_default();
+  if (!set) set = &dflt;
+  *out = ro_pct_none();
+  ro_status st = check_input(t, n, set, err);
+  if (st != RO_OK) return st;
+  maxima(t, fa, fr, n, t0, t1, set->window, out);
   ro_pct_consts cs = ro_pct_standing(), ce = ro_pct_seated();
   out->standing = ro_pct_value(&cs, out->acc_max, out->jerk_max, out->roll_max);
   out->seated = ro_pct_value(&ce, out->acc_max, out->jerk_max, out->roll_max);
