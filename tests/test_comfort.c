@@ -233,6 +233,15 @@ static void test_wrap_derivatives(void)
   CU_ASSERT(rel <= 1e-6);
   CU_ASSERT(rel_aux <= 1e-6);
   CU_ASSERT(outside <= 1e-6);
+  /* weights on the added rows only: the Hessian is the inner one at the shifted weights */
+  for (ro_int k = 0; k < nf; k++)
+    if (k < ref->nx || (k >= nx && k < nx + ref->ny)) wt[k] = 0.0;
+  CU_ASSERT_EQUAL(M->hess(M->data, 3.0, v, v + nx, wt, wt + nx, H), 0);
+  CU_ASSERT_EQUAL(ro_model_hess_diff(hd, 3.0, v, v + nx, wt, wt + nx, D), 0);
+  hess_compare(M, ro_model_hdiff_pattern(hd), H, D, ref->nx, nx, &rel, &rel_aux, &outside);
+  printf("    weights on the added rows only: %.2e relative\n", rel);
+  CU_ASSERT(rel <= 1e-6);
+  CU_ASSERT(outside <= 1e-6);
   ro_model_hdiff_free(hd);
   ro_free(w);
   ro_model_free(M), ro_model_free(ref);
