@@ -11,6 +11,8 @@
 #include "railopt/comfort.h"
 #include "railopt/geometry.h"
 #include "railopt/model.h"
+#include "railopt/pipeline.h"
+#include "railopt/problem.h"
 #include "railopt/sim.h"
 
 /* P_CT = max(0, A a + B j - C) + D r^E by hand (docs/comfort.md section 1):
@@ -304,6 +306,59 @@ static void test_wrap_cvodes(void)
   ro_model_free(M);
 }
 
+/* Case02-short on one coarse trapezoidal mesh (h 4 m, mesh_tol 0) with objective
+ * kind(output) and the inactive bound |jerk_b| <= 100 m/s^3 (so every solve has the
+ * comfort wrapper's outputs); CVODES figures of the optimum into *r.  0 on success. */
+static int comfort_solve(ro_objective_kind kind, const char *output, ro_design_result *r)
+{
+  ro_problem p;
+  ro_error err;
+  if (ro_problem_load(tk_path("tests/data/case02-short.ini"), &p, &err) != RO_OK) return -1;
+  p.objective.kind = kind;
+  snprintf(p.objective.output, sizeof p.objective.output, "%s", output);
+  p.mesh.scheme = RO_SCHEME_TRAPEZOIDAL, p.mesh.tol = 0, p.mesh.h_max = p.mesh.h_min = 4;
+  ro_bound_spec *b = &p.bounds[p.nbounds++];
+  snprintf(b->name, sizeof b->name, "jerk_b");
+  b->lo = -100, b->hi = 100, b->line = 0;
+  ro_status st = ro_design_solve(&p, NULL, NULL, NULL, r, &err);
+  if (st != RO_OK) printf("\n    %s\n", err.msg);
+  return st == RO_OK && r->info.status == RO_SOLVE_CONVERGED && r->sim_opt.ok ? 0 : -1;
+}
+
+/* QF2 = mean |jerk_b| and the roll term of P_CT (max |roll_f|, docs/comfort.md
+ * section 9) as objectives against the QF1 optimum, all from CVODES re-simulations of
+ * the optima: the QF2 optimum's QF2 is below the QF1 optimum's, and the max |roll_f|
+ * optimum's post-hoc P_CT (comfort.c's filters on a_p, roll_rate_b) below the QF1
+ * optimum's, standing and seated (at the balance speed P_CT is its roll term). */
+static void test_comfort_solves(void)
+{
+  ro_design_result q1, q2, pr;
+  memset(&q1, 0, sizeof q1), memset(&q2, 0, sizeof q2), memset(&pr, 0, sizeof pr);
+  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MEAN_ABS, "a_b", &q1), 0);
+  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MEAN_ABS, "jerk_b", &q2), 0);
+  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MAX_ABS, "roll_f", &pr), 0);
+  ro_model *in = NULL, *M = NULL;
+  ro_error err;
+  CU_ASSERT_EQUAL_FATAL(ro_model_create("wagon2", NULL, 24.26, &in, &err), RO_OK);
+  CU_ASSERT_EQUAL_FATAL(ro_model_comfort(in, NULL, &M, &err), RO_OK);
+  ro_int ij = ro_model_output_index(M, "jerk_b");
+  CU_ASSERT_FATAL(ij >= 0 && M->ny == q1.sim_opt.traj.ny);
+  ro_model_free(M);
+  double qf2_q1 = traj_mean_abs(&q1.sim_opt.traj, ij), qf2_q2 = traj_mean_abs(&q2.sim_opt.traj, ij);
+  printf("\n    QF2 (mean |jerk_b|, m/s^3): QF1 optimum %.6f, QF2 optimum %.6f (its objective "
+         "%.6f by collocation, %.6f by CVODES, %d iterations)\n    P_CT standing / seated %%: QF1 optimum %.4f / %.4f, QF2 "
+         "optimum %.4f / %.4f, max |roll_f| optimum %.4f / %.4f (phidot_m %.4f deg/s against "
+         "%.4f)\n", qf2_q1, qf2_q2, q2.objective, q2.objective_sim,
+         (int)q2.info.iterations, q1.sim_opt.pct.standing,
+         q1.sim_opt.pct.seated, q2.sim_opt.pct.standing, q2.sim_opt.pct.seated,
+         pr.sim_opt.pct.standing, pr.sim_opt.pct.seated, pr.sim_opt.pct.roll_max,
+         q1.sim_opt.pct.roll_max);
+  CU_ASSERT(qf2_q2 < qf2_q1);
+  CU_ASSERT(pr.sim_opt.pct.standing < q1.sim_opt.pct.standing);
+  CU_ASSERT(pr.sim_opt.pct.seated < q1.sim_opt.pct.seated);
+  ro_design_result_clear(&q1), ro_design_result_clear(&q2), ro_design_result_clear(&pr);
+}
+
 int main(int argc, char **argv)
 {
   CU_TestInfo tests[] = {{"formula on hand-computed values", test_formula},
@@ -312,6 +367,7 @@ int main(int argc, char **argv)
                          {"case 2 re-simulation, two samplings", test_case2},
                          {"comfort wrapper: Jacobians and Hessian", test_wrap_derivatives},
                          {"comfort wrapper: filters in CVODES against post-hoc", test_wrap_cvodes},
+                         {"QF2 and the roll term of P_CT as objectives", test_comfort_solves},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"p_ct", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_main(argc, argv, suites, NULL);

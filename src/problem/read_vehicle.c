@@ -290,11 +290,17 @@ static ro_status wagon2_override(const ro_problem *p, ro_model **out, ro_error *
   return st == RO_OK ? ro_wagon2_create(&w, p->v, out, err) : st;
 }
 
+static ro_status comfort_model(const ro_problem *p, ro_model *m, ro_model **out, ro_error *err);
+
 ro_status ro_problem_scenario_model(const ro_problem *p, ro_int i, ro_model **out,
                                     ro_error *err)
 {
   const ro_scenario *c = &p->scen[i];
-  return ro_model_create(c->model, c->vehicle_file[0] ? c->vehicle_file : NULL, c->v, out, err);
+  ro_model *m = NULL;
+  *out = NULL;
+  ro_status st = ro_model_create(c->model, c->vehicle_file[0] ? c->vehicle_file : NULL, c->v,
+                                 &m, err);
+  return st == RO_OK ? comfort_model(p, m, out, err) : st;
 }
 
 /* The stacked model of p's scenarios (docs/problem-file.md, "[scenario NAME]"). */
@@ -314,12 +320,53 @@ static ro_status stacked_model(const ro_problem *p, ro_model **out, ro_error *er
   return st;
 }
 
-ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err)
+/* 1 if name ("output" or "NAME.output") is an output of the comfort wrapper. */
+static int comfort_name(const char *name)
 {
-  *out = NULL;
+  static const char *const w[] = {"a_pf", "jerk_pf", "roll_f", "jerk_b"};
+  const char *dot = strrchr(name, '.');
+  const char *o = dot ? dot + 1 : name;
+  for (size_t k = 0; k < sizeof w / sizeof w[0]; k++)
+    if (strcmp(o, w[k]) == 0) return 1;
+  return 0;
+}
+
+/* 1 if the objective or a bound names an output of the comfort wrapper: the model then
+ * gets it (docs/comfort.md section 9). */
+static int needs_comfort(const ro_problem *p)
+{
+  int need = comfort_name(p->objective.output);
+  for (int t = 0; t < p->objective.nterm; t++) need |= comfort_name(p->objective.term[t].output);
+  for (ro_int b = 0; b < p->nbounds; b++) need |= comfort_name(p->bounds[b].name);
+  return need;
+}
+
+/* The model of one vehicle, wrapped when the problem needs the comfort outputs. */
+static ro_status comfort_model(const ro_problem *p, ro_model *m, ro_model **out, ro_error *err)
+{
+  if (!needs_comfort(p)) return *out = m, RO_OK;
+  ro_status st = ro_model_comfort(m, NULL, out, err);
+  if (st != RO_OK && err) { /* name the file */
+    char msg[RO_ERROR_LEN];
+    snprintf(msg, sizeof msg, "%s", err->msg);
+    ro_error_set(err, st, "%s: [objective] / [constraints]: %s", p->path, msg);
+  }
+  return st;
+}
+
+static ro_status plain_model(const ro_problem *p, ro_model **out, ro_error *err)
+{
   if (p->nscen > 0) return stacked_model(p, out, err);
   if (p->veh_key[0] && strcmp(p->model, "wagon2") == 0) return wagon2_override(p, out, err);
   return ro_model_create(p->model, p->vehicle_file[0] ? p->vehicle_file : NULL, p->v, out, err);
+}
+
+ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err)
+{
+  *out = NULL;
+  ro_model *m = NULL;
+  ro_status st = plain_model(p, &m, err);
+  return st == RO_OK && p->nscen == 0 ? comfort_model(p, m, out, err) : (*out = m, st);
 }
 
 ro_status ro_problem_check_objective(const ro_problem *p, const ro_model *m, ro_error *err)
