@@ -78,16 +78,23 @@ static void test_bad_input(void)
   CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "window"));
 }
 
+/* Case 2's route (R 600 m, H 0.15 m, the standard 9th, l0 by the rule at v). */
+static ro_route case2_route(double v)
+{
+  ro_curve c;
+  ro_error err;
+  ro_curve_standard(9, &c, &err);
+  return ro_route_make(600.0, 0.15, ro_length_rule(9, 0.15, v, 0.056), c);
+}
+
 /* Case 2 (R 600 m, H 0.15 m, 24.26 m/s, standard 9th, l0 by the rule): the run reports
  * P_CT, the same (1e-3 relative) with the trajectory every 0.25 m and every 0.05 m, and
  * no P_CT without a trajectory. */
 static void test_case2(void)
 {
   double v = 24.26;
-  ro_curve c;
   ro_error err;
-  ro_curve_standard(9, &c, &err);
-  ro_route r = ro_route_make(600.0, 0.15, ro_length_rule(9, 0.15, v, 0.056), c);
+  ro_route r = case2_route(v);
   ro_model *m = NULL;
   CU_ASSERT_EQUAL_FATAL(ro_model_create("wagon2", NULL, v, &m, &err), RO_OK);
   ro_sim_settings s = ro_sim_settings_default();
@@ -269,10 +276,8 @@ static double traj_mean_abs(const ro_traj *t, ro_int k)
 static void test_wrap_cvodes(void)
 {
   double v = 24.26;
-  ro_curve c;
   ro_error err;
-  ro_curve_standard(9, &c, &err);
-  ro_route r = ro_route_make(600.0, 0.15, ro_length_rule(9, 0.15, v, 0.056), c);
+  ro_route r = case2_route(v);
   ro_model *in = NULL, *M = NULL;
   CU_ASSERT_EQUAL_FATAL(ro_model_create("wagon2", NULL, v, &in, &err), RO_OK);
   CU_ASSERT_EQUAL_FATAL(ro_model_comfort(in, NULL, &M, &err), RO_OK);

@@ -95,14 +95,23 @@ static void maxima(const double *t, const double *fa, const double *fr, ro_int n
   }
 }
 
+/* The settings (the defaults when *set is NULL, kept in *dflt), *out cleared, the input
+ * checked. */
+static ro_status prepare(const ro_pct_settings **set, ro_pct_settings *dflt, const double *t,
+                         ro_int n, ro_pct *out, ro_error *err)
+{
+  *dflt = ro_pct_settings_default();
+  if (!*set) *set = dflt;
+  *out = ro_pct_none();
+  return check_input(t, n, *set, err);
+}
+
 ro_status ro_pct_signals(const double *t, const double *ay, const double *droll, ro_int n,
                          double t0, double t1, const ro_pct_settings *set, ro_pct *out,
                          ro_error *err)
 {
-  ro_pct_settings dflt = ro_pct_settings_default();
-  if (!set) set = &dflt;
-  *out = ro_pct_none();
-  ro_status st = check_input(t, n, set, err);
+  ro_pct_settings dflt;
+  ro_status st = prepare(&set, &dflt, t, n, out, err);
   if (st != RO_OK) return st;
   double *fa = ro_malloc(sizeof(double) * 2 * (size_t)n);
   if (!fa) return ro_error_set(err, RO_ERR_NOMEM, "P_CT: out of memory");
@@ -118,10 +127,8 @@ ro_status ro_pct_filtered(const double *t, const double *fa, const double *fr, r
                           double t0, double t1, const ro_pct_settings *set, ro_pct *out,
                           ro_error *err)
 {
-  ro_pct_settings dflt = ro_pct_settings_default();
-  if (!set) set = &dflt;
-  *out = ro_pct_none();
-  ro_status st = check_input(t, n, set, err);
+  ro_pct_settings dflt;
+  ro_status st = prepare(&set, &dflt, t, n, out, err);
   if (st != RO_OK) return st;
   maxima(t, fa, fr, n, t0, t1, set->window, out);
   ro_pct_consts cs = ro_pct_standing(), ce = ro_pct_seated();
