@@ -257,10 +257,11 @@ static void test_warm_neighbour(void)
   ro_design_result_clear(&warm);
 }
 
-/* [collocation] h_first (docs/collocation.md 13.3): the first NLP on a coarser mesh than
- * h_max, then the refinement; the first mesh has the coarse width, mesh_tol is reached
- * and the CVODES QF1 of the optimum is that of the default sequence within 1e-6 relative
- * (mesh_tol 1e-3 leaves each curve up to about 1e-6 above the exact optimum, section 11.5). */
+/* The coarse first NLP (docs/collocation.md 13.3): by default (h_first 0) the slacks' NLP
+ * runs on a mesh RO_SOLVE_FIRST_COARSEN times coarser than h_max, the interpolant's NLP then
+ * on h_max's own first mesh, so that the refinement, its meshes and the optimum are those of
+ * the sequence without it (h_first = h_max): the same meshes after the first, the same CVODES
+ * QF1 within 1e-8 relative (the NLPs' tolerance), mesh_tol reached. */
 static void test_first_mesh(void)
 {
   ro_problem q;
@@ -269,17 +270,20 @@ static void test_first_mesh(void)
   CU_ASSERT_EQUAL_FATAL(load("tests/data/case02-short.ini", &q, RO_SCHEME_RADAU3, 4.0), 0);
   q.mesh.tol = 1e-3;
   for (int k = 0; k < 2; k++) {
-    q.mesh.h_first = k ? 8.0 : 0.0;
+    q.mesh.h_first = k ? 0.0 : q.mesh.h_max;
     CU_ASSERT_EQUAL_FATAL(ro_design_solve(&q, NULL, NULL, NULL, &r[k], &err), RO_OK);
-    printf("\n    h_first %g: %d NLPs, first %d intervals, final %d, %d iterations, QF1 %.12f ",
-           q.mesh.h_first, r[k].nmesh, (int)r[k].mesh[0].nintervals,
-           (int)r[k].sizes.nintervals, r[k].info.iterations, r[k].objective_sim);
+    printf("\n    h_first %g: %d NLPs (intervals", q.mesh.h_first, r[k].nmesh);
+    for (int m = 0; m < r[k].nmesh; m++) printf(" %d", (int)r[k].mesh[m].nintervals);
+    printf("), %d iterations, QF1 %.12f ", r[k].info.iterations, r[k].objective_sim);
     CU_ASSERT(r[k].converged && r[k].mesh_reached);
   }
   /* about half the intervals (each piece between breakpoints rounds up) */
   CU_ASSERT(10 * r[1].mesh[0].nintervals <= 6 * r[0].mesh[0].nintervals);
-  CU_ASSERT(r[1].sizes.nintervals > 2 * r[1].mesh[0].nintervals); /* it refined */
-  CU_ASSERT_DOUBLE_EQUAL(r[1].objective_sim, r[0].objective_sim, 1e-6 * r[0].objective_sim);
+  CU_ASSERT_EQUAL_FATAL(r[1].nmesh, r[0].nmesh);
+  for (int m = 1; m < r[0].nmesh; m++)
+    CU_ASSERT_EQUAL(r[1].mesh[m].nintervals, r[0].mesh[m].nintervals);
+  CU_ASSERT_EQUAL(r[1].sizes.nnodes, r[0].sizes.nnodes);
+  CU_ASSERT_DOUBLE_EQUAL(r[1].objective_sim, r[0].objective_sim, 1e-8 * r[0].objective_sim);
   for (int k = 0; k < 2; k++) ro_design_result_clear(&r[k]);
 }
 
@@ -294,7 +298,7 @@ int main(void)
       {"refinement reaches mesh_tol", test_refinement},
       {"warm start: file, re-solve in <= 3 iterations", test_warm_same},
       {"warm start from a neighbouring case", test_warm_neighbour},
-      {"h_first: a coarse first mesh, the same optimum", test_first_mesh},
+      {"coarse first NLP: the same meshes after it, the same optimum", test_first_mesh},
       CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"refine", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

@@ -32,12 +32,22 @@ ro_status ro_solve_set_hessian(solve_ctx *c, ro_error *err)
   return ro_colloc_set_hessian(c->col, ro_colloc_hessian_for(c->solver->hessian), err);
 }
 
-ro_mesh_settings ro_solve_first_mesh(const ro_mesh_settings *ms)
+/* The slacks' NLP is followed by the interpolant's, on the problem's own first mesh. */
+static int slacks_then_interpolant(const ro_mesh_settings *ms, ro_objective_kind kind)
+{
+  return kind == RO_OBJ_MEAN_ABS &&
+         ro_abs_quad_resolve(ms->abs_quad, ms->scheme) == RO_ABS_INTERPOLANT;
+}
+
+ro_mesh_settings ro_solve_first_mesh(const ro_mesh_settings *ms, ro_objective_kind kind)
 {
   ro_mesh_settings m = *ms;
-  if (ms->tol > 0 && ms->h_first > 0 && ms->h_first != ms->h_max) {
-    m.h_min = ms->h_min * ms->h_first / ms->h_max;
-    m.h_max = ms->h_first;
+  double h = ms->h_first;
+  if (!(h > 0)) h = slacks_then_interpolant(ms, kind) ? RO_SOLVE_FIRST_COARSEN * ms->h_max
+                                                       : ms->h_max;
+  if (ms->tol > 0 && h != ms->h_max) {
+    m.h_min = ms->h_min * h / ms->h_max;
+    m.h_max = h;
   }
   return m;
 }
@@ -104,15 +114,16 @@ static ro_status solve_once(solve_ctx *c, ro_mesh_form form, int warm, ro_design
   return RO_OK;
 }
 
-/* Replace the transcription by one on nodes[n] with settings ms and the Huber band,
- * warm-started from the current solution. */
+/* Replace the transcription by one on nodes[n] (NULL: the mesh of ms itself) with settings
+ * ms and the Huber band, warm-started from the current solution. */
 static ro_status remesh(solve_ctx *c, const ro_mesh_settings *ms, const double *nodes, ro_int n,
                         double band, ro_error *err)
 {
   ro_colloc *old = c->col;
   double *v = c->v, *mg = c->mg;
-  ro_status st = ro_colloc_create_on_nodes(c->ocp, ms, nodes, n, c->kind, c->obj,
-                                           &c->col, err);
+  ro_status st = nodes ? ro_colloc_create_on_nodes(c->ocp, ms, nodes, n, c->kind, c->obj,
+                                                   &c->col, err)
+                       : ro_colloc_create(c->ocp, ms, c->kind, c->obj, &c->col, err);
   if (st != RO_OK) {
     c->col = old;
     return st;
@@ -231,15 +242,19 @@ static ro_status keep_nodes(const solve_ctx *c, ro_design_result *res, ro_error 
   return RO_OK;
 }
 
-/* Step 2: the interpolant of |y| on the first mesh, from the slacks' solution. */
+/* Step 2: the interpolant of |y| on the problem's own first mesh (h_max's; the slacks'
+ * mesh when it is that one), from the slacks' solution. */
 static ro_status to_interpolant(solve_ctx *c, ro_design_result *res, ro_error *err)
 {
   ro_mesh_settings ms = c->ms;
   ro_colloc_sizes sz;
+  int coarse = c->ms.h_max != c->mesh->h_max; /* h_first: docs/collocation.md 13.3 */
+  if (coarse) ms.h_max = c->mesh->h_max, ms.h_min = c->mesh->h_min;
   ms.abs_quad = RO_ABS_INTERPOLANT;
   ro_colloc_get_sizes(c->col, &sz);
   c->band = RO_SOLVE_ABS_BAND_FIRST;
-  ro_status st = remesh(c, &ms, ro_colloc_nodes(c->col), sz.nnodes, c->band, err);
+  ro_status st = remesh(c, &ms, coarse ? NULL : ro_colloc_nodes(c->col), sz.nnodes, c->band,
+                        err);
   return st == RO_OK ? solve_once(c, form_of(c), 1, res, err) : st;
 }
 
@@ -253,8 +268,7 @@ ro_status ro_solve_mesh(solve_ctx *c, int warm, ro_design_result *res, ro_error 
   c->estimated = 0;
   acc->hist = ro_malloc(sizeof(ro_iter) * RO_SOLVER_HISTORY);
   if (!acc->hist) return ro_error_set(err, RO_ERR_NOMEM, "solve: out of memory");
-  int slacks_first = c->ms.abs_quad == RO_ABS_SLACKS && c->kind == RO_OBJ_MEAN_ABS &&
-                     ro_abs_quad_resolve(c->mesh->abs_quad, c->mesh->scheme) == RO_ABS_INTERPOLANT;
+  int slacks_first = c->ms.abs_quad == RO_ABS_SLACKS && slacks_then_interpolant(c->mesh, c->kind);
   ro_status st = solve_once(c, form_of(c), warm, res, err);
   if (st == RO_OK && slacks_first && converged(res)) st = to_interpolant(c, res, err);
   if (st == RO_OK) st = refine_loop(c, res, err);
