@@ -74,7 +74,7 @@ static void test_minimal_defaults(void)
   CU_ASSERT_EQUAL(p.mesh.scheme, RO_MESH_SCHEME_DEFAULT);
   CU_ASSERT_DOUBLE_EQUAL(p.mesh.h_max, RO_MESH_HMAX_DEFAULT, 0.0);
   CU_ASSERT_DOUBLE_EQUAL(p.mesh.h_min, p.mesh.h_max, 0.0);
-  CU_ASSERT_DOUBLE_EQUAL(p.mesh.h_first, 0.0, 0.0); /* 0: collocation.md 13.3 */
+  CU_ASSERT_DOUBLE_EQUAL(p.mesh.h_first, 0.0, 0.0); /* the first mesh is h_max's */
   CU_ASSERT_DOUBLE_EQUAL(p.solver.tol, 1e-9, 0.0);
   CU_ASSERT_EQUAL(p.solver.nopt, 0);
   CU_ASSERT_STRING_EQUAL(p.solver.option_file, "");

@@ -257,11 +257,10 @@ static void test_warm_neighbour(void)
   ro_design_result_clear(&warm);
 }
 
-/* The coarse first NLP (docs/collocation.md 13.3): by default (h_first 0) the slacks' NLP
- * runs on a mesh RO_SOLVE_FIRST_COARSEN times coarser than h_max, the interpolant's NLP then
- * on h_max's own first mesh, so that the refinement, its meshes and the optimum are those of
- * the sequence without it (h_first = h_max): the same meshes after the first, the same CVODES
- * QF1 within 1e-8 relative (the NLPs' tolerance), mesh_tol reached. */
+/* [collocation] h_first (docs/collocation.md 13.3): the slacks' NLP on a mesh coarser than
+ * h_max, the interpolant's NLP then on h_max's own first mesh, so that the refinement, its
+ * meshes and the optimum are those of the default sequence: the same meshes after the first,
+ * the same CVODES QF1 within 1e-8 relative (the NLPs' tolerance), mesh_tol reached. */
 static void test_first_mesh(void)
 {
   ro_problem q;
@@ -270,7 +269,7 @@ static void test_first_mesh(void)
   CU_ASSERT_EQUAL_FATAL(load("tests/data/case02-short.ini", &q, RO_SCHEME_RADAU3, 4.0), 0);
   q.mesh.tol = 1e-3;
   for (int k = 0; k < 2; k++) {
-    q.mesh.h_first = k ? 0.0 : q.mesh.h_max;
+    q.mesh.h_first = k ? 2.0 * q.mesh.h_max : 0.0;
     CU_ASSERT_EQUAL_FATAL(ro_design_solve(&q, NULL, NULL, NULL, &r[k], &err), RO_OK);
     printf("\n    h_first %g: %d NLPs (intervals", q.mesh.h_first, r[k].nmesh);
     for (int m = 0; m < r[k].nmesh; m++) printf(" %d", (int)r[k].mesh[m].nintervals);
@@ -298,7 +297,7 @@ int main(void)
       {"refinement reaches mesh_tol", test_refinement},
       {"warm start: file, re-solve in <= 3 iterations", test_warm_same},
       {"warm start from a neighbouring case", test_warm_neighbour},
-      {"coarse first NLP: the same meshes after it, the same optimum", test_first_mesh},
+      {"h_first: a coarse first NLP, the same meshes after it", test_first_mesh},
       CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"refine", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

@@ -82,10 +82,8 @@ typedef struct ro_mesh_settings {
   ro_scheme scheme;  /**< collocation scheme */
   double h_max;      /**< largest interval, in the units of s (m for routes) */
   double h_min;      /**< first interval after each breakpoint (h_min = h_max: uniform) */
-  double h_first;    /**< largest interval of the first NLP's mesh when tol > 0 (0: twice
-                          h_max where the slacks' NLP is followed by the interpolant's on
-                          h_max's mesh, else h_max), h_min scaled by h_first / h_max
-                          (docs/collocation.md section 13.3) */
+  double h_first;    /**< largest interval of the first NLP's mesh when tol > 0 (0: h_max),
+                          h_min scaled by h_first / h_max (docs/collocation.md 13.3) */
   double growth;     /**< ratio of successive graded intervals, > 1 */
   ro_abs_quad abs_quad; /**< transcription of the mean_abs objective */
   double tol;        /**< mesh_tol: estimated relative error of the objective and of the

@@ -188,7 +188,7 @@ ro_status ro_solve_alloc_point(solve_ctx *c, ro_error *err)
  * point interpolated from the starting curve's simulation. */
 static ro_status first_nlp(solve_ctx *c, ro_design_result *res, ro_error *err)
 {
-  c->ms = ro_solve_first_mesh(&c->p->mesh, c->kind);
+  c->ms = ro_solve_first_mesh(&c->p->mesh);
   c->ms.abs_quad = ro_solve_first_abs(c->p);
   c->ms.scheme = ro_solve_first_scheme(c->p);
   ro_status st = ro_colloc_create(c->ocp, &c->ms, c->kind, c->obj, &c->col, err);

@@ -66,14 +66,9 @@ ro_status ro_solve_alloc_point(solve_ctx *c, ro_error *err);
  * the optimum (docs/collocation.md section 5.3). */
 ro_abs_quad ro_solve_first_abs(const ro_problem *p);
 
-/* The first NLP's mesh width by default, in units of h_max, when the slacks' NLP is
- * followed by the interpolant's on h_max's mesh (docs/collocation.md section 13.3). */
-#define RO_SOLVE_FIRST_COARSEN 2.0
-
 /* The mesh settings of the first solve: ms with h_max = h_first (h_min scaled alike) when
- * ms refines (tol > 0); h_first 0: RO_SOLVE_FIRST_COARSEN h_max when the objective is a
- * mean_abs solved by slacks then the interpolant, else h_max (docs/collocation.md 13.3). */
-ro_mesh_settings ro_solve_first_mesh(const ro_mesh_settings *ms, ro_objective_kind kind);
+ * ms refines (tol > 0) and names one (docs/collocation.md section 13.3). */
+ro_mesh_settings ro_solve_first_mesh(const ro_mesh_settings *ms);
 
 /* The scheme of the first solve (docs/collocation.md section 11). */
 ro_scheme ro_solve_first_scheme(const ro_problem *p);

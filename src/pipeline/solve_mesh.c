@@ -39,12 +39,10 @@ static int slacks_then_interpolant(const ro_mesh_settings *ms, ro_objective_kind
          ro_abs_quad_resolve(ms->abs_quad, ms->scheme) == RO_ABS_INTERPOLANT;
 }
 
-ro_mesh_settings ro_solve_first_mesh(const ro_mesh_settings *ms, ro_objective_kind kind)
+ro_mesh_settings ro_solve_first_mesh(const ro_mesh_settings *ms)
 {
   ro_mesh_settings m = *ms;
-  double h = ms->h_first;
-  if (!(h > 0)) h = slacks_then_interpolant(ms, kind) ? RO_SOLVE_FIRST_COARSEN * ms->h_max
-                                                       : ms->h_max;
+  double h = ms->h_first > 0 ? ms->h_first : ms->h_max;
   if (ms->tol > 0 && h != ms->h_max) {
     m.h_min = ms->h_min * h / ms->h_max;
     m.h_max = h;

@@ -11,7 +11,7 @@
 static ro_status first_nlp(solve_ctx *c, const ro_mesh_settings *ms, ro_ocp_init_fn init,
                            void *init_ctx, ro_error *err)
 {
-  c->ms = ro_solve_first_mesh(ms, c->kind);
+  c->ms = ro_solve_first_mesh(ms);
   c->ms.abs_quad = ro_solve_first_abs(NULL);
   ro_status st = ro_colloc_create(c->ocp, &c->ms, c->kind, c->obj, &c->col, err);
   if (st == RO_OK) st = ro_solve_set_hessian(c, err);

@@ -43,7 +43,7 @@ static ro_status read_collocation(ro_pb_reader *rd)
   if (st == RO_OK) /* default h_min = h_max: uniform intervals */
     st = ro_ini_get_double(ini, "collocation", "h_min", 0, m->h_max,
                            ro_range_left_open(0.0, m->h_max), &m->h_min, rd->err);
-  if (st == RO_OK) /* default 0: docs/collocation.md 13.3 (also when h_max is rescaled) */
+  if (st == RO_OK) /* default 0: the first mesh is h_max's (also when h_max is rescaled) */
     st = ro_ini_get_double(ini, "collocation", "h_first", 0, m->h_first,
                            ro_range_closed(m->h_max, 50.0), &m->h_first, rd->err);
   if (st == RO_OK)
