@@ -35,9 +35,10 @@ ro_status ro_solve_set_hessian(solve_ctx *c, ro_error *err)
 ro_mesh_settings ro_solve_first_mesh(const ro_mesh_settings *ms)
 {
   ro_mesh_settings m = *ms;
-  if (ms->tol > 0 && ms->h_first > 0 && ms->h_first != ms->h_max) {
-    m.h_min = ms->h_min * ms->h_first / ms->h_max;
-    m.h_max = ms->h_first;
+  double h = ms->h_first > 0 ? ms->h_first : ms->h_max;
+  if (ms->tol > 0 && h != ms->h_max) {
+    m.h_min = ms->h_min * h / ms->h_max;
+    m.h_max = h;
   }
   return m;
 }
@@ -104,15 +105,16 @@ static ro_status solve_once(solve_ctx *c, ro_mesh_form form, int warm, ro_design
   return RO_OK;
 }
 
-/* Replace the transcription by one on nodes[n] with settings ms and the Huber band,
- * warm-started from the current solution. */
+/* Replace the transcription by one on nodes[n] (NULL: the mesh of ms itself) with settings
+ * ms and the Huber band, warm-started from the current solution. */
 static ro_status remesh(solve_ctx *c, const ro_mesh_settings *ms, const double *nodes, ro_int n,
                         double band, ro_error *err)
 {
   ro_colloc *old = c->col;
   double *v = c->v, *mg = c->mg;
-  ro_status st = ro_colloc_create_on_nodes(c->ocp, ms, nodes, n, c->kind, c->obj,
-                                           &c->col, err);
+  ro_status st = nodes ? ro_colloc_create_on_nodes(c->ocp, ms, nodes, n, c->kind, c->obj,
+                                                   &c->col, err)
+                       : ro_colloc_create(c->ocp, ms, c->kind, c->obj, &c->col, err);
   if (st != RO_OK) {
     c->col = old;
     return st;
@@ -231,15 +233,19 @@ static ro_status keep_nodes(const solve_ctx *c, ro_design_result *res, ro_error 
   return RO_OK;
 }
 
-/* Step 2: the interpolant of |y| on the first mesh, from the slacks' solution. */
+/* Step 2: the interpolant of |y| on the problem's own first mesh (h_max's; the slacks'
+ * mesh when it is that one), from the slacks' solution. */
 static ro_status to_interpolant(solve_ctx *c, ro_design_result *res, ro_error *err)
 {
   ro_mesh_settings ms = c->ms;
   ro_colloc_sizes sz;
+  int coarse = c->ms.h_max != c->mesh->h_max; /* h_first: docs/collocation.md 13.3 */
+  if (coarse) ms.h_max = c->mesh->h_max, ms.h_min = c->mesh->h_min;
   ms.abs_quad = RO_ABS_INTERPOLANT;
   ro_colloc_get_sizes(c->col, &sz);
   c->band = RO_SOLVE_ABS_BAND_FIRST;
-  ro_status st = remesh(c, &ms, ro_colloc_nodes(c->col), sz.nnodes, c->band, err);
+  ro_status st = remesh(c, &ms, coarse ? NULL : ro_colloc_nodes(c->col), sz.nnodes, c->band,
+                        err);
   return st == RO_OK ? solve_once(c, form_of(c), 1, res, err) : st;
 }
 
