@@ -12,7 +12,12 @@
  *     scatter), reported per evaluation point and in units of one model evaluation with
  *     Jacobians measured in the same run.
  * The median of N (default 5) alternating repetitions of each.  --solve also solves the
- * NLP with both Hessians (iterations, time, objective). */
+ * NLP with both Hessians (iterations, time, objective).
+ *   bench_hess [CASE.ini] --kkt [--reps N]
+ * instead: solve the NLP (exact Hessian path) and time MUMPS's analysis and
+ * factorisation of the KKT matrix at its optimum, in railopt's layout and with
+ * per-interval copies of the parameters (bench/kkt_layout.c, docs/collocation.md
+ * section 9.3). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +26,7 @@
 
 #include "railopt/railopt.h"
 #include "railopt/design.h"
+#include "kkt_layout.h"
 
 static double now(void)
 {
@@ -258,19 +264,47 @@ static void solve(setup *S, ro_colloc_hessian how, const char *label)
   free(v);
 }
 
+/* Solve the NLP, then time the KKT layouts at its optimum. */
+static int kkt_at_optimum(setup *S, int reps)
+{
+  ro_error err;
+  const ro_nlp *nlp = ro_colloc_nlp(S->c);
+  ro_int n = nlp->n, m = nlp->m;
+  double *w = malloc(sizeof(double) * (size_t)(3 * n + m));
+  ro_solve_info info;
+  memset(&info, 0, sizeof info);
+  if (!w || ro_colloc_set_hessian(S->c, RO_COLLOC_HESS_OCP, &err) != RO_OK) return free(w), 1;
+  memcpy(w, S->v, sizeof(double) * (size_t)n);
+  ro_solver_settings set = S->p.solver;
+  set.progress = 0;
+  bench_kkt_point P = {w, w + 3 * n, w + n, w + 2 * n, 1.0};
+  int bad = ro_solver_solve(nlp, &set, w, w + 3 * n, w + n, w + 2 * n, NULL, NULL, &info, &err) != RO_OK;
+  if (!bad) {
+    printf("%s: NLP %s in %d iterations\n", S->p.name, ro_solve_status_name(info.status),
+           info.iterations);
+    P.obj_scaling = info.obj_scaling;
+    bad = bench_kkt_layouts(S->c, S->o->np, &P, reps);
+  }
+  ro_solve_info_clear(&info);
+  free(w);
+  return bad;
+}
+
 int main(int argc, char **argv)
 {
   const char *file = "problems/zboinski2021/case02.ini";
-  int reps = 5, do_solve = 0;
+  int reps = 5, do_solve = 0, do_kkt = 0;
   for (int k = 1; k < argc; k++) {
     if (strcmp(argv[k], "--reps") == 0 && k + 1 < argc) reps = atoi(argv[++k]);
     else if (strcmp(argv[k], "--solve") == 0) do_solve = 1;
+    else if (strcmp(argv[k], "--kkt") == 0) do_kkt = 1;
     else file = argv[k];
   }
   if (reps < 1 || reps > 64) reps = 5;
   static setup S;
   ro_error err;
   if (build(&S, file, &err) != RO_OK || point(&S, &err) != RO_OK) return fail(&err);
+  if (do_kkt) return kkt_at_optimum(&S, reps);
   double unit = eval_unit(&S);
   split a[64], b[64];
   for (int k = 0; k < reps; k++) { /* alternate, so that load changes hit both */

@@ -15,8 +15,11 @@ executable('bench_shoot', ['bench_shoot.c', 'shootkit.c'],
   dependencies: [railopt_dep, m_dep])
 executable('bench_sens', 'bench_sens.c',
   dependencies: [railopt_dep, gsl_dep, m_dep])
-executable('bench_hess', 'bench_hess.c',
-  dependencies: [railopt_dep, m_dep])
+# bench_hess --kkt calls MUMPS itself (the sequential build Debian's Ipopt links)
+mumps_deps = [cc.find_library('dmumps_seq'), cc.find_library('mumps_common_seq'),
+              cc.find_library('mpiseq_seq')]
+executable('bench_hess', ['bench_hess.c', 'kkt_layout.c'],
+  dependencies: [railopt_dep, m_dep, mumps_deps])
 executable('bench_vehicle', 'bench_vehicle.c',
   dependencies: [railopt_dep, m_dep])
 executable('bench_refine', ['bench_refine.c', 'child.c', 'shootkit.c'],
