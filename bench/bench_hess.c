@@ -78,6 +78,7 @@ typedef struct setup {
   ro_sim_result sim;
   double z[RO_MAX_COEF];
   double *v, *lam, *val, *work;
+  int own_model;      /* 1: the OCP on the model itself, not on the timed wrapper */
 } setup;
 
 static int fail(const ro_error *err)
@@ -132,7 +133,9 @@ static ro_status build(setup *S, const char *file, ro_error *err)
   ro_sim_settings ss = S->p.sim;
   ss.ds_out = fmin(ss.ds_out > 0 ? ss.ds_out : 0.1, 0.25 * S->p.mesh.h_min);
   if ((st = ro_sim_run(S->m, &S->route, &ss, &S->sim, err)) != RO_OK) return st;
-  if ((st = ro_design_ocp_create(&S->route, &S->W, S->bc, &S->o, err)) != RO_OK) return st;
+  /* --kkt: the model itself, with its own second-order callback, as railopt solve runs it */
+  const ro_model *m = S->own_model ? S->m : &S->W;
+  if ((st = ro_design_ocp_create(&S->route, m, S->bc, &S->o, err)) != RO_OK) return st;
   S->work = malloc(sizeof(double) * 4096);
   output_scales(S);
   ro_int obj = ro_ocp_output_index(S->o, S->p.objective.output);
@@ -264,7 +267,7 @@ static void solve(setup *S, ro_colloc_hessian how, const char *label)
   free(v);
 }
 
-/* Solve the NLP, then time the KKT layouts at its optimum. */
+/* Solve the NLP (its default Hessian), then time the KKT layouts at its optimum. */
 static int kkt_at_optimum(setup *S, int reps)
 {
   ro_error err;
@@ -273,7 +276,7 @@ static int kkt_at_optimum(setup *S, int reps)
   double *w = malloc(sizeof(double) * (size_t)(3 * n + m));
   ro_solve_info info;
   memset(&info, 0, sizeof info);
-  if (!w || ro_colloc_set_hessian(S->c, RO_COLLOC_HESS_OCP, &err) != RO_OK) return free(w), 1;
+  if (!w) return 1;
   memcpy(w, S->v, sizeof(double) * (size_t)n);
   ro_solver_settings set = S->p.solver;
   set.progress = 0;
@@ -303,6 +306,7 @@ int main(int argc, char **argv)
   if (reps < 1 || reps > 64) reps = 5;
   static setup S;
   ro_error err;
+  S.own_model = do_kkt;
   if (build(&S, file, &err) != RO_OK || point(&S, &err) != RO_OK) return fail(&err);
   if (do_kkt) return kkt_at_optimum(&S, reps);
   double unit = eval_unit(&S);
