@@ -159,9 +159,11 @@ static void test_param_front(void)
 }
 
 /* The secant predictor (docs/collocation.md section 17.4): the speed front 23, 24, 25 with
- * and without it.  Point 3 starts from the line through points 1 and 2's curves and
- * converges in fewer iterations than from point 2's curve, to the same optimum (the same
- * NLP: mesh_tol 0, the problem's own mesh). */
+ * and without it.  Point 3 starts from the line through points 1 and 2's curves, which is
+ * nearer its optimum than point 2's curve, and converges to the same optimum (the same NLP:
+ * mesh_tol 0, the problem's own mesh).  The iterations are printed, not asserted: 13
+ * against 17 in one build, 14 against 14 in another (section 17.4; Ipopt's counts move
+ * with rounding, section 9). */
 static void test_predictor(void)
 {
   ro_error err;
@@ -181,7 +183,13 @@ static void test_predictor(void)
   printf("\n    25 m/s: %d iterations from the predictor, %d from 24 m/s's curve; objective "
          "rel. diff %.2e, coefficients %.2e", a->iterations, b->iterations,
          fabs(a->objective - b->objective) / b->objective, dA / size);
-  CU_ASSERT(a->iterations < b->iterations);
+  double dp = 0.0, dn = 0.0; /* the secant's and the neighbour's distance to the optimum */
+  for (ro_int i = 0; i < f[0].ncoef; i++) {
+    double sec = 2.0 * f[0].pt[1].outcome.A[i] - f[0].pt[0].outcome.A[i]; /* equal steps */
+    dp = fmax(dp, fabs(sec - b->A[i])), dn = fmax(dn, fabs(f[1].pt[1].outcome.A[i] - b->A[i]));
+  }
+  printf("; start to optimum: secant %.2e, neighbour %.2e", dp, dn);
+  CU_ASSERT(dp < 0.5 * dn);
   CU_ASSERT(fabs(a->objective - b->objective) <= 1e-6 * b->objective);
   CU_ASSERT(fabs(a->objective_sim - b->objective_sim) <= 1e-6 * b->objective_sim);
   CU_ASSERT(dA <= 1e-4 * size);
@@ -320,7 +328,7 @@ int main(void)
                          {"epsilon front on max |dh|: monotone, each point = cold", test_epsilon_front},
                          {"speed front: the warm point = cold", test_param_front},
                          {"warm start on the neighbour's mesh, mapped", test_mapped_mesh},
-                         {"secant predictor: fewer iterations, the same optimum", test_predictor},
+                         {"secant predictor: a nearer start, the same optimum", test_predictor},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"pareto", setup, cleanup, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_run(suites);
