@@ -5,9 +5,8 @@
 # librailopt, as a program using the installed package); 'internal': it tests private
 # pieces (src/*_impl.h) and links the static archive of the same objects
 # (docs/architecture.md, "Public surface").
-test_env = environment()
-test_env.set('RAILOPT_SOURCE_ROOT', meson.project_source_root())
-test_env.set('RAILOPT_PROJECT_VERSION', meson.project_version())
+test_env_vars = {'RAILOPT_SOURCE_ROOT': meson.project_source_root(),
+                 'RAILOPT_PROJECT_VERSION': meson.project_version()}
 
 # Sanitizer builds (-Db_sanitize=address,undefined: build-asan of tools/test,
 # docs/testing.md): leaks checked, and any ASan, LSan or UBSan report ends the program
@@ -22,9 +21,7 @@ if get_option('b_sanitize') != 'none'
                     ':print_suppressions=0',
   }
 endif
-foreach k, v : san_env
-  test_env.set(k, v)
-endforeach
+test_env_vars += san_env
 script_env = environment(san_env)
 
 ro_tests = []
@@ -44,7 +41,8 @@ ro_tests += [['contact_smooth', ['test_contact_smooth.c'], 'fast', 'public']]
 
 # --- problem files and CLI (issue 2) ---------------------------------------
 # test_cli runs the built railopt binary, found through RAILOPT_CLI.
-test_env.set('RAILOPT_CLI', railopt_exe.full_path())
+test_env_vars += {'RAILOPT_CLI': railopt_exe.full_path()}
+test_env = environment(test_env_vars)
 ro_tests += [['problem', ['test_problem.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['fileio', ['test_fileio.c', 'pkit.c'], 'fast', 'public']]
 ro_tests += [['cli', ['test_cli.c', 'pkit.c'], 'fast', 'public']]
@@ -117,15 +115,25 @@ ro_split = ['shoot', 'design', 'profile_cli', 'sim']
 # `tools/test --asan-all` sanitizes 'noasan' too; `tools/test --no-asan` runs the whole
 # suite 'fast' in build/.  A new test is sanitized unless it is listed here.
 ro_noasan = ['solve_cli', 'free_length', 'shoot', 'sensitivity', 'profile_cli', 'pareto',
-             'sim']
+             'sim', 'vehicle_cli', 'sweep', 'multistart', 'spline_solve']
+# Programs whose costly solve cases run in the plain build only (`NAME_plain`, suites
+# 'noasan' and 'plain', TK_CASES = the listed cases), the rest sanitized as NAME
+# (TK_CASES = '!' + the list): each listed case's code is sanitized by the cheap cases
+# named beside it.
+#   obj_terms  mixed kinds on case02-short, worst case of two speeds / of two identical
+#              scenarios, two objective scenarios of weight 0.5  <- obj_terms: mixed kinds'
+#              and the worst case's values and derivatives on every validation problem,
+#              one term of weight 2 (a whole solve with terms), the worst case's report
+ro_part = {'obj_terms': 'on case02-short|of two speeds|of two identical|of weight 0.5'}
 ro_plain = ['vehicle', 'vehicle_kin']
 # The longest programs start first (meson's priority: the first of this list highest), so
 # that with two at a time none of them is the tail of a run (the clean-clone CI's nomem and
 # design came last: 587 s; on 2026-12-18 obj_terms, 60 s sanitized, started last and ran
 # alone for 55 s: 572 s).  Ordered by the measured cost of the run each is in
 # (docs/testing.md section 2): sanitized, then plain.
-ro_first = ['refine', 'obj_terms', 'design', 'nomem', 'vehicle_cli', 'sweep', 'vehicle',
-            'multistart', 'solve_cli', 'shoot', 'free_length', 'sensitivity', 'pareto']
+ro_first = ['refine', 'design', 'obj_terms', 'nomem', 'vehicle', 'comfort', 'solve_cli',
+            'shoot', 'sensitivity', 'free_length', 'vehicle_cli', 'obj_terms_plain', 'pareto',
+            'sweep']
 
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
@@ -146,7 +154,20 @@ foreach t : ro_tests
     prio = f == t[0] ? 10 + rank : prio
     rank = rank - 1
   endforeach
-  test(t[0], exe, suite: suites, env: test_env, priority: prio,
+  env = test_env
+  if ro_part.has_key(t[0])
+    env = environment(test_env_vars + {'TK_CASES': '!' + ro_part[t[0]]})
+    rank = ro_first.length()
+    pprio = 0
+    foreach f : ro_first
+      pprio = f == t[0] + '_plain' ? 10 + rank : pprio
+      rank = rank - 1
+    endforeach
+    test(t[0] + '_plain', exe, suite: [t[2], 'noasan', 'plain'], priority: pprio,
+      env: environment(test_env_vars + {'TK_CASES': ro_part[t[0]]}),
+      timeout: 600, workdir: meson.project_source_root())
+  endif
+  test(t[0], exe, suite: suites, env: env, priority: prio,
     timeout: 600, workdir: meson.project_source_root())
   if ro_split.contains(t[0])
     test(t[0] + '_slow', exe, args: ['--slow'], suite: 'slow', env: test_env,

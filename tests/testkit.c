@@ -7,16 +7,33 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* TK_CASES=TEXT in the environment: only the cases whose name contains TEXT run, the
- * others are inactive and not counted as failures (docs/testing.md, timing a case). */
+/* 1 if name contains one of the '|'-separated alternatives of list. */
+static int matches(const char *name, const char *list)
+{
+  for (const char *a = list; *a;) {
+    const char *bar = strchr(a, '|');
+    size_t n = bar ? (size_t)(bar - a) : strlen(a);
+    char alt[256];
+    snprintf(alt, sizeof alt, "%.*s", (int)(n < sizeof alt ? n : sizeof alt - 1), a);
+    if (n > 0 && strstr(name, alt)) return 1;
+    a += bar ? n + 1 : n;
+  }
+  return 0;
+}
+
+/* TK_CASES=TEXT in the environment: only the cases whose name contains TEXT run (TEXT may
+ * list alternatives A|B|...; a leading '!' runs every case but those), the others are
+ * inactive and not counted as failures (docs/testing.md: timing a case, and the programs
+ * whose solve cases run in the plain build only, tests/meson.build ro_part). */
 static void select_cases(void)
 {
   const char *only = getenv("TK_CASES");
   if (!only || !*only) return;
+  int except = only[0] == '!';
   CU_set_fail_on_inactive(CU_FALSE);
   for (CU_pSuite s = CU_get_registry()->pSuite; s; s = s->pNext)
     for (CU_pTest t = s->pTest; t; t = t->pNext)
-      if (!strstr(t->pName, only)) CU_set_test_active(t, CU_FALSE);
+      if (matches(t->pName, only + except) == except) CU_set_test_active(t, CU_FALSE);
 }
 
 int tk_run(CU_SuiteInfo *suites)

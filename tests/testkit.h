@@ -17,7 +17,8 @@
 
 /** Register the NULL-terminated suites and run them; returns the process exit code
  *  (0 only if every assertion passed).  With TK_CASES=TEXT in the environment only the
- *  cases whose name contains TEXT run (docs/testing.md). */
+ *  cases whose name contains TEXT run; TEXT may list alternatives A|B, and a leading '!'
+ *  runs every case but those (docs/testing.md). */
 int tk_run(CU_SuiteInfo *suites);
 
 /** The main of a test program whose long cases are split off (docs/testing.md): no
