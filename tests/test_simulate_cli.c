@@ -282,6 +282,39 @@ done:
   free(err);
 }
 
+/* [objective] terms of mixed kinds (case02-short): the text report's objective line
+ * names the sum and every term, as solve's, and its value is --json's "objective"
+ * (before: "objective   mean_abs of a_b = ..." for the sum). */
+static void test_terms(void)
+{
+  char path[800], *out = NULL, *err = NULL, *text = NULL;
+  const char *sf = short_case_file();
+  text = sf ? pk_read(sf) : NULL;
+  char *at = text ? strstr(text, "output = a_b\n") : NULL;
+  TK_ASSERT_OR(at != NULL, done);
+  *at = '\0';
+  char all[4000];
+  snprintf(all, sizeof all, "%sterms = mean_abs(a_b) + 0.1*max_abs(a_t)\n%s", text,
+           at + strlen("output = a_b\n"));
+  snprintf(path, sizeof path, "%s", pk_write(dir, "terms.ini", all));
+  int rc;
+  const char *js[] = {"simulate", path, "--json", "-o", dir, NULL};
+  cJSON *j = run_json(js, &rc, &err);
+  CU_ASSERT_EQUAL(rc, 0);
+  const char *args[] = {"simulate", path, "-o", dir, NULL};
+  CU_ASSERT_EQUAL(pk_run(args, &out, NULL), 0);
+  const char *line = out ? strstr(out, "objective   sum of 2 terms 1*mean_abs(a_b) + "
+                                       "0.1*max_abs(a_t) = ") : NULL;
+  CU_ASSERT_PTR_NOT_NULL(line);
+  if (line && j)
+    CU_ASSERT_DOUBLE_EQUAL(atof(strchr(line, '=') + 1), num(j, "objective"),
+                           1e-9 * num(j, "objective"));
+  CU_ASSERT(j && num(j, "objective") > num(j, "qf1")); /* the sum, not QF1 */
+  cJSON_Delete(j);
+done:
+  free(text), free(out), free(err);
+}
+
 int main(void)
 {
   CU_TestInfo t[] = {{"JSON equals the library", test_json_matches_library},
@@ -290,6 +323,7 @@ int main(void)
                      {"wheel lift exits 1", test_lift},
                      {"coach on the profile contact", test_profile_coach},
                      {"scenarios: each one's own figures", test_scenarios},
+                     {"terms: the objective line", test_terms},
                      CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"simulate", setup, cleanup, NULL, NULL, t}, CU_SUITE_INFO_NULL};
   return tk_run(suites);

@@ -165,6 +165,11 @@ void cli_print_pct(const ro_pct *pct);
  *  plain a_b; each scenario's QF1 is on its `scenario` line, docs/cli.md). */
 void cli_print_resim(const ro_problem *p, const ro_sim_result *s, const char *indent);
 
+/** The text reports' objective line `objective   LABEL = J` then tail (e.g. " (collocation)"):
+ *  LABEL `KIND of OUTPUT`, or with terms or several objective scenarios `sum of N terms
+ *  W*KIND(NAME) + ...` (`worst case of N terms ...` under combine = worst; docs/cli.md). */
+void cli_print_objective(const ro_objective_spec *o, double j, const char *tail);
+
 /** The text report of a collocation solve r of p (`railopt solve`, cmd_solve.c). */
 void cli_solve_print_report(const ro_problem *p, const ro_design_result *r);
 

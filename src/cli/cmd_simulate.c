@@ -38,8 +38,7 @@ static const char usage[] =
 
 static void print_objective(const ro_problem *p, const ro_sim_result *r)
 {
-  printf("objective   %s of %s = %.10g\n", ro_objective_name(p->objective.kind),
-         p->objective.output, r->ok ? ro_sim_objective(r, &p->objective) : NAN);
+  cli_print_objective(&p->objective, r->ok ? ro_sim_objective(r, &p->objective) : NAN, "");
 }
 
 /* The figures of one vehicle's run r, with p's objective line after QF1 (p NULL: none). */

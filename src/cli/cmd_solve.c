@@ -179,16 +179,6 @@ static void print_feasibility(const ro_feasibility *F)
 /* Shadow prices of the active bounds and, when asked for, the parameter derivatives
  * (docs/sensitivity.md). */
 
-/* "objective   sum|worst of N terms W*KIND(NAME) + ... = J". */
-static void print_terms(const ro_objective_spec *o, const ro_design_result *r)
-{
-  printf("objective   %s of %d terms", o->worst ? "worst case" : "sum", o->nterm);
-  for (int t = 0; t < o->nterm; t++)
-    printf("%s%g*%s(%s)", t ? " + " : " ", o->term[t].weight, ro_objective_name(o->term[t].kind),
-           o->term[t].output);
-  printf(" = %.10g (collocation)\n", r->objective);
-}
-
 static void print_sensitivity(const ro_problem *p, const ro_design_result *r)
 {
   const ro_sens_result *S = &r->sens;
@@ -224,11 +214,7 @@ void cli_solve_print_report(const ro_problem *p, const ro_design_result *r)
   if (r->hint[0]) printf("hint        %s\n", r->hint);
   print_feasibility(&r->feas);
   const ro_objective_spec *o = &p->objective;
-  if (o->nterm > 0) /* the weighted sum or worst case (docs/problem-file.md, "[objective]") */
-    print_terms(o, r);
-  else
-    printf("objective   %s of %s = %.10g (collocation)\n", ro_objective_name(o->kind),
-           o->output, r->objective);
+  cli_print_objective(o, r->objective, " (collocation)");
   printf("            %.10g (CVODES, rtol %g), relative difference %.2e\n", r->objective_sim,
          p->verify_rtol, r->objective_rel_diff);
   printf("            starting curve: %.10g (CVODES)\n", r->objective_init_sim);
