@@ -519,9 +519,10 @@ done:
   ro_design_result_clear(&r2);
 }
 
-/* The reader: a weighted sum of kind max_abs is an input error naming the line and what
- * is allowed; one objective scenario of weight 1 keeps the plain objective; [objective]
- * terms of one vehicle, and their errors; shooting refuses a weighted sum. */
+/* The reader: a weighted sum of objective scenarios takes any kind (max_abs here, each
+ * term of the section's kind); one objective scenario of weight 1 keeps the plain
+ * objective; [objective] terms of one vehicle, and their errors; shooting refuses a
+ * weighted sum. */
 static void test_reader(void)
 {
   ro_error err;
