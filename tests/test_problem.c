@@ -517,6 +517,40 @@ static void test_vehicle_route(void)
   CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, "front offset 10.78 m is longer than"));
 }
 
+/* The comfort wrapper's outputs (docs/comfort.md section 9) on a model without a_p (the
+ * element vehicle wagon2c): the error names the file, the line and the key that asked
+ * for them (before: `FILE: [objective] / [constraints]: comfort: ...`, no line); a term
+ * that is no output names `terms`, not `output`. */
+static void test_comfort_keys(void)
+{
+  static const char fmt[] = "[vehicle]\nfile = %s\nspeed = 24.26\n[route]\nradius = 600\n"
+                            "cant = 0.15\n[objective]\n%s\n";
+  const char *veh = tk_path("problems/vehicles/wagon2c.ini");
+  const char *rows[][2] = {
+      {"output = jerk_b", "ck.ini:8: [objective] output: 'jerk_b' is an output of the comfort "
+                          "wrapper: comfort: model wagon2c has no output a_p"},
+      {"terms = a_b + 0.1*max_abs(roll_f)", "ck.ini:8: [objective] terms: 'roll_f' is an "
+                                            "output of the comfort wrapper"},
+      {"[constraints]\njerk_b = -1, 1", "ck.ini:9: jerk_b: 'jerk_b' is an output of the "
+                                        "comfort wrapper"},
+      {"terms = a_b + 0.1*max_abs(a_q)", "ck.ini:8: [objective] terms: 'a_q' is not an output"},
+  };
+  for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+    char text[1024];
+    ro_problem p;
+    ro_error err;
+    ro_model *m = NULL;
+    snprintf(text, sizeof text, fmt, veh, rows[i][0]);
+    CU_ASSERT_EQUAL_FATAL(ro_problem_load(pk_write(dir, "ck.ini", text), &p, &err), RO_OK);
+    ro_status st = ro_problem_model(&p, &m, &err);
+    if (st == RO_OK) st = ro_problem_check_objective(&p, m, &err);
+    CU_ASSERT_EQUAL(st, RO_ERR_INPUT);
+    CU_ASSERT_PTR_NOT_NULL(strstr(err.msg, rows[i][1]));
+    if (!strstr(err.msg, rows[i][1])) fprintf(stderr, "\n    %s\n", err.msg);
+    ro_model_free(m);
+  }
+}
+
 static void test_derived(void)
 {
   ro_problem p;
@@ -585,6 +619,7 @@ int main(void)
       {"a_unb and the length flag", test_derived},
       {"scenarios of different speeds: rule, cant_rate, a_unb", test_scenario_speeds},
       {"a vehicle file against the route", test_vehicle_route},
+      {"comfort outputs and terms: the key and line in errors", test_comfort_keys},
       CU_TEST_INFO_NULL,
   };
   static CU_SuiteInfo suites[] = {

@@ -334,25 +334,40 @@ static int comfort_name(const char *name)
   return 0;
 }
 
-/* 1 if the objective or a bound names an output of the comfort wrapper: the model then
- * gets it (docs/comfort.md section 9). */
-static int needs_comfort(const ro_problem *p)
+/* The first key that names an output of the comfort wrapper (docs/comfort.md section
+ * 9): its line into *line, the key into *key ("[objective] output", "[objective] terms"
+ * or the bound's), the output into *name; 0 if none: the model stays unwrapped. */
+static int comfort_key(const ro_problem *p, int *line, const char **key, const char **name)
 {
-  int need = comfort_name(p->objective.output);
-  for (int t = 0; t < p->objective.nterm; t++) need |= comfort_name(p->objective.term[t].output);
-  for (ro_int b = 0; b < p->nbounds; b++) need |= comfort_name(p->bounds[b].name);
-  return need;
+  const ro_objective_spec *o = &p->objective;
+  for (int t = -1; t < o->nterm; t++) {
+    *name = t < 0 ? o->output : o->term[t].output;
+    *line = p->objective_line;
+    *key = o->nterm && !p->nscen ? "[objective] terms" : "[objective] output";
+    if (comfort_name(*name)) return 1;
+  }
+  for (ro_int b = 0; b < p->nbounds; b++) {
+    *name = *key = p->bounds[b].name, *line = p->bounds[b].line;
+    if (comfort_name(*name)) return 1;
+  }
+  return 0;
 }
 
-/* The model of one vehicle, wrapped when the problem needs the comfort outputs. */
+/* The model of one vehicle, wrapped when the problem needs the comfort outputs; an
+ * input error names the key that asked for them. */
 static ro_status comfort_model(const ro_problem *p, ro_model *m, ro_model **out, ro_error *err)
 {
-  if (!needs_comfort(p)) return *out = m, RO_OK;
+  int line;
+  const char *key, *name;
+  if (!comfort_key(p, &line, &key, &name)) return *out = m, RO_OK;
   ro_status st = ro_model_comfort(m, NULL, out, err);
-  if (st != RO_OK && err) { /* name the file */
+  if (st == RO_ERR_INPUT && err) {
     char msg[RO_ERROR_LEN];
     snprintf(msg, sizeof msg, "%s", err->msg);
-    ro_error_set(err, st, "%s: [objective] / [constraints]: %s", p->path, msg);
+    ro_error_set(err, st, "%s:%d: %s: '%s' is an output of the comfort wrapper: %s (allowed: "
+                 "a_pf, jerk_pf, roll_f, jerk_b only on a model with outputs a_p, "
+                 "roll_rate_b and a_b, such as wagon2; not the element vehicles of vehicle "
+                 "files; docs/comfort.md section 9)", p->path, line, key, name, msg);
   }
   return st;
 }
@@ -378,10 +393,10 @@ ro_status ro_problem_check_objective(const ro_problem *p, const ro_model *m, ro_
   for (int t = 0; t <= o->nterm; t++) { /* the output, then every term's */
     const char *name = t == 0 ? o->output : o->term[t - 1].output;
     if (ro_model_output_index(m, name) < 0)
-      return ro_error_set(err, RO_ERR_INPUT, "%s:%d: [objective] output: '%s' is not an output "
+      return ro_error_set(err, RO_ERR_INPUT, "%s:%d: [objective] %s: '%s' is not an output "
                           "of %s%s%s (list them: railopt vehicle FILE --outputs)", p->path,
-                          p->objective_line, name, m->name, p->vehicle_file[0] ? ", " : "",
-                          p->vehicle_file);
+                          p->objective_line, o->nterm && !p->nscen ? "terms" : "output", name,
+                          m->name, p->vehicle_file[0] ? ", " : "", p->vehicle_file);
   }
   return RO_OK;
 }
