@@ -283,8 +283,8 @@ done:
 }
 
 /* [objective] terms of mixed kinds (case02-short): the text report's objective line
- * names the sum and every term, as solve's, and its value is --json's "objective"
- * (before: "objective   mean_abs of a_b = ..." for the sum). */
+ * names the sum and every term, as solve's, and its value is --json's "objective";
+ * geometry --summary names them alike (before: "objective   mean_abs of a_b" in both). */
 static void test_terms(void)
 {
   char path[800], *out = NULL, *err = NULL, *text = NULL;
@@ -311,6 +311,11 @@ static void test_terms(void)
                            1e-9 * num(j, "objective"));
   CU_ASSERT(j && num(j, "objective") > num(j, "qf1")); /* the sum, not QF1 */
   cJSON_Delete(j);
+  free(out), out = NULL; /* geometry --summary: the same words (ro_objective_describe) */
+  const char *gs[] = {"geometry", path, "--summary", NULL};
+  CU_ASSERT_EQUAL(pk_run(gs, &out, NULL), 0);
+  CU_ASSERT_PTR_NOT_NULL(out && strstr(out, "objective   sum of 2 terms 1*mean_abs(a_b) + "
+                                            "0.1*max_abs(a_t); 0 path bounds"));
 done:
   free(text), free(out), free(err);
 }

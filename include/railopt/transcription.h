@@ -139,6 +139,10 @@ typedef struct ro_objective_spec {
 int ro_objective_uses(const ro_objective_spec *o, ro_objective_kind k);
 /** The kind of its first term (without terms: its kind): the kind to transcribe with. */
 ro_objective_kind ro_objective_first_kind(const ro_objective_spec *o);
+/** The objective in words into buf[len] (NUL-terminated, truncated to fit): `KIND of
+ *  OUTPUT`, or with terms `sum of N terms W*KIND(NAME) + ...` (`worst case of N terms
+ *  ...` under combine = worst), as the text reports print it (docs/cli.md).  Returns buf. */
+const char *ro_objective_describe(const ro_objective_spec *o, char *buf, size_t len);
 
 /** A bound lo <= q(s) <= hi on a named quantity at every collocation point. */
 typedef struct ro_bound_spec {

@@ -244,14 +244,8 @@ int cli_load_route(const char *cmd, const char *arg, const char *problem, ro_pro
 
 void cli_print_objective(const ro_objective_spec *o, double j, const char *tail)
 {
-  if (o->nterm == 0)
-    printf("objective   %s of %s", ro_objective_name(o->kind), o->output);
-  else
-    printf("objective   %s of %d terms", o->worst ? "worst case" : "sum", o->nterm);
-  for (int t = 0; t < o->nterm; t++)
-    printf("%s%g*%s(%s)", t ? " + " : " ", o->term[t].weight, ro_objective_name(o->term[t].kind),
-           o->term[t].output);
-  printf(" = %.10g%s\n", j, tail);
+  char text[1024];
+  printf("objective   %s = %.10g%s\n", ro_objective_describe(o, text, sizeof text), j, tail);
 }
 
 void cli_print_resim(const ro_problem *p, const ro_sim_result *s, const char *indent)

@@ -97,7 +97,8 @@ void ro_problem_write_summary(FILE *fp, const ro_problem *p)
   summary_curve(fp, p);
   fprintf(fp, "end         k(l0) R = %.10g, peak cant rate v |dh/ds| = %.6f m/s\n", g.k * r->R,
           p->v * peak_ramp(r));
-  fprintf(fp, "objective   %s of %s; %d path bounds\n", ro_objective_name(p->objective.kind),
-          p->objective.output, (int)p->nbounds);
+  char text[1024];
+  fprintf(fp, "objective   %s; %d path bounds\n",
+          ro_objective_describe(&p->objective, text, sizeof text), (int)p->nbounds);
   fprintf(fp, "output      %s\n", p->output_dir);
 }

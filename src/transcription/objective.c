@@ -14,6 +14,7 @@
 #include "railopt/alloc.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 static const char *const names[RO_OBJ_COUNT] = {"mean_abs", "mean_square", "max_abs",
@@ -43,6 +44,20 @@ int ro_objective_uses(const ro_objective_spec *o, ro_objective_kind k)
 ro_objective_kind ro_objective_first_kind(const ro_objective_spec *o)
 {
   return o->nterm > 0 ? o->term[0].kind : o->kind;
+}
+
+const char *ro_objective_describe(const ro_objective_spec *o, char *buf, size_t len)
+{
+  if (!len) return buf;
+  if (o->nterm == 0) {
+    snprintf(buf, len, "%s of %s", ro_objective_name(o->kind), o->output);
+    return buf;
+  }
+  size_t n = (size_t)snprintf(buf, len, "%s of %d terms", o->worst ? "worst case" : "sum", o->nterm);
+  for (int t = 0; t < o->nterm && n < len; t++)
+    n += (size_t)snprintf(buf + n, len - n, "%s%g*%s(%s)", t ? " + " : " ", o->term[t].weight,
+                          ro_objective_name(o->term[t].kind), o->term[t].output);
+  return buf;
 }
 
 const char *ro_abs_quad_name(ro_abs_quad q)
