@@ -171,18 +171,23 @@ double ro_problem_a_unb_at(const ro_problem *p, double v);
  *  before any work; p is unchanged on failure. */
 ro_status ro_problem_set_vehicle(ro_problem *p, const char *path, ro_error *err);
 
-/** RO_ERR_INPUT `file:line: [objective] output: 'X' is not an output of MODEL ...` unless
- *  model m has the objective's output (checked by solve, shoot and simulate, since
- *  `--vehicle` may change the outputs). */
+/** RO_ERR_INPUT `file:line: [objective] output: 'X' is not an output of MODEL ...`
+ *  (`[objective] terms: ...` for a term of `terms`) unless model m has the objective's
+ *  output and every term's (checked by solve, shoot and simulate, since `--vehicle` may
+ *  change the outputs). */
 ro_status ro_problem_check_objective(const ro_problem *p, const ro_model *m, ro_error *err);
 
 /** The problem's vehicle model at its speed: ro_model_create(p->model, p->vehicle_file,
  *  p->v) (no file: the model's defaults); with scenarios the stacked model of all of
- *  them (ro_model_stack, states and outputs "NAME.name").  *out owned by the caller
- *  (ro_model_free). */
+ *  them (ro_model_stack, states and outputs "NAME.name").  When the objective or a bound
+ *  names a_pf, jerk_pf, roll_f or jerk_b, each vehicle's model is the comfort wrapper of
+ *  it (ro_model_comfort, docs/comfort.md section 9; each scenario's before stacking); on
+ *  a model without a_p, roll_rate_b or a_b that is RO_ERR_INPUT `file:line: KEY: ...`
+ *  naming the key.  *out owned by the caller (ro_model_free). */
 ro_status ro_problem_model(const ro_problem *p, ro_model **out, ro_error *err);
 
-/** Scenario i's own model at its speed (i < p->nscen).  *out owned by the caller. */
+/** Scenario i's own model at its speed (i < p->nscen), wrapped as in ro_problem_model
+ *  when the problem names a comfort output.  *out owned by the caller. */
 ro_status ro_problem_scenario_model(const ro_problem *p, ro_int i, ro_model **out,
                                     ro_error *err);
 
