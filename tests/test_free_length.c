@@ -316,6 +316,25 @@ static void test_bad_keys(void)
   CU_ASSERT_EQUAL(pk_run(args, &so, &se), 2);
   CU_ASSERT(se && strstr(se, "length = free: not supported by shooting"));
   free(so), free(se);
+  /* [objective] terms with a free length: refused before any work, naming the line
+   * (before: "FILE: [route] length = free: not implemented ...", no line) */
+  char *t = pk_read(f), *at = t ? strstr(t, "output = a_b\n") : NULL;
+  if (at) {
+    char text[4096], tf[800], tout[900];
+    *at = '\0';
+    snprintf(text, sizeof text, "%sterms = a_b + 0.1*max_abs(a_t)\n%s", t, at + 13);
+    snprintf(tf, sizeof tf, "%s", pk_write(dir, "terms.ini", text));
+    snprintf(tout, sizeof tout, "%s.out", tf);
+    char want[64];
+    snprintf(want, sizeof want, "terms.ini:%d: [objective] terms: a weighted sum of 2",
+             pk_line_of(text, "terms = "));
+    const char *ta[] = {"solve", tf, "--quiet", "-o", tout, NULL};
+    CU_ASSERT_EQUAL(pk_run(ta, &so, &se), 2);
+    CU_ASSERT(se && strstr(se, want));
+    free(so), free(se);
+  }
+  CU_ASSERT_PTR_NOT_NULL(at);
+  free(t);
   /* geometry --summary names the free length (before stop 21: "length      rule") */
   const char *sum[] = {"geometry", f, "--summary", NULL};
   CU_ASSERT_EQUAL(pk_run(sum, &so, &se), 0);
