@@ -537,7 +537,7 @@ static void test_reader(void)
   CU_ASSERT_EQUAL_FATAL(load_text(one, "terms = 2*a_b + 0.5 * a_t+a_b\n", &q, &err), RO_OK);
   CU_ASSERT_EQUAL(q.objective.nterm, 3);
   CU_ASSERT_EQUAL(ro_shoot_check(&q, &err), RO_ERR_UNSUPPORTED); /* shooting refuses a sum */
-  CU_ASSERT(strstr(err.msg, "a weighted sum of 3 objective terms") != NULL);
+  CU_ASSERT(strstr(err.msg, ":33: [objective] terms: a weighted sum of 3 objective terms") != NULL);
   CU_ASSERT_STRING_EQUAL(q.objective.output, "a_b");
   CU_ASSERT_STRING_EQUAL(q.objective.term[1].output, "a_t");
   CU_ASSERT(q.objective.term[0].weight == 2.0 && q.objective.term[1].weight == 0.5 &&

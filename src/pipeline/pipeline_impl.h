@@ -5,6 +5,8 @@
 
 #include "railopt/pipeline.h"
 
+#include <stdio.h>
+
 /* Simulate the starting curve (route r) of problem p with model m and output spacing
  * ds_out into res->sim_init, and its objective into res->objective_init_sim.
  * RO_ERR_NUMERIC naming the problem when the run does not complete. */
@@ -22,6 +24,16 @@ ro_status ro_design_start_sim_(const ro_problem *p, const ro_model *m, const ro_
  * accepted or the curve cannot be built. */
 ro_status ro_multistart_draw_(const ro_problem *p, int k, unsigned long long *rng,
                               ro_multistart_start *st, ro_error *err);
+
+/* Where p writes its objective terms, for errors `file:line: KEY: ...`: the line, and
+ * KEY into key[len]: "[objective] terms", or with scenarios the first objective
+ * scenario's "[scenario NAME]" (its section header's line). */
+static inline int ro_objective_site_(const ro_problem *p, char *key, size_t len)
+{
+  if (!p->nscen) return snprintf(key, len, "[objective] terms"), p->objective_line;
+  snprintf(key, len, "[scenario %s]", p->scen[p->scen_obj].name);
+  return p->scen[p->scen_obj].line;
+}
 
 /* An outcome before its solve (outcome.c): status RO_SOLVE_NOT_RUN, no iterations, the
  * figures NaN. */

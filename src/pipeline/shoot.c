@@ -48,11 +48,14 @@ ro_status ro_shoot_check(const ro_problem *p, ro_error *err)
   if (p->length_free)
     return ro_error_set(err, RO_ERR_UNSUPPORTED, "%s: [route] length = free: not supported by "
                         "shooting (allowed: a number or rule; `railopt solve` frees l0)", p->path);
+  char key[RO_NAME_LEN + 16];
+  int line = ro_objective_site_(p, key, sizeof key);
   if (p->objective.nterm > 0)
-    return ro_error_set(err, RO_ERR_UNSUPPORTED, "%s: a weighted sum of %d objective terms "
-                        "(objective scenarios): not supported by shooting (allowed: one "
-                        "objective scenario of weight 1; `railopt solve` takes the sum)",
-                        p->path, p->objective.nterm);
+    return ro_error_set(err, RO_ERR_UNSUPPORTED, "%s:%d: %s: a %s of %d objective terms: not "
+                        "supported by shooting (allowed: one output, or one objective scenario "
+                        "of weight 1; `railopt solve` takes the %s)", p->path, line, key,
+                        p->objective.worst ? "worst case" : "weighted sum", p->objective.nterm,
+                        p->objective.worst ? "worst case" : "sum");
   if (p->nbounds > 0)
     return ro_error_set(err, RO_ERR_UNSUPPORTED, "%s:%d: [constraints] %s: path bounds are not "
                         "supported by shooting (%d bounds; `railopt solve` enforces them)",

@@ -204,14 +204,12 @@ static ro_status objective_terms(solve_ctx *c, ro_error *err)
 {
   const ro_objective_spec *o = &c->p->objective;
   if (o->nterm == 0) return RO_OK;
-  const ro_problem *p = c->p;
-  if (p->length_free) /* named where the sum is written: terms, or the first scenario */
-    return ro_error_set(err, RO_ERR_UNSUPPORTED, "%s:%d: %s%s%s: a %s of %d objective terms "
-                        "is not implemented with [route] length = free (allowed: one "
-                        "objective term, or a fixed length)", p->path,
-                        p->nscen ? p->scen[p->scen_obj].line : p->objective_line,
-                        p->nscen ? "[scenario " : "[objective] terms", p->nscen ?
-                        p->scen[p->scen_obj].name : "", p->nscen ? "]" : "",
+  char key[RO_NAME_LEN + 16];
+  int line = ro_objective_site_(c->p, key, sizeof key);
+  if (c->p->length_free) /* named where the sum is written */
+    return ro_error_set(err, RO_ERR_UNSUPPORTED, "%s:%d: %s: a %s of %d objective terms is not "
+                        "implemented with [route] length = free (allowed: one objective term, "
+                        "or a fixed length)", c->p->path, line, key,
                         o->worst ? "worst case" : "weighted sum", o->nterm);
   c->ocp->obj_nterm = o->nterm;
   c->ocp->obj_worst = o->worst;
