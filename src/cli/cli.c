@@ -242,6 +242,12 @@ int cli_load_route(const char *cmd, const char *arg, const char *problem, ro_pro
   return CLI_GO;
 }
 
+void cli_print_objective(const ro_objective_spec *o, double j, const char *tail)
+{
+  char text[1024];
+  printf("objective   %s = %.10g%s\n", ro_objective_describe(o, text, sizeof text), j, tail);
+}
+
 void cli_print_resim(const ro_problem *p, const ro_sim_result *s, const char *indent)
 {
   const char *state = s->ok ? "completed" : s->message;

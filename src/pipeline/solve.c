@@ -204,10 +204,13 @@ static ro_status objective_terms(solve_ctx *c, ro_error *err)
 {
   const ro_objective_spec *o = &c->p->objective;
   if (o->nterm == 0) return RO_OK;
-  if (c->p->length_free)
-    return ro_error_set(err, RO_ERR_UNSUPPORTED, "%s: [route] length = free: not implemented "
-                        "with a weighted sum of objective terms (allowed: a fixed length)",
-                        c->p->path);
+  char key[RO_NAME_LEN + 16];
+  int line = ro_objective_site_(c->p, key, sizeof key);
+  if (c->p->length_free) /* named where the sum is written */
+    return ro_error_set(err, RO_ERR_UNSUPPORTED, "%s:%d: %s: a %s of %d objective terms is not "
+                        "implemented with [route] length = free (allowed: one objective term, "
+                        "or a fixed length)", c->p->path, line, key,
+                        o->worst ? "worst case" : "weighted sum", o->nterm);
   c->ocp->obj_nterm = o->nterm;
   c->ocp->obj_worst = o->worst;
   for (int t = 0; t < o->nterm; t++)
