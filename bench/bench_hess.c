@@ -17,7 +17,8 @@
  * instead: solve the NLP (exact Hessian path) and time MUMPS's analysis and
  * factorisation of the KKT matrix at its optimum, in railopt's layout and with
  * per-interval copies of the parameters (bench/kkt_layout.c, docs/collocation.md
- * section 9.3). */
+ * section 9.3); RO_KKT_MUMPS="icntl6=5,cntl1=1e-8;icntl7=6" measures railopt's layout
+ * under other MUMPS controls instead. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -185,22 +185,45 @@ static int cmp(const void *a, const void *b)
 }
 
 /* MUMPS as Ipopt 3.11.9 drives it with railopt's options (src/nlp/ipopt_solve.c):
- * symmetric indefinite, weighted matching (ICNTL(6) = 7), no scaling, no iterative
+ * symmetric indefinite, no weighted matching (ICNTL(6) = 0), no scaling, no iterative
  * refinement, workspace 200 %, pivot tolerance 1e-6. */
 static void configure(DMUMPS_STRUC_C *id, int order)
 {
   id->icntl[0] = id->icntl[1] = id->icntl[2] = id->icntl[3] = 0;
-  id->icntl[5] = 7, id->icntl[6] = order, id->icntl[7] = 0, id->icntl[9] = 0;
+  id->icntl[5] = 0, id->icntl[6] = order, id->icntl[7] = 0, id->icntl[9] = 0;
   id->icntl[12] = 1, id->icntl[13] = 200, id->cntl[0] = 1e-6;
 }
 
-static int measure(trip *t, MUMPS_INT dim, int order, int reps, const char *label)
+/* Overrides "icntlN=V,cntlN=V,..." (MUMPS's 1-based numbers) on top of configure();
+ * returns nonzero on a malformed item. */
+static int apply_controls(DMUMPS_STRUC_C *id, const char *s)
+{
+  while (s && *s) {
+    int k = 0, len = 0;
+    double v = 0;
+    if (sscanf(s, " icntl%d=%lf%n", &k, &v, &len) == 2 && k >= 1 && k <= 60)
+      id->icntl[k - 1] = (MUMPS_INT)v;
+    else if (sscanf(s, " cntl%d=%lf%n", &k, &v, &len) == 2 && k >= 1 && k <= 15)
+      id->cntl[k - 1] = v;
+    else return 1;
+    s += len;
+    s += *s == ',';
+  }
+  return 0;
+}
+
+static int measure(trip *t, MUMPS_INT dim, int order, int reps, const char *label,
+                   const char *ctl)
 {
   DMUMPS_STRUC_C id;
   memset(&id, 0, sizeof id);
   id.job = -1, id.par = 1, id.sym = 2, id.comm_fortran = -987654;
   dmumps_c(&id);
   configure(&id, order);
+  if (apply_controls(&id, ctl)) {
+    printf("| %s | bad controls (allowed icntlN=V,cntlN=V) |\n", label);
+    return 1;
+  }
   id.n = dim, id.nz = t->n, id.irn = t->i, id.jcn = t->j, id.a = t->a;
   double t0 = cpu_now(), tf[64];
   id.job = 1;
@@ -214,9 +237,9 @@ static int measure(trip *t, MUMPS_INT dim, int order, int reps, const char *labe
   }
   if (ok) {
     qsort(tf, (size_t)reps, sizeof *tf, cmp);
-    printf("| %s | %d | %d | %.3f | %.3g | %.3g | %d | %d | %.1f |\n", label, (int)dim,
+    printf("| %s | %d | %d | %.3f | %.3g | %.3g | %d | %d | %.1f | %d |\n", label, (int)dim,
            (int)t->n, ta, id.rinfog[0], id.rinfog[2], (int)id.infog[8], (int)id.infog[12],
-           1e3 * tf[reps / 2]);
+           1e3 * tf[reps / 2], (int)id.infog[6]);
   } else printf("| %s | MUMPS failed: INFO(1) = %d |\n", label, (int)id.info[0]);
   id.job = -2;
   dmumps_c(&id);
@@ -224,13 +247,28 @@ static int measure(trip *t, MUMPS_INT dim, int order, int reps, const char *labe
 }
 
 static int layout(kkt *K, ro_int ncopy, const bench_kkt_point *P, int order, int reps,
-                  const char *label)
+                  const char *label, const char *ctl)
 {
   trip t = {0, 0, NULL, NULL, NULL};
   MUMPS_INT dim = 0;
   K->ncopy = ncopy;
-  int err = assemble(K, P, &t, &dim) || measure(&t, dim, order, reps, label);
+  int err = assemble(K, P, &t, &dim) || measure(&t, dim, order, reps, label, ctl);
   free(t.i), free(t.j), free(t.a);
+  return err;
+}
+
+/* RO_KKT_MUMPS="ctl;ctl;...": railopt's layout once per ';'-separated control set */
+static int sweep_controls(kkt *K, const bench_kkt_point *P, int reps, const char *sweep)
+{
+  char item[256];
+  int err = 0;
+  while (*sweep) {
+    size_t len = strcspn(sweep, ";");
+    if (len >= sizeof item) return 1;
+    memcpy(item, sweep, len), item[len] = 0;
+    err |= layout(K, 1, P, 0, reps, item, item);
+    sweep += len + (sweep[len] == ';');
+  }
   return err;
 }
 
@@ -251,11 +289,14 @@ int bench_kkt_layouts(const ro_colloc *c, ro_int np, const bench_kkt_point *P, i
     printf("KKT: %d variables, %d rows, %d parameters, %d intervals; factorisation: median of "
            "%d, CPU\n\n", (int)nlp->n, (int)nlp->m, (int)np, (int)K.nint, reps);
     printf("| layout | KKT order | entries | analysis s | est. flops | flops | factor entries | "
-           "delayed pivots | factorisation ms |\n| --- | --- | --- | --- | --- | --- | --- | "
-           "--- | --- |\n");
-    err = layout(&K, 1, P, 0, reps, "railopt's, AMD") ||
-          layout(&K, 1, P, 6, reps, "railopt's, QAMD") ||
-          layout(&K, K.nint, P, 0, reps, "copies per interval, AMD");
+           "delayed pivots | factorisation ms | ordering used |\n| --- | --- | --- | --- | --- "
+           "| --- | --- | --- | --- | --- |\n");
+    const char *sweep = getenv("RO_KKT_MUMPS");
+    if (sweep) err = sweep_controls(&K, P, reps, sweep);
+    else
+      err = layout(&K, 1, P, 0, reps, "railopt's, AMD", NULL) ||
+            layout(&K, 1, P, 6, reps, "railopt's, QAMD", NULL) ||
+            layout(&K, K.nint, P, 0, reps, "copies per interval, AMD", NULL);
   }
   free(ij), free(K.vint), free(K.rint);
   return err;

@@ -16,7 +16,10 @@ typedef struct bench_kkt_point {
  * and factorisation figures, with Ipopt 3.11.9's MUMPS settings as railopt sets them, for
  * railopt's layout (AMD and QAMD orderings) and for the layout with one copy of the np
  * parameters per mesh interval chained by linear rows.  reps factorisations each (median
- * printed).  Returns 0, or 1 when MUMPS or an allocation failed. */
+ * printed).  With the environment variable RO_KKT_MUMPS = "icntl12=2,cntl1=1e-8;icntl7=6"
+ * (MUMPS's 1-based control numbers; ';' between sets), railopt's layout only, once per
+ * set of controls on top of railopt's.  Returns 0, or 1 when MUMPS, an allocation or a
+ * control set failed. */
 int bench_kkt_layouts(const ro_colloc *c, ro_int np, const bench_kkt_point *P, int reps);
 
 #endif

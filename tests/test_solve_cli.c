@@ -765,10 +765,11 @@ static void test_plot_elsewhere(void)
 }
 
 /* Issue 11, 16: stdout is the JSON only, whatever Ipopt prints; options that would be
- * ignored together are refused. */
+ * ignored together are refused.  Ipopt's list of options shows railopt's MUMPS settings
+ * (docs/collocation.md 9: no weighted matching). */
 static void test_json_only(void)
 {
-  const char *f = variant("c2loud", QUICK "print_level = 5\n");
+  const char *f = variant("c2loud", QUICK "print_level = 5\n[ipopt]\nprint_user_options = yes\n");
   CU_ASSERT_PTR_NOT_NULL_FATAL(f);
   char out[700];
   snprintf(out, sizeof out, "%s/out_loud", dir);
@@ -778,6 +779,7 @@ static void test_json_only(void)
   cJSON *j = so ? cJSON_Parse(so) : NULL;
   CU_ASSERT_PTR_NOT_NULL(j);
   CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "Ipopt") ? se : NULL);  /* Ipopt's log: stderr */
+  CU_ASSERT_PTR_NOT_NULL(se && strstr(se, "mumps_permuting_scaling = 0 ") ? se : NULL);
   cJSON_Delete(j);
   free(so), free(se);
   const char *g = variant("c2badopt", "[ipopt]\nno_such_option = 3\n");

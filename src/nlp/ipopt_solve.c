@@ -218,6 +218,10 @@ static ro_status set_options(IpoptProblem p, const ro_nlp *nlp, const ro_solver_
    * slower, case 2 take 83 iterations instead of 37 and case 14 fail at 500 (docs/
    * collocation.md section 9, measured) */
   ok &= AddIpoptIntOption(p, "mumps_scaling", 0);
+  /* no weighted matching (MUMPS's ICNTL(6); Ipopt's default 7): with the usual ordering
+   * and no scaling MUMPS does not use it, and it took 80 % of coach4's analyses (5.9 of
+   * 6.5 s; docs/collocation.md section 9.3, measured) */
+  ok &= AddIpoptIntOption(p, "mumps_permuting_scaling", 0);
   int lm = s->hessian == RO_HESSIAN_LIMITED_MEMORY || !nlp->eval_hess || nlp->nnz_hess == 0;
   ok &= AddIpoptStrOption(p, "hessian_approximation", lm ? "limited-memory" : "exact");
   if (nlp->scaling) ok &= AddIpoptStrOption(p, "nlp_scaling_method", "user-scaling");
