@@ -209,6 +209,11 @@ static void test_shadow_price(void)
   snprintf(b.bounds[0].name, sizeof b.bounds[0].name, "dh");
   b.bounds[0].lo = -HUGE_VAL, b.bounds[0].hi = 0.5 * (b.route.H / b.route.l0 + peak);
   b.bounds[0].line = 40;
+  /* Without the feasibility phase (not this test's subject): on this problem its elastic
+   * NLP took 62-70 iterations in some builds and hit its 300-iteration cap in another,
+   * after an earlier solve in the same process (MUMPS's rounding moves with the heap,
+   * docs/collocation.md 9 and 15): 32 s CPU against 5 s. */
+  b.feasibility = 0;
   CU_ASSERT_FATAL(ro_design_solve(&b, NULL, NULL, NULL, &r, &err) == RO_OK && r.converged);
   CU_ASSERT_EQUAL_FATAL(r.sens.nshadow, 1);
   const ro_shadow_price *P = &r.sens.shadow[0];
