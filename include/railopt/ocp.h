@@ -85,6 +85,19 @@ typedef int (*ro_ocp_terminal_fn)(void *data, const double *x1, const double *p,
 #define RO_OCP_MAX_BREAKS 64
 /** Most weighted terms of an objective (ro_ocp obj_nterm). */
 #define RO_OCP_MAX_OBJ_TERMS 8
+/** Most composite rows over the objective's max_abs terms (ro_ocp obj_ncomp). */
+#define RO_OCP_MAX_COMP 4
+
+/** A composite row g(tau) = c0 + sum_t c[t] tau_t^e[t] over the bound variables tau_t of
+ *  the objective's max_abs terms (docs/collocation.md section 5.8): a row lo <= g <= hi,
+ *  or with obj_worst a worst-case row g - zeta <= 0 (lo, hi not used). */
+typedef struct ro_ocp_comp {
+  double c[RO_OCP_MAX_OBJ_TERMS]; /**< coefficient of each term's tau (0: not in the row;
+                                       non-zero only on max_abs terms) */
+  double e[RO_OCP_MAX_OBJ_TERMS]; /**< its exponent (> 0; 1: linear) */
+  double c0;                      /**< constant */
+  double lo, hi;                  /**< row bounds without obj_worst (-HUGE_VAL, HUGE_VAL: none) */
+} ro_ocp_comp;
 /** Largest number of linear endpoint rows. */
 #define RO_OCP_MAX_LINEND 8
 
@@ -152,6 +165,19 @@ typedef struct ro_ocp {
   int obj_worst;                  /**< 1: the objective is the worst case max_t w_t J_t of
                                        the terms, an epigraph variable (docs/collocation.md
                                        section 5.7); 0: their sum */
+  int obj_window[RO_OCP_MAX_OBJ_TERMS];   /**< 1: max_abs term t takes the maximum over the
+                                               points with s in [obj_win_lo[t], obj_win_hi[t]]
+                                               only (section 5.8); 0: over the horizon */
+  double obj_win_lo[RO_OCP_MAX_OBJ_TERMS]; /**< window start (with obj_window[t]) */
+  double obj_win_hi[RO_OCP_MAX_OBJ_TERMS]; /**< window end (with obj_window[t]) */
+  double obj_tau_lo[RO_OCP_MAX_OBJ_TERMS]; /**< > 0: lower bound of max_abs term t's tau
+                                                (keeps tau^e's Hessian finite, e < 2;
+                                                section 5.8); <= 0: none */
+  int obj_ncomp;                  /**< composite rows (0: none): with obj_worst they replace
+                                       the per-term rows w_t J_t - zeta <= 0, every term then
+                                       max_abs; without, they are bound rows and max_abs terms
+                                       of weight 0 are allowed (section 5.8) */
+  ro_ocp_comp obj_comp[RO_OCP_MAX_COMP]; /**< [obj_ncomp] the rows */
   void (*destroy)(void *data);    /**< frees data and the arrays (NULL allowed) */
   void *data;                     /**< problem data */
 } ro_ocp;

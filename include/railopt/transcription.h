@@ -133,6 +133,13 @@ typedef struct ro_objective_spec {
   ro_objective_term term[RO_OCP_MAX_OBJ_TERMS]; /**< [nterm] the terms */
   int worst;                 /**< 1: the worst case max_t weight_t kind_t(output_t) of the
                                   terms (`combine = worst`, section 5.7), 0: their sum */
+  int pct;                   /**< EN 12299's P_CT as the objective (`[objective] pct`, docs/
+                                  comfort.md section 10): 1 standing, 2 seated, 0 none */
+  int pct_bound;             /**< P_CT <= pct_hi (`[constraints] pct_standing` or
+                                  `pct_seated`): 1 standing, 2 seated, 0 none */
+  double pct_hi;             /**< that bound */
+  int pct_term;              /**< with pct or pct_bound: the first of the three max_abs
+                                  terms a_pf, jerk_pf, roll_f (section 10) */
 } ro_objective_spec;
 
 /** 1 if the objective has a term of kind k (without terms: its kind is k), else 0. */

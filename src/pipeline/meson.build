@@ -11,6 +11,7 @@ ro_sources += files(
   'solve_check.c',
   'solve_mesh.c',
   'solve_ocp.c',
+  'solve_pct.c',
   'scenarios.c',
   'sensitivity.c',
   'shadow.c',

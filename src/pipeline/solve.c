@@ -214,6 +214,7 @@ static ro_status objective_terms(solve_ctx *c, ro_error *err)
     c->ocp->obj_out[t] = ro_ocp_output_index(c->ocp, o->term[t].output),
     c->ocp->obj_weight[t] = o->term[t].weight,
     c->ocp->obj_kind[t] = (int)o->term[t].kind + 1;
+  ro_solve_pct_rows(c->ocp, c->p);
   return RO_OK;
 }
 

@@ -53,6 +53,9 @@ ro_status ro_solve_setup(solve_ctx *c, ro_design_result *res, ro_error *err);
  * objective's integrand scaled (ro_design_ocp_create_length); c->obj is then the index
  * of the output the objective integrates (docs/problem-file.md, "Free length"). */
 ro_status ro_solve_design_ocp(solve_ctx *c, ro_error *err);
+/* P_CT's windows and composite rows into the OCP when the objective names P_CT as the
+ * objective or a bound (solve_pct.c; docs/comfort.md section 10). */
+void ro_solve_pct_rows(ro_ocp *ocp, const ro_problem *p);
 
 /* The Hessian of the current transcription as the solver settings ask (solve_mesh.c). */
 ro_status ro_solve_set_hessian(solve_ctx *c, ro_error *err);

@@ -9,6 +9,7 @@ ro_sources += files(
   'read_meta.c',
   'read_numerics.c',
   'read_objective.c',
+  'read_pct.c',
   'read_route.c',
   'read_sizes.c',
   'read_vehicle.c',

@@ -24,7 +24,7 @@ static const ro_ini_key schema[] = {
     {"vehicle", "model"}, {"vehicle", "parameters"}, {"vehicle", "file"}, {"vehicle", "speed"},
     {"scenario *", "model"}, {"scenario *", "parameters"}, {"scenario *", "file"},
     {"scenario *", "speed"}, {"scenario *", "weight"}, {"scenario *", "role"},
-    {"objective", "kind"}, {"objective", "output"}, {"objective", "terms"}, {"objective", "combine"},
+    {"objective", "kind"}, {"objective", "output"}, {"objective", "terms"}, {"objective", "combine"}, {"objective", "pct"},
     {"constraints", "*"},
     {"collocation", "scheme"}, {"collocation", "h_max"}, {"collocation", "h_min"}, {"collocation", "h_first"},
     {"collocation", "growth"}, {"collocation", "abs_quadrature"}, {"collocation", "mesh_tol"},

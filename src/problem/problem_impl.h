@@ -22,6 +22,10 @@ ro_status ro_pb_read_route(ro_pb_reader *rd);       /* [route]            read_r
 ro_status ro_pb_check_vehicle(ro_pb_reader *rd);    /* wagon2's b0 vs rail_spacing  read_vehicle.c */
 ro_status ro_pb_read_boundary(ro_pb_reader *rd);    /* [boundary]         read_boundary.c */
 ro_status ro_pb_read_objective(ro_pb_reader *rd);   /* [objective], [constraints]  read_objective.c */
+/* P_CT (read_pct.c): `[objective] pct`; 1 if a [constraints] key is a P_CT bound; that bound. */
+ro_status ro_pb_read_pct(ro_pb_reader *rd);
+int ro_pb_is_pct_bound(const char *key);
+ro_status ro_pb_read_pct_bound(ro_pb_reader *rd, const ro_ini_entry *e);
 ro_status ro_pb_read_numerics(ro_pb_reader *rd);    /* [collocation] [solver] [ipopt] [simulation]
                                                        read_numerics.c */
 ro_status ro_pb_read_output(ro_pb_reader *rd);      /* [output]           read_meta.c */

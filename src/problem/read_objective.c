@@ -245,10 +245,11 @@ ro_status ro_pb_read_objective(ro_pb_reader *rd)
   ro_status st = read_objective(rd);
   if (st == RO_OK) st = scenario_output(rd);
   if (st == RO_OK) st = read_combine(rd);
+  if (st == RO_OK) st = ro_pb_read_pct(rd);
   for (ro_int i = 0; st == RO_OK && i < rd->ini->n; i++) {
     const ro_ini_entry *e = &rd->ini->e[i];
     if (strcmp(e->section, "constraints") != 0) continue;
-    st = read_bound(rd, e);
+    st = ro_pb_is_pct_bound(e->key) ? ro_pb_read_pct_bound(rd, e) : read_bound(rd, e);
   }
   return st;
 }

@@ -40,7 +40,9 @@ int ro_colloc_bounds_cb(void *d, double *xl, double *xu, double *gl, double *gu)
     for (int t = 0; c->pt[q].sv >= 0 && t < c->nsv; t++)
       xl[c->pt[q].sv + t] = -HUGE_VAL, xu[c->pt[q].sv + t] = HUGE_VAL;
   for (int t = 0; t < c->nterm; t++)
-    if (c->ttau[t] >= 0) xl[c->ttau[t]] = -HUGE_VAL, xu[c->ttau[t]] = HUGE_VAL;
+    if (c->ttau[t] >= 0) /* a positive floor keeps tau^e's Hessian finite (section 5.8) */
+      xl[c->ttau[t]] = t < o->obj_nterm && o->obj_tau_lo[t] > 0 ? o->obj_tau_lo[t] : -HUGE_VAL,
+      xu[c->ttau[t]] = HUGE_VAL;
   for (ro_int r = 0; r < c->n_def_rows; r++) gl[r] = gu[r] = 0.0;
   for (ro_int r = 0; r < c->n_path_rows; r++) {
     gl[c->row_path + r] = o->y_lo[c->path_out[r]];
@@ -49,11 +51,25 @@ int ro_colloc_bounds_cb(void *d, double *xl, double *xu, double *gl, double *gu)
   for (ro_int r = 0; r < c->n_slack_rows; r++) { /* sigma -+ y >= 0, or eta - y = 0 */
     int k, t = ro_colloc_obj_row_term(c, c->row_slack + r, &k);
     gl[c->row_slack + r] = 0.0, gu[c->row_slack + r] = ro_colloc_term_interp(c, t) ? 0.0 : HUGE_VAL;
+    if (ro_colloc_off_window(c, t, c->qpt[r / c->prow]))
+      gl[c->row_slack + r] = -HUGE_VAL; /* outside the term's window (section 5.8) */
   }
   for (ro_int r = 0; r < o->nlinend; r++) gl[c->row_end + r] = o->e_lo[r], gu[c->row_end + r] = o->e_hi[r];
   if (c->zeta >= 0) xl[c->zeta] = -HUGE_VAL, xu[c->zeta] = HUGE_VAL;
   for (ro_int r = 0; r < c->n_wc_rows; r++) gl[c->row_wc + r] = -HUGE_VAL, gu[c->row_wc + r] = 0.0;
+  for (int r = 0; c->ncomp && !c->worst && r < c->ncomp; r++) /* composite bound rows */
+    gl[c->row_wc + r] = o->obj_comp[r].lo, gu[c->row_wc + r] = o->obj_comp[r].hi;
   return 0;
+}
+
+/* Typical size of composite row r: |c0| + sum_t |c_t| y_scale_t^e_t (section 5.8). */
+static double comp_scale(const ro_colloc *c, int r)
+{
+  const ro_ocp_comp *g = &c->ocp->obj_comp[r];
+  double s = fabs(g->c0);
+  for (int t = 0; t < c->nterm; t++)
+    if (g->c[t] != 0.0) s += fabs(g->c[t]) * pow(c->ocp->y_scale[c->tout[t]], g->e[t]);
+  return s > 0 ? s : 1.0;
 }
 
 int ro_colloc_scaling_cb(void *d, double *obj, double *xs, double *gs)
@@ -90,5 +106,7 @@ int ro_colloc_scaling_cb(void *d, double *obj, double *xs, double *gs)
   for (ro_int r = 0; r < o->nlinend; r++) gs[c->row_end + r] = 1.0;
   if (c->zeta >= 0) xs[c->zeta] = 1.0 / ys; /* zeta and its rows: units of the objective */
   for (ro_int r = 0; r < c->n_wc_rows; r++) gs[c->row_wc + r] = 1.0 / ys;
+  for (int r = 0; c->ncomp && !c->worst && r < c->ncomp; r++) /* g_r at the outputs' scales */
+    gs[c->row_wc + r] = 1.0 / comp_scale(c, r);
   return 0;
 }

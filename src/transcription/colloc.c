@@ -99,14 +99,15 @@ static ro_status check_terms(const ro_ocp *o, ro_objective_kind kind, ro_int obj
                         (int)o->obj_nterm, (int)o->obj_out[0], RO_OCP_MAX_OBJ_TERMS, (int)obj);
   for (ro_int t = 0; t < o->obj_nterm; t++) {
     int k = term_kind(o, kind, t);
-    if (o->obj_out[t] < 0 || o->obj_out[t] >= o->ny || !(o->obj_weight[t] > 0) || k < 0 ||
+    int w0 = o->obj_ncomp > 0 && !o->obj_worst && k == RO_OBJ_MAX_ABS; /* weight 0 allowed */
+    if (o->obj_out[t] < 0 || o->obj_out[t] >= o->ny || !(o->obj_weight[t] > 0 || (w0 && o->obj_weight[t] == 0)) || k < 0 ||
         k >= RO_OBJ_COUNT || (o->linear_p[o->obj_out[t]] && k != RO_OBJ_INTEGRAL))
       return ro_error_set(err, RO_ERR_INPUT, "collocation: objective term %d: output %d, weight "
                           "%g, kind %d (allowed: a state-dependent output in [0, %d), weight > "
                           "0, a kind in [0, %d))", (int)t, (int)o->obj_out[t],
                           o->obj_weight[t], k, (int)o->ny, RO_OBJ_COUNT);
   }
-  return RO_OK;
+  return ro_colloc_comp_check(o, err);
 }
 
 /* c->nterm, tout, tkind, tw, tl from the OCP's terms or the one output obj. */
@@ -149,6 +150,7 @@ ro_status ro_colloc_create_on_nodes(const ro_ocp *ocp, const ro_mesh_settings *m
   c->obj = obj;
   set_terms(c, kind, obj);
   c->worst = obj >= 0 && ocp->obj_worst;
+  c->ncomp = obj >= 0 && ocp->obj_nterm > 0 ? ocp->obj_ncomp : 0;
   c->L = ocp->s1 - ocp->s0;
   c->given = nodes, c->ngiven = nnodes;
   c->hess_central = 1;

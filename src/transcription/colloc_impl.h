@@ -160,6 +160,9 @@ struct ro_colloc {
   ro_int row_wc, n_wc_rows;       /* its rows w_t J_t - zeta <= 0, one per term */
   ro_int *wc_ptr, *wc_col;        /* their columns: row t's in [wc_ptr[t], wc_ptr[t+1]) */
   double *wc_g;                   /* [nvar] scratch of their gradients */
+  int ncomp;                      /* composite rows (composite.c, section 5.8): the rows
+                                     row_wc.. are theirs when > 0 */
+  ro_int hess_comp;               /* first triplet of their Hessian (diagonal in tau) */
   double tfac[RO_OCP_MAX_OBJ_TERMS]; /* Hessian factor of each term: obj_factor, or the
                                         multiplier of its worst-case row */
 
@@ -277,6 +280,22 @@ void ro_colloc_oterm_grad(const ro_colloc *c, const double *v, int t, double *g)
 ro_status ro_colloc_wc_pattern(ro_colloc *c, ro_error *err);
 void ro_colloc_wc_values(ro_colloc *c, const double *v, double *g);
 void ro_colloc_wc_jac(ro_colloc *c, const double *v, double *val, ro_int *n);
+/* Composite rows (composite.c, section 5.8): the OCP's rows checked; g_r at the terms'
+ * tau[nterm] or at v; its gradient added to gr[nvar]; the Hessian's triplets from n on
+ * (count only when c->hrow is NULL) and their values with the rows' multipliers lam. */
+ro_status ro_colloc_comp_check(const ro_ocp *o, ro_error *err);
+double ro_colloc_comp_value(const ro_colloc *c, const double *tau, int r);
+double ro_colloc_comp_at(const ro_colloc *c, const double *v, int r);
+void ro_colloc_comp_grad(const ro_colloc *c, const double *v, int r, double *gr);
+ro_int ro_colloc_comp_hess_walk(ro_colloc *c, ro_int n);
+void ro_colloc_comp_hess(ro_colloc *c, const double *v, const double *lam, double *val);
+/* 1 if max_abs term t's rows at point q are outside its window (relaxed, section 5.8). */
+static inline int ro_colloc_off_window(const ro_colloc *c, int t, ro_int q)
+{
+  const ro_ocp *o = c->ocp;
+  return c->tkind[t] == RO_OBJ_MAX_ABS && t < o->obj_nterm && o->obj_window[t] &&
+         (c->pt[q].s < o->obj_win_lo[t] || c->pt[q].s > o->obj_win_hi[t]);
+}
 /* Constant part of the interpolant objective: a rest piece with a known state. */
 ro_status ro_colloc_obj_setup(ro_colloc *c, ro_error *err);
 /* Objective and its gradient at v (the points evaluated as needed). */

@@ -122,7 +122,7 @@ static int quad_term(ro_colloc *c, const double *v, const double *mg, ro_int k, 
   for (int t = 0; t < c->nterm; t++) { /* sum_t w_t (section 5.6); max_abs: none */
     const double *a = yh[0] + t * RO_SCHEME_MAXPTS, *b = yh[1] + t * RO_SCHEME_MAXPTS;
     if (c->tkind[t] == RO_OBJ_MAX_ABS) continue;
-    d += (c->worst ? mg[c->row_wc + t] : 1.0) * c->tl[t] * (0.5 * (quadrature(c, t, a) + quadrature(c, t, b)) -
+    d += (c->worst ? (c->ncomp ? 0.0 : mg[c->row_wc + t]) : 1.0) * c->tl[t] * (0.5 * (quadrature(c, t, a) + quadrature(c, t, b)) -
                      quadrature(c, t, yc + t * RO_SCHEME_MAXPTS));
   }
   *q = I->h * d / (1.0 - ldexp(1.0, -c->sch->order));

@@ -43,14 +43,15 @@ void ro_colloc_set_slacks(ro_colloc *c, double *v, double rel_margin)
     for (ro_int m = 0; m < c->nq; m++) {
       ro_int q = c->qpt[m];
       double y = c->buf[q].y[c->tout[t]];
-      ymax = fmax(ymax, fabs(y));
+      if (!ro_colloc_off_window(c, t, q)) ymax = fmax(ymax, fabs(y));
       if (c->tsv[t] >= 0) v[c->pt[q].sv + c->tsv[t]] = c->interp ? y : fabs(y) + mt;
     }
-    if (c->ttau[t] >= 0) v[c->ttau[t]] = ymax + mt;
+    if (c->ttau[t] >= 0) v[c->ttau[t]] = fmax(ymax + mt, t < o->obj_nterm ? o->obj_tau_lo[t] : 0.0);
   }
   double zmax = 0.0; /* the worst case's bound above every term (section 5.7) */
-  for (int t = 0; c->zeta >= 0 && t < c->nterm; t++)
-    zmax = fmax(zmax, ro_colloc_oterm_at(c, v, t) * (1.0 + rel_margin));
+  for (int t = 0; c->zeta >= 0 && t < c->n_wc_rows; t++) /* or every composite row (5.8) */
+    zmax = fmax(zmax, (c->ncomp ? ro_colloc_comp_at(c, v, t) : ro_colloc_oterm_at(c, v, t)) *
+                          (1.0 + rel_margin));
   if (c->zeta >= 0) v[c->zeta] = zmax;
 }
 

@@ -287,6 +287,7 @@ int ro_colloc_hess_cb(void *d, const double *v, int new_x, double obj_factor,
     scatter(c, q, S.L, val, &n, pp);
   }
   ro_colloc_obj_hess(c, v, obj_factor, val); /* the objective's own block (obj_hess.c) */
+  ro_colloc_comp_hess(c, v, lam, val); /* the composite rows' (composite.c) */
   if (ro_colloc_term_hess(c, v, obj_factor, val)) return 1; /* terminal.c */
   return n == c->hess_pp ? 0 : -1;
 }

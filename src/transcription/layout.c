@@ -179,7 +179,7 @@ static ro_status layout_rows(ro_colloc *c, ro_error *err)
   c->row_end = c->row_slack + c->n_slack_rows;
   c->n_end_rows = o->nlinend;
   c->row_wc = c->row_end + c->n_end_rows;
-  c->n_wc_rows = c->worst ? c->nterm : 0;
+  c->n_wc_rows = c->ncomp ? c->ncomp : c->worst ? c->nterm : 0; /* composite.c, worst.c */
   c->ncon = c->row_wc + c->n_wc_rows;
   return RO_OK;
 }

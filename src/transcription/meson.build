@@ -18,6 +18,7 @@ ro_sources += files(
   'obj_hess.c',
   'objective.c',
   'worst.c',
+  'composite.c',
   'ocp.c',
   'ocp_check.c',
   'pattern.c',

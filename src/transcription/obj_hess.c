@@ -16,7 +16,7 @@ void ro_colloc_obj_weights(ro_colloc *c, double obj_factor, const double *lam)
 {
   const ro_int ny = c->ocp->ny;
   for (int t = 0; t < c->nterm; t++) /* the worst case: its rows' multipliers (5.7) */
-    c->tfac[t] = c->worst ? lam[c->row_wc + t] : obj_factor;
+    c->tfac[t] = c->worst ? (c->ncomp ? 0.0 : lam[c->row_wc + t]) : obj_factor; /* 5.8: max_abs */
   for (ro_int m = 0; m < c->nq; m++)
     for (int t = 0; t < c->nterm; t++) {
       ro_int q = c->qpt[m];

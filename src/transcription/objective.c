@@ -161,7 +161,7 @@ static double term_from_outputs(const ro_colloc *c, int t)
     switch (c->tkind[t]) {
     case RO_OBJ_MEAN_ABS: f += w * fabs(y); break;
     case RO_OBJ_MEAN_SQUARE: f += w * y * y; break;
-    case RO_OBJ_MAX_ABS: f = fmax(f, c->tw[t] * fabs(y)); break;
+    case RO_OBJ_MAX_ABS: f = ro_colloc_off_window(c, t, q) ? f : fmax(f, c->tw[t] * fabs(y)); break;
     default: f += w * y; break;
     }
   }
@@ -176,9 +176,23 @@ int ro_colloc_obj_active(const ro_colloc *c)
   return a;
 }
 
+/* The worst of the composite rows at tau_t = max |y_t| over the term's window (5.8). */
+static double comp_from_outputs(const ro_colloc *c)
+{
+  double tau[RO_OCP_MAX_OBJ_TERMS], f = -HUGE_VAL;
+  for (int t = 0; t < c->nterm; t++) {
+    tau[t] = c->ocp->obj_tau_lo[t] > 0 ? c->ocp->obj_tau_lo[t] : 0.0;
+    for (ro_int m = 0; m < c->nq; m++)
+      if (!ro_colloc_off_window(c, t, c->qpt[m])) tau[t] = fmax(tau[t], fabs(c->buf[c->qpt[m]].y[c->tout[t]]));
+  }
+  for (int r = 0; r < c->ncomp; r++) f = fmax(f, ro_colloc_comp_value(c, tau, r));
+  return f;
+}
+
 double ro_colloc_obj_from_outputs(const ro_colloc *c)
 {
   if (c->obj < 0) return 0.0;
+  if (c->worst && c->ncomp) return comp_from_outputs(c); /* section 5.8 */
   if (c->worst) return term_from_outputs(c, ro_colloc_obj_active(c)); /* section 5.7 */
   double f = 0.0;
   for (int t = 0; t < c->nterm; t++) f += term_from_outputs(c, t);

@@ -151,6 +151,7 @@ static ro_int hess_walk(ro_colloc *c)
   c->hess_pp = n;
   for (ro_int e = nxp; e < hp->n; e++) hput(c, &n, &c->pt[0], e);
   n = ro_colloc_obj_hess_walk(c, n); /* the objective's own block (obj_hess.c) */
+  n = ro_colloc_comp_hess_walk(c, n); /* the composite rows' (composite.c) */
   return ro_colloc_term_hess_walk(c, n); /* the terminal cost's (terminal.c) */
 }
 

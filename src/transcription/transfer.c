@@ -153,9 +153,11 @@ static void path_mults(const ro_colloc *c0, const double *mg0, ro_colloc *c1, do
 static void obj_mults(const ro_colloc *c0, const double *mg0, ro_colloc *c1, const double *v1,
                       double *mg1, double *g)
 {
+  for (int r = 0; r < c1->ncomp; r++) /* composite rows (section 5.8): from's, or a share */
+    mg1[c1->row_wc + r] = c0->ncomp == c1->ncomp ? mg0[c0->row_wc + r] : c1->worst ? 1.0 / c1->ncomp : 0.0;
   for (int t = 0; t < c1->nterm; t++) {
     double lam = 1.0;
-    if (c1->worst) {
+    if (c1->worst && !c1->ncomp) {
       lam = c0->worst && c0->nterm == c1->nterm ? mg0[c0->row_wc + t] : 1.0 / c1->nterm;
       mg1[c1->row_wc + t] = lam;
     }

@@ -5,15 +5,23 @@
  * zeta one more NLP variable, each term's w_t J_t (its slacks, tau or eta, or its outputs
  * at the objective points) an NLP constraint function.  Row t's columns are the union of
  * the variables its gradient touches (structurally) and zeta; its values are the dense
- * gradient (objective.c) gathered there. */
+ * gradient (objective.c) gathered there.  With composite rows (composite.c, section 5.8)
+ * the same block holds g_r(tau) - zeta <= 0, or without the worst case lo <= g_r <= hi. */
 #include "colloc_impl.h"
 #include "railopt/alloc.h"
 
 #include <string.h>
 
-/* Mark the variables term t's gradient may touch in mark[nvar]. */
+/* Mark the variables term t's gradient may touch in mark[nvar]; with composite rows
+ * (composite.c) row t's: the tau of its terms. */
 static void term_cols(const ro_colloc *c, int t, unsigned char *mark)
 {
+  if (c->ncomp) {
+    for (int k = 0; k < c->nterm; k++)
+      if (c->ocp->obj_comp[t].c[k] != 0.0) mark[c->ttau[k]] = 1;
+    if (c->worst) mark[c->zeta] = 1;
+    return;
+  }
   const csr *rows[3] = {&c->yx_rows, &c->yu_rows, &c->yp_rows};
   ro_int k = c->tout[t];
   if (c->ttau[t] >= 0) mark[c->ttau[t]] = 1;
@@ -34,14 +42,14 @@ static void term_cols(const ro_colloc *c, int t, unsigned char *mark)
 
 ro_status ro_colloc_wc_pattern(ro_colloc *c, ro_error *err)
 {
-  if (!c->worst) return RO_OK;
+  if (!c->n_wc_rows) return RO_OK;
   unsigned char *mark = ro_calloc((size_t)c->nvar, 1);
-  c->wc_ptr = ro_malloc(sizeof(ro_int) * (size_t)(c->nterm + 1));
+  c->wc_ptr = ro_malloc(sizeof(ro_int) * (size_t)(c->n_wc_rows + 1));
   c->wc_g = ro_calloc((size_t)c->nvar, sizeof(double));
   ro_int n = 0;
   for (int pass = 0; pass < 2 && mark && c->wc_ptr && c->wc_g; pass++) {
     n = 0;
-    for (int t = 0; t < c->nterm; t++) {
+    for (int t = 0; t < c->n_wc_rows; t++) {
       memset(mark, 0, (size_t)c->nvar);
       term_cols(c, t, mark);
       c->wc_ptr[t] = n;
@@ -51,7 +59,7 @@ ro_status ro_colloc_wc_pattern(ro_colloc *c, ro_error *err)
           n++;
         }
     }
-    c->wc_ptr[c->nterm] = n;
+    c->wc_ptr[c->n_wc_rows] = n;
     if (!pass && !(c->wc_col = ro_malloc(sizeof(ro_int) * (size_t)(n + 1)))) break;
   }
   ro_free(mark);
@@ -62,16 +70,18 @@ ro_status ro_colloc_wc_pattern(ro_colloc *c, ro_error *err)
 
 void ro_colloc_wc_values(ro_colloc *c, const double *v, double *g)
 {
-  for (int t = 0; c->worst && t < c->nterm; t++)
-    g[c->row_wc + t] = ro_colloc_oterm_at(c, v, t) - v[c->zeta];
+  for (int t = 0; t < c->n_wc_rows; t++)
+    g[c->row_wc + t] = (c->ncomp ? ro_colloc_comp_at(c, v, t) : ro_colloc_oterm_at(c, v, t)) -
+                       (c->worst ? v[c->zeta] : 0.0);
 }
 
 void ro_colloc_wc_jac(ro_colloc *c, const double *v, double *val, ro_int *n)
 {
-  for (int t = 0; c->worst && t < c->nterm; t++) {
+  for (int t = 0; t < c->n_wc_rows; t++) {
     memset(c->wc_g, 0, sizeof(double) * (size_t)c->nvar);
-    ro_colloc_oterm_grad(c, v, t, c->wc_g);
-    c->wc_g[c->zeta] -= 1.0;
+    if (c->ncomp) ro_colloc_comp_grad(c, v, t, c->wc_g);
+    else ro_colloc_oterm_grad(c, v, t, c->wc_g);
+    if (c->worst) c->wc_g[c->zeta] -= 1.0;
     for (ro_int e = c->wc_ptr[t]; e < c->wc_ptr[t + 1]; e++) val[(*n)++] = c->wc_g[c->wc_col[e]];
   }
 }
