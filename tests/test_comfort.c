@@ -364,6 +364,54 @@ static void test_comfort_solves(void)
   ro_design_result_clear(&q1), ro_design_result_clear(&q2), ro_design_result_clear(&pr);
 }
 
+/* P_CT standing (docs/comfort.md section 10) on comfort_solve's mesh: as the objective
+ * (pct_bound 0) or as the bound P_CT <= hi over the QF1 objective; the problem as the
+ * reader makes it (read_pct.c). */
+static int pct_solve(double hi, ro_design_result *r)
+{
+  ro_problem p;
+  ro_error err;
+  if (ro_problem_load(tk_path("tests/data/case02-short.ini"), &p, &err) != RO_OK) return -1;
+  ro_objective_spec *o = &p.objective;
+  static const char *const out[3] = {"a_pf", "jerk_pf", "roll_f"};
+  int t0 = hi > 0 ? 1 : 0;
+  o->term[0] = (ro_objective_term){"a_b", 1.0, RO_OBJ_MEAN_ABS};
+  for (int k = 0; k < 3; k++) {
+    o->term[t0 + k] = (ro_objective_term){"", hi > 0 ? 0.0 : 1.0, RO_OBJ_MAX_ABS};
+    snprintf(o->term[t0 + k].output, RO_NAME_LEN, "%s", out[k]);
+  }
+  o->nterm = t0 + 3, o->pct_term = t0, o->worst = hi <= 0;
+  o->pct = hi <= 0, o->pct_bound = hi > 0, o->pct_hi = hi;
+  snprintf(o->output, sizeof o->output, "%s", o->term[0].output);
+  p.mesh.scheme = RO_SCHEME_TRAPEZOIDAL, p.mesh.tol = 0, p.mesh.h_max = p.mesh.h_min = 4;
+  ro_status st = ro_design_solve(&p, NULL, NULL, NULL, r, &err);
+  if (st != RO_OK) printf("\n    %s\n", err.msg);
+  return st == RO_OK && r->info.status == RO_SOLVE_CONVERGED && r->sim_opt.ok ? 0 : -1;
+}
+
+/* P_CT as the objective lowers the post-hoc P_CT of the QF1 optimum, and its NLP value
+ * (an upper bound: jerk_pf's max bounds the 1 s difference quotient) is >= the post-hoc
+ * value; P_CT <= 0.3 over QF1 (the QF1 optimum's 0.38, the P_CT optimum's 0.27) holds
+ * post hoc within 1e-3 (the h 4 m mesh's margin, section 10) and is active. */
+static void test_pct_solves(void)
+{
+  ro_design_result q1, po, pb;
+  memset(&q1, 0, sizeof q1), memset(&po, 0, sizeof po), memset(&pb, 0, sizeof pb);
+  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MEAN_ABS, "a_b", &q1), 0);
+  CU_ASSERT_EQUAL_FATAL(pct_solve(0.0, &po), 0);
+  CU_ASSERT_EQUAL_FATAL(pct_solve(0.3, &pb), 0);
+  printf("\n    P_CT standing %%: QF1 optimum %.4f; P_CT optimum NLP %.4f, post hoc %.4f; "
+         "P_CT <= 0.3: post hoc %.4f, QF1 %.6f against %.6f\n", q1.sim_opt.pct.standing,
+         po.objective, po.sim_opt.pct.standing, pb.sim_opt.pct.standing, pb.objective_sim,
+         q1.objective_sim);
+  CU_ASSERT(po.sim_opt.pct.standing < q1.sim_opt.pct.standing);
+  CU_ASSERT(po.objective >= po.sim_opt.pct.standing);
+  CU_ASSERT(pb.sim_opt.pct.standing <= 0.3 + 1e-3);
+  CU_ASSERT(pb.sim_opt.pct.standing >= 0.3 - 1e-2); /* active */
+  CU_ASSERT(pb.objective_sim > q1.objective_sim);
+  ro_design_result_clear(&q1), ro_design_result_clear(&po), ro_design_result_clear(&pb);
+}
+
 int main(int argc, char **argv)
 {
   CU_TestInfo tests[] = {{"formula on hand-computed values", test_formula},
@@ -373,6 +421,7 @@ int main(int argc, char **argv)
                          {"comfort wrapper: Jacobians and Hessian", test_wrap_derivatives},
                          {"comfort wrapper: filters in CVODES against post-hoc", test_wrap_cvodes},
                          {"QF2 and the roll term of P_CT as objectives", test_comfort_solves},
+                         {"P_CT as the objective and as a bound", test_pct_solves},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"p_ct", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_main(argc, argv, suites, NULL);
