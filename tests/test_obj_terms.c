@@ -189,6 +189,115 @@ static void test_mixed_derivatives(void)
   CU_ASSERT(checked >= 3);
 }
 
+/* Composite rows (docs/collocation.md section 5.8) on validation problem name: three
+ * max_abs terms on its objective output, the first two over the horizon's middle half
+ * (a window), rows g1 = 0.3 + 1.2 tau_0 + 0.8 tau_1 + 0.5 tau_2^2.283 and
+ * g2 = 0.7 tau_2^1.626 (tau_2 >= 1e-3); with worst the worst case over them, else
+ * 0.7 mean_abs + the terms of weight 0 with g1 <= 2, g2 <= 1 as bound rows. */
+static ro_colloc *comp_colloc(const char *name, ro_scheme sc, int worst, ro_ocp **o)
+{
+  ro_benchmark b;
+  ro_error err;
+  ro_colloc *c = NULL;
+  if (ro_benchmark_create(name, o, &b, &err) != RO_OK) return NULL;
+  if (b.obj_output < 0 || (*o)->linear_p[b.obj_output]) return NULL;
+  ro_ocp *q = *o;
+  int t0 = worst ? 0 : 1;
+  q->obj_nterm = t0 + 3;
+  q->obj_out[0] = b.obj_output, q->obj_weight[0] = 0.7, q->obj_kind[0] = RO_OBJ_MEAN_ABS + 1;
+  for (int t = t0; t < t0 + 3; t++)
+    q->obj_out[t] = b.obj_output, q->obj_weight[t] = worst, q->obj_kind[t] = RO_OBJ_MAX_ABS + 1;
+  for (int t = t0; t < t0 + 2; t++)
+    q->obj_window[t] = 1, q->obj_win_lo[t] = q->s0 + 0.25 * (q->s1 - q->s0),
+    q->obj_win_hi[t] = q->s0 + 0.75 * (q->s1 - q->s0);
+  q->obj_tau_lo[t0 + 2] = 1e-3;
+  q->obj_worst = worst, q->obj_ncomp = 2;
+  ro_ocp_comp g1 = {{0}, {0}, 0.3, -HUGE_VAL, 2.0}, g2 = {{0}, {0}, 0.0, -HUGE_VAL, 1.0};
+  g1.c[t0] = 1.2, g1.c[t0 + 1] = 0.8, g1.c[t0 + 2] = 0.5;
+  g1.e[t0] = g1.e[t0 + 1] = 1.0, g1.e[t0 + 2] = 2.283;
+  g2.c[t0 + 2] = 0.7, g2.e[t0 + 2] = 1.626;
+  q->obj_comp[0] = g1, q->obj_comp[1] = g2;
+  ro_mesh_settings ms = ro_mesh_settings_default();
+  ms.scheme = sc, ms.h_max = ms.h_min = (q->s1 - q->s0) / 8;
+  if (ro_colloc_create(q, &ms, RO_OBJ_MEAN_ABS, b.obj_output, &c, &err) != RO_OK) printf("%s\n", err.msg);
+  else ro_colloc_set_abs_band(c, 0.05);
+  return c;
+}
+
+/* The maximum of |y| at c's objective points with s in [lo, hi] (floor f). */
+static double window_max(const ro_colloc *c, ro_int k, double lo, double hi, double f)
+{
+  for (ro_int m = 0; m < c->nq; m++) {
+    const cpoint *P = &c->pt[c->qpt[m]];
+    if (P->s >= lo && P->s <= hi) f = fmax(f, fabs(c->buf[c->qpt[m]].y[k]));
+  }
+  return f;
+}
+
+/* Composite rows and windows (section 5.8), as the worst case and as bound rows, on
+ * every validation problem with a state-dependent objective output: at a random point
+ * with the taus set from the outputs, the windowed taus are the maxima over their
+ * windows (the unwindowed one over the horizon, at least its floor), the rows' values
+ * are g_r(tau) (- zeta), their bounds (-inf, 0) or (-inf, hi_r), the rows tau -+ y of
+ * a point outside the window relaxed; the derivative checker passes on the Jacobian
+ * and the exact Hessian (the tau^e diagonal among it; worst <= 1e-6, nothing outside). */
+static void test_comp_derivatives(void)
+{
+  const char *const *names = ro_benchmark_names();
+  int checked = 0;
+  tk_seed(2);
+  for (int k = 0; names[k]; k++)
+    for (int worst = 0; worst < 2; worst++) {
+      ro_ocp *o = NULL;
+      ro_scheme sc = worst ? RO_SCHEME_HERMITE_SIMPSON : RO_SCHEME_TRAPEZOIDAL;
+      ro_colloc *c = comp_colloc(names[k], sc, worst, &o);
+      if (!c) {
+        ro_ocp_free(o);
+        continue;
+      }
+      const ro_nlp *nlp = ro_colloc_nlp(c);
+      int t0 = !worst;
+      double *v = calloc((size_t)(3 * nlp->n + 4 * nlp->m), sizeof(double)), f;
+      double *xl = v + nlp->n, *xu = xl + nlp->n, *g = xu + nlp->n, *gl = g + nlp->m, *gu = gl + nlp->m;
+      for (ro_int j = 0; j < nlp->n; j++) v[j] = tk_rand(-0.5, 0.5);
+      ro_colloc_eval_points(c, v, 0);
+      ro_colloc_set_slacks(c, v, 0.0);
+      nlp->eval_f(nlp->data, v, 1, &f);
+      nlp->eval_g(nlp->data, v, 0, g);
+      nlp->bounds(nlp->data, xl, xu, gl, gu);
+      ro_int ko = o->obj_out[0];
+      double tau[3] = {window_max(c, ko, o->obj_win_lo[t0], o->obj_win_hi[t0], 0.0), 0.0,
+                       window_max(c, ko, -HUGE_VAL, HUGE_VAL, 1e-3)};
+      tau[1] = tau[0];
+      CU_ASSERT(fabs(v[c->ttau[t0]] - tau[0]) <= 1e-15 && fabs(v[c->ttau[t0 + 2]] - tau[2]) <= 1e-15);
+      CU_ASSERT(xl[c->ttau[t0 + 2]] == 1e-3 && xl[c->ttau[t0]] == -HUGE_VAL);
+      double gw[2] = {0.3 + 1.2 * tau[0] + 0.8 * tau[1] + 0.5 * pow(tau[2], 2.283),
+                      0.7 * pow(tau[2], 1.626)};
+      double zeta = worst ? fmax(gw[0], gw[1]) : 0.0;
+      for (int r = 0; r < 2; r++) {
+        CU_ASSERT(fabs(g[c->row_wc + r] - (gw[r] - zeta)) <= 1e-12);
+        CU_ASSERT(gl[c->row_wc + r] == -HUGE_VAL && gu[c->row_wc + r] == (worst ? 0.0 : 2.0 - r));
+      }
+      if (worst && !o->terminal) CU_ASSERT(fabs(f - zeta) <= 1e-12); /* phi added once */
+      int relaxed = 0, kept = 0;
+      for (ro_int m = 0; m < c->nq; m++) {
+        double s = c->pt[c->qpt[m]].s, lo = gl[ro_colloc_obj_row(c, m, t0, 0)];
+        int in = s >= o->obj_win_lo[t0] && s <= o->obj_win_hi[t0];
+        relaxed += !in && lo == -HUGE_VAL, kept += in && lo == 0.0;
+        CU_ASSERT(in ? lo == 0.0 : lo == -HUGE_VAL);
+        CU_ASSERT(gl[ro_colloc_obj_row(c, m, t0 + 2, 1)] == 0.0);
+      }
+      CU_ASSERT(relaxed > 0 && kept > 0);
+      char label[96];
+      snprintf(label, sizeof label, "%s %s composite %s", names[k], ro_scheme_name(sc),
+               worst ? "worst" : "bound");
+      CU_ASSERT(c->n_wc_rows == 2 && (c->zeta >= 0) == worst && c->hp.n >= 0);
+      check_point(c, o, v, label, f, f);
+      checked++;
+    }
+  CU_ASSERT(checked >= 3);
+}
+
 /* case02-short coarse: h 4 m, no refinement, scheme sc. */
 static void coarse(ro_problem *p, ro_scheme sc)
 {
@@ -568,6 +677,7 @@ int main(int argc, char **argv)
       {"two terms: 2 x the plain objective, derivatives checked", test_terms_derivatives},
       {"one term of weight 2: the same curve, twice the objective", test_weight_two},
       {"mixed kinds: values and derivatives", test_mixed_derivatives},
+      {"composite rows and windows: values and derivatives", test_comp_derivatives},
       {"mixed kinds on case02-short: twice the sum, CVODES agreement", test_mixed_case},
       {"two objective scenarios of weight 0.5: the single optimum", test_scenarios_half},
       {"reader: weighted sums it refuses", test_reader},
