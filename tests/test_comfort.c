@@ -330,40 +330,6 @@ static int comfort_solve(ro_objective_kind kind, const char *output, ro_design_r
   return st == RO_OK && r->info.status == RO_SOLVE_CONVERGED && r->sim_opt.ok ? 0 : -1;
 }
 
-/* QF2 = mean |jerk_b| and the roll term of P_CT (max |roll_f|, docs/comfort.md
- * section 9) as objectives against the QF1 optimum, all from CVODES re-simulations of
- * the optima: the QF2 optimum's QF2 is below the QF1 optimum's, and the max |roll_f|
- * optimum's post-hoc P_CT (comfort.c's filters on a_p, roll_rate_b) below the QF1
- * optimum's, standing and seated (at the balance speed P_CT is its roll term). */
-static void test_comfort_solves(void)
-{
-  ro_design_result q1, q2, pr;
-  memset(&q1, 0, sizeof q1), memset(&q2, 0, sizeof q2), memset(&pr, 0, sizeof pr);
-  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MEAN_ABS, "a_b", &q1), 0);
-  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MEAN_ABS, "jerk_b", &q2), 0);
-  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MAX_ABS, "roll_f", &pr), 0);
-  ro_model *in = NULL, *M = NULL;
-  ro_error err;
-  CU_ASSERT_EQUAL_FATAL(ro_model_create("wagon2", NULL, 24.26, &in, &err), RO_OK);
-  CU_ASSERT_EQUAL_FATAL(ro_model_comfort(in, NULL, &M, &err), RO_OK);
-  ro_int ij = ro_model_output_index(M, "jerk_b");
-  CU_ASSERT_FATAL(ij >= 0 && M->ny == q1.sim_opt.traj.ny);
-  ro_model_free(M);
-  double qf2_q1 = traj_mean_abs(&q1.sim_opt.traj, ij), qf2_q2 = traj_mean_abs(&q2.sim_opt.traj, ij);
-  printf("\n    QF2 (mean |jerk_b|, m/s^3): QF1 optimum %.6f, QF2 optimum %.6f (its objective "
-         "%.6f by collocation, %.6f by CVODES, %d iterations)\n    P_CT standing / seated %%: QF1 optimum %.4f / %.4f, QF2 "
-         "optimum %.4f / %.4f, max |roll_f| optimum %.4f / %.4f (phidot_m %.4f deg/s against "
-         "%.4f)\n", qf2_q1, qf2_q2, q2.objective, q2.objective_sim,
-         (int)q2.info.iterations, q1.sim_opt.pct.standing,
-         q1.sim_opt.pct.seated, q2.sim_opt.pct.standing, q2.sim_opt.pct.seated,
-         pr.sim_opt.pct.standing, pr.sim_opt.pct.seated, pr.sim_opt.pct.roll_max,
-         q1.sim_opt.pct.roll_max);
-  CU_ASSERT(qf2_q2 < qf2_q1);
-  CU_ASSERT(pr.sim_opt.pct.standing < q1.sim_opt.pct.standing);
-  CU_ASSERT(pr.sim_opt.pct.seated < q1.sim_opt.pct.seated);
-  ro_design_result_clear(&q1), ro_design_result_clear(&q2), ro_design_result_clear(&pr);
-}
-
 /* P_CT standing (docs/comfort.md section 10) on comfort_solve's mesh: as the objective
  * (pct_bound 0) or as the bound P_CT <= hi over the QF1 objective; the problem as the
  * reader makes it (read_pct.c). */
@@ -392,12 +358,13 @@ static int pct_solve(double hi, ro_design_result *r)
 /* P_CT as the objective lowers the post-hoc P_CT of the QF1 optimum, and its NLP value
  * (an upper bound: jerk_pf's max bounds the 1 s difference quotient) is >= the post-hoc
  * value; P_CT <= 0.3 over QF1 (the QF1 optimum's 0.38, the P_CT optimum's 0.27) holds
- * post hoc within 1e-3 (the h 4 m mesh's margin, section 10) and is active. */
-static void test_pct_solves(void)
+ * post hoc within 1e-3 (the h 4 m mesh's margin, section 10) and is active.  q: the QF1
+ * optimum of comfort_solve (shared with test_comfort_solves). */
+static void pct_checks(const ro_design_result *q)
 {
-  ro_design_result q1, po, pb;
-  memset(&q1, 0, sizeof q1), memset(&po, 0, sizeof po), memset(&pb, 0, sizeof pb);
-  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MEAN_ABS, "a_b", &q1), 0);
+  const ro_design_result q1 = *q;
+  ro_design_result po, pb;
+  memset(&po, 0, sizeof po), memset(&pb, 0, sizeof pb);
   CU_ASSERT_EQUAL_FATAL(pct_solve(0.0, &po), 0);
   CU_ASSERT_EQUAL_FATAL(pct_solve(0.3, &pb), 0);
   printf("\n    P_CT standing %%: QF1 optimum %.4f; P_CT optimum NLP %.4f, post hoc %.4f; "
@@ -409,7 +376,43 @@ static void test_pct_solves(void)
   CU_ASSERT(pb.sim_opt.pct.standing <= 0.3 + 1e-3);
   CU_ASSERT(pb.sim_opt.pct.standing >= 0.3 - 1e-2); /* active */
   CU_ASSERT(pb.objective_sim > q1.objective_sim);
-  ro_design_result_clear(&q1), ro_design_result_clear(&po), ro_design_result_clear(&pb);
+  ro_design_result_clear(&po), ro_design_result_clear(&pb);
+}
+
+/* QF2 = mean |jerk_b| and the roll term of P_CT (max |roll_f|, docs/comfort.md
+ * section 9) as objectives against the QF1 optimum, all from CVODES re-simulations of
+ * the optima: the QF2 optimum's QF2 is below the QF1 optimum's, and the max |roll_f|
+ * optimum's post-hoc P_CT (comfort.c's filters on a_p, roll_rate_b) below the QF1
+ * optimum's, standing and seated (at the balance speed P_CT is its roll term); then
+ * P_CT itself as the objective and as a bound (pct_checks). */
+static void test_comfort_solves(void)
+{
+  ro_design_result q1, q2, pr;
+  memset(&q1, 0, sizeof q1), memset(&q2, 0, sizeof q2), memset(&pr, 0, sizeof pr);
+  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MEAN_ABS, "a_b", &q1), 0);
+  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MEAN_ABS, "jerk_b", &q2), 0);
+  CU_ASSERT_EQUAL_FATAL(comfort_solve(RO_OBJ_MAX_ABS, "roll_f", &pr), 0);
+  ro_model *in = NULL, *M = NULL;
+  ro_error err;
+  CU_ASSERT_EQUAL_FATAL(ro_model_create("wagon2", NULL, 24.26, &in, &err), RO_OK);
+  CU_ASSERT_EQUAL_FATAL(ro_model_comfort(in, NULL, &M, &err), RO_OK);
+  ro_int ij = ro_model_output_index(M, "jerk_b");
+  CU_ASSERT_FATAL(ij >= 0 && M->ny == q1.sim_opt.traj.ny);
+  ro_model_free(M);
+  double qf2_q1 = traj_mean_abs(&q1.sim_opt.traj, ij), qf2_q2 = traj_mean_abs(&q2.sim_opt.traj, ij);
+  printf("\n    QF2 (mean |jerk_b|, m/s^3): QF1 optimum %.6f, QF2 optimum %.6f (its objective "
+         "%.6f by collocation, %.6f by CVODES, %d iterations)\n    P_CT standing / seated %%: QF1 optimum %.4f / %.4f, QF2 "
+         "optimum %.4f / %.4f, max |roll_f| optimum %.4f / %.4f (phidot_m %.4f deg/s against "
+         "%.4f)\n", qf2_q1, qf2_q2, q2.objective, q2.objective_sim,
+         (int)q2.info.iterations, q1.sim_opt.pct.standing,
+         q1.sim_opt.pct.seated, q2.sim_opt.pct.standing, q2.sim_opt.pct.seated,
+         pr.sim_opt.pct.standing, pr.sim_opt.pct.seated, pr.sim_opt.pct.roll_max,
+         q1.sim_opt.pct.roll_max);
+  CU_ASSERT(qf2_q2 < qf2_q1);
+  CU_ASSERT(pr.sim_opt.pct.standing < q1.sim_opt.pct.standing);
+  CU_ASSERT(pr.sim_opt.pct.seated < q1.sim_opt.pct.seated);
+  pct_checks(&q1);
+  ro_design_result_clear(&q1), ro_design_result_clear(&q2), ro_design_result_clear(&pr);
 }
 
 int main(int argc, char **argv)
@@ -420,8 +423,7 @@ int main(int argc, char **argv)
                          {"case 2 re-simulation, two samplings", test_case2},
                          {"comfort wrapper: Jacobians and Hessian", test_wrap_derivatives},
                          {"comfort wrapper: filters in CVODES against post-hoc", test_wrap_cvodes},
-                         {"QF2 and the roll term of P_CT as objectives", test_comfort_solves},
-                         {"P_CT as the objective and as a bound", test_pct_solves},
+                         {"QF2, the roll term of P_CT and P_CT (objective, bound)", test_comfort_solves},
                          CU_TEST_INFO_NULL};
   CU_SuiteInfo suites[] = {{"p_ct", NULL, NULL, NULL, NULL, tests}, CU_SUITE_INFO_NULL};
   return tk_main(argc, argv, suites, NULL);
