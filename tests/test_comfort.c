@@ -373,6 +373,7 @@ static void pct_checks(const ro_design_result *q)
          q1.objective_sim);
   CU_ASSERT(po.sim_opt.pct.standing < q1.sim_opt.pct.standing);
   CU_ASSERT(po.objective >= po.sim_opt.pct.standing);
+  CU_ASSERT(po.objective_sim == po.sim_opt.pct.standing); /* the report's CVODES figure */
   CU_ASSERT(pb.sim_opt.pct.standing <= 0.3 + 1e-3);
   CU_ASSERT(pb.sim_opt.pct.standing >= 0.3 - 1e-2); /* active */
   CU_ASSERT(pb.objective_sim > q1.objective_sim);

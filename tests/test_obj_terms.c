@@ -671,6 +671,32 @@ static void test_reader(void)
   }
 }
 
+/* The reader's P_CT (read_pct.c; docs/problem-file.md "[objective]"): `pct = seated`
+ * as the worst case of the three max_abs terms, `[constraints] pct_standing` as three
+ * terms of weight 0 after the section's objective, and what it refuses (file:line: key). */
+static void test_pct_reader(void)
+{
+  ro_error err;
+  ro_problem q;
+  const char *one = "tests/data/case02-short.ini";
+  CU_ASSERT_EQUAL_FATAL(load_text(one, "pct = seated\n", &q, &err), RO_OK);
+  const ro_objective_spec *o = &q.objective;
+  CU_ASSERT(o->pct == 2 && o->worst && o->nterm == 3 && o->pct_term == 0 && !o->pct_bound);
+  CU_ASSERT(o->term[2].kind == RO_OBJ_MAX_ABS && strcmp(o->term[2].output, "roll_f") == 0);
+  CU_ASSERT_EQUAL_FATAL(load_text(one, "[constraints]\npct_standing = -inf, 0.4\n", &q, &err), RO_OK);
+  CU_ASSERT(o->pct_bound == 1 && o->pct_hi == 0.4 && !o->worst && o->nterm == 4 && o->pct_term == 1);
+  CU_ASSERT(o->term[0].kind == RO_OBJ_MEAN_ABS && o->term[0].weight == 1.0 && o->term[1].weight == 0.0);
+  const char *bad[4][2] = {{"pct = sitting\n", ":33: pct:"},
+                           {"pct = standing\nterms = a_b + a_t\n", ":33: pct: not with"},
+                           {"[constraints]\npct_seated = 0, 0.4\n", ":34: pct_seated: '0, 0.4' is not a P_CT bound"},
+                           {"pct = standing\n[constraints]\npct_seated = -inf, 0.4\n", ":35: pct_seated: a second P_CT"}};
+  for (int i = 0; i < 4; i++) {
+    CU_ASSERT_EQUAL(load_text(one, bad[i][0], &q, &err), RO_ERR_INPUT);
+    printf("\n    %s", err.msg);
+    CU_ASSERT(strstr(err.msg, bad[i][1]) != NULL);
+  }
+}
+
 int main(int argc, char **argv)
 {
   CU_TestInfo tests[] = {
@@ -681,6 +707,7 @@ int main(int argc, char **argv)
       {"mixed kinds on case02-short: twice the sum, CVODES agreement", test_mixed_case},
       {"two objective scenarios of weight 0.5: the single optimum", test_scenarios_half},
       {"reader: weighted sums it refuses", test_reader},
+      {"reader: P_CT as the objective and as a bound", test_pct_reader},
       {"--json of two objective scenarios: the combined qf1", test_json},
       {"worst case of two speeds: between the single optima", test_worst_speeds},
       {"worst case of two identical scenarios: the single optimum", test_worst_identical},

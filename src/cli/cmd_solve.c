@@ -182,6 +182,11 @@ static void print_feasibility(const ro_feasibility *F)
 /* "objective   sum|worst of N terms W*KIND(NAME) + ... = J". */
 static void print_terms(const ro_objective_spec *o, const ro_design_result *r)
 {
+  if (o->pct) { /* the NLP's upper bound; CVODES: the standard's (docs/comfort.md 10) */
+    printf("objective   P_CT %s %% (EN 12299, NLP's upper bound) = %.10g (collocation)\n",
+           o->pct == 1 ? "standing" : "seated", r->objective);
+    return;
+  }
   printf("objective   %s of %d terms", o->worst ? "worst case" : "sum", o->nterm);
   for (int t = 0; t < o->nterm; t++)
     printf("%s%g*%s(%s)", t ? " + " : " ", o->term[t].weight, ro_objective_name(o->term[t].kind),

@@ -24,9 +24,10 @@ static ro_status add_terms(ro_pb_reader *rd, const ro_ini_entry *e, double w)
     snprintf(o->term[0].output, sizeof o->term[0].output, "%s", o->output);
   }
   if (o->pct || o->pct_bound || o->nterm + 3 > RO_OCP_MAX_OBJ_TERMS || rd->p->nscen)
-    return ro_ini_error(rd->ini, e, rd->err, "P_CT with %d other term%s%s (allowed: one P_CT, "
+    return ro_ini_error(rd->ini, e, rd->err, "%s with %d other term%s%s (allowed: one P_CT, "
                         "objective or bound, with at most %d other terms, without scenarios)",
-                        o->nterm, o->nterm == 1 ? "" : "s", rd->p->nscen ? " and scenarios" : "",
+                        o->pct || o->pct_bound ? "a second P_CT" : "P_CT", o->nterm,
+                        o->nterm == 1 ? "" : "s", rd->p->nscen ? " and scenarios" : "",
                         RO_OCP_MAX_OBJ_TERMS - 3);
   o->pct_term = o->nterm;
   for (int k = 0; k < 3; k++) {
@@ -51,7 +52,7 @@ ro_status ro_pb_read_pct(ro_pb_reader *rd)
     return ro_ini_error(rd->ini, e, rd->err, "not with [objective] kind, output, terms or "
                         "combine (allowed: pct alone)");
   st = add_terms(rd, e, 1.0);
-  o->pct = k, o->worst = 1;
+  o->pct = k, o->worst = 1, o->kind = RO_OBJ_MAX_ABS; /* --json objective_kind, _output: the first term */
   return st;
 }
 

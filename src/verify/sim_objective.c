@@ -21,6 +21,8 @@ static double term_value(const ro_sim_result *r, ro_objective_kind kind, const c
 double ro_sim_objective(const ro_sim_result *r, const ro_objective_spec *obj)
 {
   if (obj->nterm == 0) return term_value(r, obj->kind, obj->output);
+  if (obj->pct) /* P_CT by the standard's processing of the simulation (docs/comfort.md 10) */
+    return obj->pct == 1 ? r->pct.standing : r->pct.seated;
   double f = 0.0; /* the weighted sum or the worst case, as the transcription's
                    * (docs/collocation.md 5.6, 5.7) */
   for (int t = 0; t < obj->nterm; t++) {
