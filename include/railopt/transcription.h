@@ -133,6 +133,13 @@ typedef struct ro_objective_spec {
   ro_objective_term term[RO_OCP_MAX_OBJ_TERMS]; /**< [nterm] the terms */
   int worst;                 /**< 1: the worst case max_t weight_t kind_t(output_t) of the
                                   terms (`combine = worst`, section 5.7), 0: their sum */
+  int pct;                   /**< EN 12299's P_CT as the objective (`[objective] pct`, docs/
+                                  comfort.md section 10): 1 standing, 2 seated, 0 none */
+  int pct_bound;             /**< P_CT <= pct_hi (`[constraints] pct_standing` or
+                                  `pct_seated`): 1 standing, 2 seated, 0 none */
+  double pct_hi;             /**< that bound */
+  int pct_term;              /**< with pct or pct_bound: the first of the three max_abs
+                                  terms a_pf, jerk_pf, roll_f (section 10) */
 } ro_objective_spec;
 
 /** 1 if the objective has a term of kind k (without terms: its kind is k), else 0. */
@@ -141,7 +148,8 @@ int ro_objective_uses(const ro_objective_spec *o, ro_objective_kind k);
 ro_objective_kind ro_objective_first_kind(const ro_objective_spec *o);
 /** The objective in words into buf[len] (NUL-terminated, truncated to fit): `KIND of
  *  OUTPUT`, or with terms `sum of N terms W*KIND(NAME) + ...` (`worst case of N terms
- *  ...` under combine = worst), as the text reports print it (docs/cli.md).  Returns buf. */
+ *  ...` under combine = worst; `P_CT standing % (EN 12299, NLP's upper bound)` with
+ *  `[objective] pct`), as the text reports print it (docs/cli.md).  Returns buf. */
 const char *ro_objective_describe(const ro_objective_spec *o, char *buf, size_t len);
 
 /** A bound lo <= q(s) <= hi on a named quantity at every collocation point. */
