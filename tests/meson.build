@@ -124,16 +124,20 @@ ro_noasan = ['solve_cli', 'free_length', 'shoot', 'sensitivity', 'profile_cli', 
 #              scenarios, two objective scenarios of weight 0.5  <- obj_terms: mixed kinds'
 #              and the worst case's values and derivatives on every validation problem,
 #              one term of weight 2 (a whole solve with terms), the worst case's report
-ro_part = {'obj_terms': 'on case02-short|of two speeds|of two identical|of weight 0.5'}
+#   comfort    QF2, the roll term of P_CT and P_CT as objective and bound (five solves of
+#              the short case 2)  <- comfort: the wrapper's Jacobians and Hessian, its
+#              filters in CVODES; obj_terms: composite rows and windows (P_CT's rows)
+ro_part = {'obj_terms': 'on case02-short|of two speeds|of two identical|of weight 0.5',
+           'comfort': 'QF2, the roll term'}
 ro_plain = ['vehicle', 'vehicle_kin']
 # The longest programs start first (meson's priority: the first of this list highest), so
 # that with two at a time none of them is the tail of a run (the clean-clone CI's nomem and
 # design came last: 587 s; on 2026-12-18 obj_terms, 60 s sanitized, started last and ran
 # alone for 55 s: 572 s).  Ordered by the measured cost of the run each is in
 # (docs/testing.md section 2): sanitized, then plain.
-ro_first = ['refine', 'design', 'obj_terms', 'nomem', 'vehicle', 'comfort', 'solve_cli',
-            'shoot', 'sensitivity', 'free_length', 'vehicle_cli', 'obj_terms_plain', 'pareto',
-            'sweep']
+ro_first = ['refine', 'design', 'obj_terms', 'nomem', 'vehicle', 'solve_cli',
+            'shoot', 'vehicle_cli', 'obj_terms_plain', 'pareto', 'free_length', 'sensitivity',
+            'comfort_plain', 'sweep']
 
 test_deps = {
   'public': [railopt_dep, cunit_dep, cjson_dep, gsl_dep, m_dep],
