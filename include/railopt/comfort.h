@@ -54,6 +54,13 @@ typedef struct ro_pct_settings {
  *  uncertain). */
 ro_pct_settings ro_pct_settings_default(void);
 
+/** The evaluation interval along the route, [*s0, *s1] m: from the car-body centre
+ *  entering the transition (s = Ls) to its leaving it (Ls + l0) plus t_after of travel
+ *  at speed v (docs/comfort.md section 2); set NULL: the defaults.  Used both by the
+ *  post-hoc P_CT and by the NLP's (docs/comfort.md section 10). */
+void ro_pct_interval(const ro_route *r, double v, const ro_pct_settings *set, double *s0,
+                     double *s1);
+
 /** The figures of P_CT. */
 typedef struct ro_pct {
   double acc_max;   /**< y''_m, m/s^2 */

@@ -21,13 +21,10 @@ void ro_solve_pct_rows(ro_ocp *ocp, const ro_problem *p)
   int which = o->pct ? o->pct : o->pct_bound, t0 = o->pct_term;
   if (!which) return;
   ro_pct_consts k = which == 1 ? ro_pct_standing() : ro_pct_seated();
-  ro_pct_settings set = ro_pct_settings_default();
-  const ro_route *r = &p->route;
-  for (int t = t0; t < t0 + 3; t++) { /* car-body centre in the transition, then 1.6 s */
-    ocp->obj_window[t] = 1;
-    ocp->obj_win_lo[t] = r->Ls;
-    ocp->obj_win_hi[t] = r->Ls + r->l0 + p->v * set.t_after;
-  }
+  double s0, s1; /* the post-hoc P_CT's interval */
+  ro_pct_interval(&p->route, p->v, NULL, &s0, &s1);
+  for (int t = t0; t < t0 + 3; t++)
+    ocp->obj_window[t] = 1, ocp->obj_win_lo[t] = s0, ocp->obj_win_hi[t] = s1;
   ocp->obj_tau_lo[t0 + 2] = PCT_TAU_R_LO;
   double d = k.D * pow(180.0 / RO_PI, k.E);
   ro_ocp_comp g1 = {{0}, {0}, -k.C, -HUGE_VAL, o->pct_bound ? o->pct_hi : HUGE_VAL};

@@ -137,6 +137,15 @@ ro_status ro_pct_filtered(const double *t, const double *fa, const double *fr, r
   return RO_OK;
 }
 
+void ro_pct_interval(const ro_route *r, double v, const ro_pct_settings *set, double *s0,
+                     double *s1)
+{
+  ro_pct_settings dflt = ro_pct_settings_default();
+  if (!set) set = &dflt;
+  *s0 = r->Ls;
+  *s1 = r->Ls + r->l0 + v * set->t_after;
+}
+
 ro_status ro_sim_pct_(const ro_model *m, const ro_route *r, const ro_traj *tr, ro_pct *out,
                       ro_error *err)
 {
@@ -152,7 +161,9 @@ ro_status ro_sim_pct_(const ro_model *m, const ro_route *r, const ro_traj *tr, r
     dr[k] = tr->y[(size_t)k * tr->ny + ir];
   }
   ro_pct_settings set = ro_pct_settings_default();
-  double t0 = r->Ls / v, t1 = (r->Ls + r->l0) / v + set.t_after;
+  double s0, s1;
+  ro_pct_interval(r, v, &set, &s0, &s1);
+  double t0 = s0 / v, t1 = s1 / v;
   ro_status st = ro_pct_signals(t, ay, dr, tr->n, t0, t1, &set, out, err);
   ro_free(w);
   return st;
